@@ -1,0 +1,70 @@
+# Tandem: one quadrotor follows another using onboard vision.
+# One source tree, three kinds of target:
+#   host (default) - simulation, tools, tests; also drives the two cross builds below
+#   avr            - the leader's firmware (cmake/avr-gcc.cmake)
+#   arm            - the programs that run on the AR.Drones (cmake/arm-linux-gnueabi.cmake)
+cmake_minimum_required(VERSION 3.25)
+project(tandem VERSION 0.1.0 LANGUAGES C CXX)
+
+include(cmake/TandemTarget.cmake)
+
+add_subdirectory(common)
+
+if(TANDEM_TARGET STREQUAL "avr")
+  add_subdirectory(firmware-leader)
+  add_subdirectory(tests/avr)
+  return()
+endif()
+
+if(TANDEM_TARGET STREQUAL "arm")
+  enable_testing()
+  add_subdirectory(drone-proxy)
+  add_subdirectory(tests/arm)
+  return()
+endif()
+
+# ---- host ---------------------------------------------------------------------------------------
+option(TANDEM_CROSS "Also build the AVR and ARM sub-builds and run their tests from this build" ON)
+option(TANDEM_SANITIZE "Build the common-layer sanitizer tests (ASan+UBSan)" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Catch2 2.13 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr)
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+include(Catch)
+enable_testing()
+
+if(TANDEM_CROSS)
+  include(ExternalProject)
+  # Each sub-build is a full configure of this same tree with its own toolchain.
+  function(tandem_sub_build name toolchain)
+    ExternalProject_Add(${name}
+      SOURCE_DIR ${PROJECT_SOURCE_DIR}
+      BINARY_DIR ${CMAKE_BINARY_DIR}/${name}
+      CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/${toolchain} ${ARGN}
+      CMAKE_GENERATOR ${CMAKE_GENERATOR}
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON
+      USES_TERMINAL_BUILD ON)
+  endfunction()
+  tandem_sub_build(sub-avr avr-gcc.cmake -DCMAKE_BUILD_TYPE=MinSizeRel -DAVR_MCU=atmega1284p)
+  tandem_sub_build(sub-avr644 avr-gcc.cmake -DCMAKE_BUILD_TYPE=MinSizeRel -DAVR_MCU=atmega644p)
+  tandem_sub_build(sub-arm arm-linux-gnueabi.cmake -DCMAKE_BUILD_TYPE=Release)
+  set(TANDEM_SUB_AVR ${CMAKE_BINARY_DIR}/sub-avr/bin)
+  set(TANDEM_SUB_AVR644 ${CMAKE_BINARY_DIR}/sub-avr644/bin)
+  set(TANDEM_SUB_ARM ${CMAKE_BINARY_DIR}/sub-arm/bin)
+endif()
+
+# Test code that needs a cross-built artefact checks TANDEM_CROSS and uses TANDEM_SUB_*.
+add_subdirectory(firmware-leader)
+add_subdirectory(drone-proxy)
+add_subdirectory(follower)
+add_subdirectory(host-tools)
+add_subdirectory(tests)
+

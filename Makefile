@@ -1,0 +1,49 @@
+# Friendly front end over the CMake presets. Every entry point installs missing
+# Debian packages first (scripts/bootstrap is idempotent and quiet when all is there).
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+
+.PHONY: help bootstrap test firmware firmware-644p arm bench format format-check clean
+
+help:
+	@echo "make test           build host + AVR + ARM and run every test (labels host, avr, arm)"
+	@echo "make firmware       build the leader firmware (build/avr, AVR_MCU=atmega1284p)"
+	@echo "make firmware-644p  build the leader firmware for the ATmega644P"
+	@echo "make arm            build the static armel AR.Drone programs (build/arm)"
+	@echo "make bench          run the benchmarks and print their figures"
+	@echo "make format         clang-format every source file in place"
+
+bootstrap:
+	@scripts/bootstrap
+
+test: bootstrap
+	cmake --preset host
+	cmake --build --preset host
+	ctest --preset host
+
+firmware: bootstrap
+	cmake --preset avr
+	cmake --build --preset avr
+
+firmware-644p: bootstrap
+	cmake --preset avr-644p
+	cmake --build --preset avr-644p
+
+arm: bootstrap
+	cmake --preset arm
+	cmake --build --preset arm
+
+bench:
+	@scripts/bootstrap bench
+	cmake --preset host
+	cmake --build --preset host --target bench
+	scripts/run-benchmarks build/host
+
+format:
+	scripts/format
+
+format-check:
+	scripts/format --check
+
+clean:
+	rm -rf build

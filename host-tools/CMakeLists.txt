@@ -1,0 +1,4 @@
+# Host tools: libraries used by tests and the simulation, and the `tandem` CLI.
+add_subdirectory(avrsim)
+add_subdirectory(protocol)
+add_subdirectory(tandem)

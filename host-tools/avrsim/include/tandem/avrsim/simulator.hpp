@@ -1,0 +1,100 @@
+// A reusable simavr harness: loads an AVR ELF, bridges UART0 with XON/XOFF flow
+// control and runs in simulated time (a no-op sleep callback, so idle firmware runs
+// thousands of times faster than real time). Used by the common-layer vector tests,
+// the firmware-in-the-loop tests and `tandem avr-run`.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+struct avr_t;
+struct avr_irq_t;
+
+namespace tandem::avrsim {
+
+enum class RunState { Running, Sleeping, Done, Crashed };
+
+struct SimulatorOptions {
+  std::string mcu;            // empty: from the ELF's .mmcu section, else atmega1284p
+  uint32_t frequency_hz = 0;  // 0: from the ELF's .mmcu section, else 14745600
+};
+
+class Simulator {
+ public:
+  // Throws std::runtime_error naming the file when the ELF cannot be loaded.
+  explicit Simulator(const std::string& elf_path, const SimulatorOptions& options = {});
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // Called for every byte the firmware transmits on UART0, at the cycle it is sent.
+  void on_uart_tx(std::function<void(uint8_t)> callback);
+  // Queues bytes for UART0 RX; they are delivered as fast as the firmware's
+  // receive FIFO accepts them (simavr applies the configured baud timing).
+  void uart_send(const uint8_t* data, size_t size);
+  void uart_send(const std::vector<uint8_t>& bytes) { uart_send(bytes.data(), bytes.size()); }
+  size_t uart_rx_pending() const { return rx_queue_.size(); }
+
+  // Runs until `cycles` more cycles have elapsed, or the firmware stops or crashes.
+  RunState run_cycles(uint64_t cycles);
+  RunState run_seconds(double seconds) {
+    return run_cycles(static_cast<uint64_t>(seconds * frequency()));
+  }
+  // Runs until `done()` is true (checked between instructions/timer jumps), the
+  // firmware stops, or `max_cycles` elapse.
+  RunState run_until(const std::function<bool()>& done, uint64_t max_cycles);
+
+  uint64_t cycle() const;
+  uint32_t frequency() const;
+  double time_s() const { return static_cast<double>(cycle()) / frequency(); }
+  RunState state() const;
+  std::string mcu() const;
+
+  // EEPROM contents (persist across reset(), as on the real part).
+  std::vector<uint8_t> eeprom() const;
+  void set_eeprom(const std::vector<uint8_t>& bytes);
+  // SRAM, for stack high-water measurements (addresses are data-space addresses).
+  const uint8_t* sram() const;
+  uint16_t ramend() const;
+
+  // External (pin) reset; EEPROM is kept, RAM contents are not cleared (as on hardware).
+  void reset();
+
+  avr_t* raw() { return avr_; }
+
+ private:
+  static void on_tx_irq(avr_irq_t* irq, uint32_t value, void* param);
+  static void on_xon_irq(avr_irq_t* irq, uint32_t value, void* param);
+  static void on_xoff_irq(avr_irq_t* irq, uint32_t value, void* param);
+  void pump_rx();
+
+  avr_t* avr_ = nullptr;
+  avr_irq_t* uart_in_ = nullptr;
+  bool xon_ = true;
+  std::deque<uint8_t> rx_queue_;
+  std::function<void(uint8_t)> tx_callback_;
+};
+
+// Verdict protocol for test firmware: the firmware prints a line
+//   "@@TANDEM-VERDICT PASS" or "@@TANDEM-VERDICT FAIL <details>"
+// and then stops (cli + sleep). run_verdict() turns that into an exit code.
+enum VerdictExit : int {
+  kVerdictPass = 0,
+  kVerdictFail = 1,
+  kVerdictCrashed = 3,
+  kVerdictTimeout = 4,
+  kVerdictNoVerdict = 5,
+};
+struct VerdictResult {
+  int exit_code = kVerdictNoVerdict;
+  std::string output;  // everything the firmware printed on UART0
+  double simulated_s = 0;
+};
+VerdictResult run_verdict(const std::string& elf_path, double max_simulated_s,
+                          const SimulatorOptions& options = {});
+
+}  // namespace tandem::avrsim

@@ -1,0 +1,38 @@
+// tandem: the one host CLI. See verbs.hpp for how verbs are added.
+#include <iostream>
+
+#include "verbs.hpp"
+
+namespace {
+// In the order `tandem --help` lists them.
+constexpr tandem::cli::AddVerb kVerbs[] = {
+    tandem::cli::add_protocol,
+    tandem::cli::add_avr_run,
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "tandem: one quadrotor follows another using onboard vision (host tools and simulation)"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print help for every verb");
+  tandem::cli::Context ctx;
+  for (auto add : kVerbs)
+    add(app, ctx);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const tandem::cli::Failure& e) {
+    const auto* verb = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
+    std::cerr << "tandem" << (verb ? " " + verb->get_name() : std::string()) << ": " << e.what()
+              << "\n";
+    return e.code;
+  } catch (const std::exception& e) {
+    const auto* verb = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
+    std::cerr << "tandem" << (verb ? " " + verb->get_name() : std::string()) << ": " << e.what()
+              << "\n";
+    return 1;
+  }
+  return ctx.exit_code;
+}

@@ -1,0 +1,29 @@
+# Tests that run artefacts of the AVR and ARM sub-builds from the host build.
+# Bit-exactness: each target's vector output must equal the native output.
+set(compare ${CMAKE_CURRENT_SOURCE_DIR}/compare_output.cmake)
+set(qemu qemu-arm -cpu arm926)
+
+foreach(sub sub-avr sub-avr644)
+  set(elf ${CMAKE_BINARY_DIR}/${sub}/bin/common_vectors_avr.elf)
+  set(name avr:common:vectors)
+  if(sub STREQUAL "sub-avr644")
+    set(name avr:common:vectors-644p)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DREFERENCE=$<TARGET_FILE:common_vectors>
+            "-DTARGET=$<TARGET_FILE:tandem>|avr-run|${elf}"
+            -P ${compare})
+  set_tests_properties(${name} PROPERTIES LABELS avr)
+endforeach()
+
+add_test(NAME arm:common:vectors
+  COMMAND ${CMAKE_COMMAND} -DREFERENCE=$<TARGET_FILE:common_vectors>
+          "-DTARGET=qemu-arm|-cpu|arm926|${TANDEM_SUB_ARM}/common_vectors_arm"
+          -P ${compare})
+set_tests_properties(arm:common:vectors PROPERTIES LABELS arm)
+
+add_test(NAME arm:common:tests COMMAND ${qemu} ${TANDEM_SUB_ARM}/common_tests_arm)
+set_tests_properties(arm:common:tests PROPERTIES LABELS arm)
+
+# Sub-builds must be current before these run (ctest does not build): the host
+# build depends on them, see the top-level CMakeLists.txt.

@@ -39,6 +39,7 @@ pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr)
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 include(Catch)
 enable_testing()
+add_custom_target(bench)  # see tandem_add_bench()
 
 if(TANDEM_CROSS)
   include(ExternalProject)

@@ -68,3 +68,10 @@ function(tandem_avr_simavr_tag tgt)
                COMPILE_DEFINITIONS "TANDEM_AVR_MCU_NAME=\"${AVR_MCU}\"")
   target_link_options(${tgt} PRIVATE -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000)
 endfunction()
+
+# Benchmarks: built and run by `make bench` (target `bench`), never by `make test`.
+# Name them bench_<area>; scripts/run-benchmarks runs every bench_* it finds.
+function(tandem_add_bench tgt)
+  set_target_properties(${tgt} PROPERTIES EXCLUDE_FROM_ALL ON)
+  add_dependencies(bench ${tgt})
+endfunction()

@@ -1,1 +1,2 @@
-# (filled by its issue)
+# Follower: pure libraries (camera model, vision, pose, control) and its runtime.
+add_subdirectory(camera)

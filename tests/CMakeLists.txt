@@ -1,5 +1,6 @@
 # Host test tree. Tests are labelled host, avr or arm; names carry the same prefix.
 add_subdirectory(common)
+add_subdirectory(camera)
 if(TANDEM_CROSS)
   add_subdirectory(cross)
 endif()

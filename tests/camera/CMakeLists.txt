@@ -1,0 +1,5 @@
+add_executable(camera_tests camera_model_test.cpp)
+target_link_libraries(camera_tests PRIVATE tandem_camera Catch2::Catch2WithMain)
+target_compile_definitions(camera_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+tandem_hosted(camera_tests)
+catch_discover_tests(camera_tests TEST_PREFIX "host:camera:" PROPERTIES LABELS host)

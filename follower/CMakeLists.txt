@@ -1,2 +1,3 @@
 # Follower: pure libraries (camera model, vision, pose, control) and its runtime.
 add_subdirectory(camera)
+add_subdirectory(geometry)

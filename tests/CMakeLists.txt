@@ -1,6 +1,7 @@
 # Host test tree. Tests are labelled host, avr or arm; names carry the same prefix.
 add_subdirectory(common)
 add_subdirectory(camera)
+add_subdirectory(geometry)
 if(TANDEM_CROSS)
   add_subdirectory(cross)
 endif()

@@ -1,0 +1,5 @@
+add_executable(geometry_tests geometry_test.cpp)
+target_link_libraries(geometry_tests PRIVATE tandem_geometry Catch2::Catch2WithMain)
+target_compile_definitions(geometry_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+tandem_hosted(geometry_tests)
+catch_discover_tests(geometry_tests TEST_PREFIX "host:geometry:" PROPERTIES LABELS host)

@@ -1,1 +1,2 @@
-# (filled by its issue)
+# drone-proxy: runs on both AR.Drones (static armel) and natively for tests.
+add_subdirectory(ardrone)

@@ -1,4 +1,5 @@
 # Host tools: libraries used by tests and the simulation, and the `tandem` CLI.
 add_subdirectory(avrsim)
+add_subdirectory(drone-model)
 add_subdirectory(protocol)
 add_subdirectory(tandem)

@@ -103,39 +103,34 @@ Angle16 atan2(int32_t y, int32_t x) {
   return Angle16::from_raw(static_cast<uint16_t>(static_cast<uint32_t>(t) & 0xFFFFu));
 }
 
-uint16_t isqrt32(uint32_t v) {
-  // Digit-by-digit method: 16 iterations, shifts and adds only.
-  uint32_t root = 0;
-  uint32_t bit = 1ul << 30;
+namespace {
+// floor(sqrt(v)) by the digit-by-digit method: shifts and adds only, one iteration
+// per result bit.
+template <typename U>
+U isqrt_digits(U v) {
+  U root = 0;
+  U bit = static_cast<U>(static_cast<U>(1) << (IntTraits<U>::bits - 2));
   while (bit > v)
     bit >>= 2;
   while (bit != 0) {
     if (v >= root + bit) {
-      v -= root + bit;
-      root = (root >> 1) + bit;
+      v = static_cast<U>(v - (root + bit));
+      root = static_cast<U>((root >> 1) + bit);
     } else {
       root >>= 1;
     }
     bit >>= 2;
   }
-  return static_cast<uint16_t>(root);
+  return root;
+}
+}  // namespace
+
+uint16_t isqrt32(uint32_t v) {
+  return static_cast<uint16_t>(isqrt_digits<uint32_t>(v));
 }
 
 uint32_t isqrt64(uint64_t v) {
-  uint64_t root = 0;
-  uint64_t bit = 1ull << 62;
-  while (bit > v)
-    bit >>= 2;
-  while (bit != 0) {
-    if (v >= root + bit) {
-      v -= root + bit;
-      root = (root >> 1) + bit;
-    } else {
-      root >>= 1;
-    }
-    bit >>= 2;
-  }
-  return static_cast<uint32_t>(root);
+  return static_cast<uint32_t>(isqrt_digits<uint64_t>(v));
 }
 
 uint32_t hypot_floor(int32_t x, int32_t y) {

@@ -2,6 +2,7 @@
 add_subdirectory(common)
 add_subdirectory(camera)
 add_subdirectory(geometry)
+add_subdirectory(pose)
 if(TANDEM_CROSS)
   add_subdirectory(cross)
 endif()

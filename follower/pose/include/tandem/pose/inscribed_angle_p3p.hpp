@@ -1,0 +1,43 @@
+// Inscribed-angle P3P (derivation: docs/pose.md §3). The camera centre P sees the chord
+// between points i and j under the apex angle gamma, so it lies on the inscribed-angle
+// circle over that chord; its position on the circle is the single unknown, written
+// trig-free as the depth ratio k = d_j / d_i (= cos gamma - sin gamma cot theta for
+// the arc angle theta). The third point n gives two branches d_n = d_i (cos a +- sqrt
+// E(k)), real on the closed-form feasible set E(k) >= 0, and the residual of the last
+// triangle on the joined branches is F+ F- = G(k), a quartic.
+#pragma once
+
+#include <array>
+
+#include "tandem/pose/p3p.hpp"
+
+namespace tandem::pose {
+
+// Which chord carries the inscribed-angle circle: the apex n is the vertex whose two
+// sides differ most. Over the base of an isosceles triangle every symmetric view makes
+// both branches vanish at the same k (a double root of G); the paper's 22 x 10 cm
+// pattern is isosceles at the middle ball, so its chord is left-middle or middle-right.
+struct InscribedAngleChord {
+  int i = 0, j = 2, n = 1;
+};
+InscribedAngleChord choose_inscribed_angle_chord(const P3PPoints& points);
+
+// The closed-form feasible set on k > 0, as up to two intervals [lo, hi] (hi may be
+// +infinity): E(k) = (a^2/c^2)(k^2 - 2k cos gamma + 1) - sin^2 alpha >= 0.
+struct FeasibleSet {
+  InscribedAngleChord chord;
+  int count = 0;
+  std::array<double, 2> lo{}, hi{};
+};
+FeasibleSet inscribed_angle_feasible_set(const P3PBearings& bearings, const P3PPoints& points);
+
+// The primary solver (P3PSolver::kInscribedAngle).
+int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, P3PSolutions& out);
+
+// The reference search (P3PSolver::kInscribedAngleSampled): on each feasible interval of
+// the arc angle theta, `samples` + 1 cosine-clustered samples of F- (ascending) then F+
+// (descending), every sign change refined by Illinois to 1e-14 rad.
+int solve_inscribed_angle_sampled(const P3PBearings& bearings, const P3PPoints& points,
+                                  P3PSolutions& out, int samples = 24);
+
+}  // namespace tandem::pose

@@ -1,0 +1,43 @@
+#include "tandem/pose/p3p.hpp"
+
+#include "tandem/pose/inscribed_angle_p3p.hpp"
+#include "tandem/pose/lambda_twist_p3p.hpp"
+
+namespace tandem::pose {
+
+namespace detail {
+TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
+                                     const P3PSolution& previous, P3PSolutions& out);
+}  // namespace detail
+
+std::string_view to_string(P3PSolver solver) {
+  switch (solver) {
+    case P3PSolver::kInscribedAngle:
+      return "inscribed-angle";
+    case P3PSolver::kInscribedAngleSampled:
+      return "inscribed-angle-sampled";
+    case P3PSolver::kLambdaTwist:
+      return "lambda-twist";
+  }
+  return "?";
+}
+
+int solve_p3p(P3PSolver solver, const P3PBearings& bearings, const P3PPoints& points,
+              P3PSolutions& out) {
+  switch (solver) {
+    case P3PSolver::kInscribedAngle:
+      return solve_inscribed_angle(bearings, points, out);
+    case P3PSolver::kInscribedAngleSampled:
+      return solve_inscribed_angle_sampled(bearings, points, out);
+    case P3PSolver::kLambdaTwist:
+      return solve_lambda_twist(bearings, points, out);
+  }
+  return 0;
+}
+
+TrackingResult solve_p3p_tracking(const P3PBearings& bearings, const P3PPoints& points,
+                                  const P3PSolution& previous, P3PSolutions& out) {
+  return detail::track_inscribed_angle(bearings, points, previous, out);
+}
+
+}  // namespace tandem::pose

@@ -100,13 +100,17 @@ struct IaProblem {
   // s sqrt(E) = -A/B, so mu = cos alpha - A/B with no square root. Where B ~ 0 the two
   // branches meet (both may be solutions): try both and let the polish decide.
   int emit_root(double x, bool near_double, P3PSolutions& out, int count) {
+    // Outside the closed-form feasible set (E < 0) G = A^2 + |E| B^2 vanishes only where
+    // A = B = 0, which is no P3P solution.
+    const double E = abar * x * x + E0;
+    if (E < -1e-9 * (abar * x * x + std::fabs(E0))) return count;
     const double B = B1 * x + B0;
     const double bscale = std::fabs(B0) + std::fabs(B1 * x);
     if (!near_double && std::fabs(B) > 1e-6 * bscale) {
       const double A = (A2 * x + A1) * x + A0;
       return emit(x, ca() - A / B, false, out, count);
     }
-    const double root_e = std::sqrt(std::max(0.0, abar * x * x + E0));
+    const double root_e = std::sqrt(std::max(0.0, E));
     count = emit(x, ca() + root_e, true, out, count);
     return emit(x, ca() - root_e, true, out, count);
   }

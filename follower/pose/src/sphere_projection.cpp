@@ -26,6 +26,16 @@ Eigen::Vector2d sphere_centre_from_image_centre(const Eigen::Vector2d& image_cen
 
 namespace {
 
+// cos and sin of the 32 ray angles around the cone.
+struct RayTable {
+  std::array<double, 32> c{}, s{};
+  RayTable() {
+    for (int k = 0; k < 32; ++k)
+      c[k] = std::cos(2 * M_PI * k / 32), s[k] = std::sin(2 * M_PI * k / 32);
+  }
+};
+const RayTable kRays;
+
 // The extreme of samples v (cyclic) refined by the parabola through its neighbours.
 double refined_max(const std::array<double, 32>& v) {
   int k = 0;
@@ -49,9 +59,9 @@ Eigen::Vector2d blob_centre_px(const camera::CameraModel& camera, const Eigen::V
   const Eigen::Vector3d e1 = a.unitOrthogonal(), e2 = a.cross(e1);
   const double cr = std::cos(rho), sr = std::sin(rho);
   std::array<double, 32> x{}, y{}, nx{}, ny{};
+  const Eigen::Vector3d u = sr * e1, v = sr * e2, axis = cr * a;
   for (int k = 0; k < 32; ++k) {
-    const double phi = (2 * M_PI / 32) * k;
-    const Eigen::Vector3d ray = cr * a + sr * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    const Eigen::Vector3d ray = axis + kRays.c[k] * u + kRays.s[k] * v;
     Eigen::Vector2d px;
     if (!camera.project(ray, &px)) return Eigen::Vector2d(NAN, NAN);  // cone behind the lens
     x[k] = px.x(), y[k] = px.y(), nx[k] = -px.x(), ny[k] = -px.y();

@@ -1,0 +1,451 @@
+// P3P benchmark (docs/pose.md §8): time per solve (median, p99) and the fraction of
+// ground-truth solutions recovered, on the same problems, for the inscribed-angle
+// solver, its sampled reference, Lambda Twist, and OpenCV's SOLVEPNP_P3P / AP3P through
+// cv::solveP3P (when OpenCV is found at configure time); the tracking entry point and
+// the whole PoseEstimator per frame; accuracy tables of the estimator under noise.
+//   bench_p3p [problems=100000]
+#include <algorithm>
+#include <chrono>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tandem/pose/p3p.hpp"
+#include "tandem/pose/pose_estimator.hpp"
+#include "tandem/pose/synthetic_scenes.hpp"
+
+#if defined(__x86_64__)
+#include <x86intrin.h>
+#endif
+
+#ifdef TANDEM_HAVE_OPENCV
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#endif
+
+using namespace tandem;
+using namespace tandem::pose;
+
+namespace {
+
+// A fenced cycle counter (x86: rdtscp), converted to ns against steady_clock.
+std::uint64_t ticks() {
+#if defined(__x86_64__)
+  unsigned aux;
+  _mm_lfence();
+  const std::uint64_t t = __rdtscp(&aux);
+  _mm_lfence();
+  return t;
+#else
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+#endif
+}
+
+struct Problem {
+  P3PBearings bearings;
+  P3PPoints points;
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+  P3PSolution previous;  // the truth 1/60 s earlier (tracking)
+};
+
+struct Stats {
+  std::string name;
+  std::vector<double> ticks;     // per solve, timer overhead removed
+  long recovered = 0, near = 0;  // best solution within 1e-6 / within 1e-3
+  std::vector<double> error;     // best solution's |R - R*|_F + |t - t*| / (1 + |t*|)
+  double mean_ns = 0;            // batch throughput, no timer per solve
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+}
+
+double best_error(const P3PSolutions& s, int n, const Problem& p) {
+  double best = 1e300;
+  for (int k = 0; k < n; ++k) {
+    best = std::min(best, (s[k].R - p.R).norm() + (s[k].t - p.t).norm() / (1 + p.t.norm()));
+  }
+  return best;
+}
+
+std::vector<Problem> operating_range_problems(int n, std::uint64_t seed) {
+  const auto cam = camera::CameraModel::reference();
+  const auto pattern = geometry::MarkerPattern::paper();
+  synthetic::SceneGenerator gen(cam, pattern, geometry::CameraMount::paper_vertical(),
+                                synthetic::OperatingRange{}, seed);
+  std::mt19937_64 rng(seed + 1);
+  std::normal_distribution<double> j(0, 1);
+  std::vector<Problem> out(n);
+  for (auto& p : out) {
+    const synthetic::Scene s = gen.next();
+    p.bearings = {s.bearings[0], s.bearings[1], s.bearings[2]};
+    p.points = {pattern.left, pattern.middle, pattern.right};
+    p.R = s.camera_from_pattern.linear();
+    p.t = s.camera_from_pattern.translation();
+    p.previous.R =
+        p.R * Eigen::AngleAxisd(0.01 * j(rng), Eigen::Vector3d(j(rng), j(rng), j(rng)).normalized())
+                  .toRotationMatrix();
+    p.previous.t = p.t + 0.01 * Eigen::Vector3d(j(rng), j(rng), j(rng));
+  }
+  return out;
+}
+
+// The usual solver benchmark: normalised image points uniform in [-1, 1]^2, depths
+// 0.1-100, random rotations and triangles (vision.md 2.1).
+std::vector<Problem> generic_problems(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1), depth(0.1, 100);
+  std::vector<Problem> out(n);
+  for (auto& p : out) {
+    Eigen::Quaterniond q(u(rng), u(rng), u(rng), u(rng));
+    q.normalize();
+    p.R = q.toRotationMatrix();
+    p.t = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d x = Eigen::Vector3d(u(rng), u(rng), 1.0) * depth(rng);
+      p.bearings[i] = x.normalized();
+      p.points[i] = p.R.transpose() * (x - p.t);
+    }
+    p.previous = {p.R, p.t};
+  }
+  return out;
+}
+
+using Solve = std::function<int(const Problem&, P3PSolutions&)>;
+
+// Times every solver on every problem, interleaved per problem so that machine noise
+// hits them alike; `passes` repetitions, per-solve ticks kept from all passes.
+std::vector<Stats> run(const std::vector<Problem>& problems,
+                       const std::vector<std::pair<std::string, Solve>>& solvers, int passes,
+                       double ns_per_tick, double overhead) {
+  std::vector<Stats> stats(solvers.size());
+  volatile double sink = 0;
+  for (size_t s = 0; s < solvers.size(); ++s) {
+    stats[s].name = solvers[s].first;
+    stats[s].ticks.reserve(problems.size() * passes);
+  }
+  for (int pass = 0; pass < passes; ++pass) {
+    for (const Problem& p : problems) {
+      for (size_t s = 0; s < solvers.size(); ++s) {
+        P3PSolutions out;
+        const std::uint64_t a = ticks();
+        const int n = solvers[s].second(p, out);
+        const std::uint64_t b = ticks();
+        stats[s].ticks.push_back(static_cast<double>(b - a) - overhead);
+        sink = sink + n;
+        if (pass == 0) {
+          const double e = best_error(out, n, p);
+          stats[s].error.push_back(e);
+          stats[s].recovered += e < 1e-6;
+          stats[s].near += e < 1e-3;
+        }
+      }
+    }
+  }
+  // Throughput without a timer around each call: chunks of 256 problems, solvers
+  // interleaved chunk by chunk; the median chunk mean resists preemption on a loaded
+  // machine.
+  std::vector<std::vector<double>> chunk(solvers.size());
+  for (size_t start = 0; start + 256 <= problems.size(); start += 256) {
+    for (size_t s = 0; s < solvers.size(); ++s) {
+      const std::uint64_t a = ticks();
+      for (size_t i = start; i < start + 256; ++i) {
+        P3PSolutions out;
+        sink = sink + solvers[s].second(problems[i], out);
+      }
+      chunk[s].push_back(static_cast<double>(ticks() - a) * ns_per_tick / 256);
+    }
+  }
+  for (size_t s = 0; s < solvers.size(); ++s)
+    stats[s].mean_ns = quantile(chunk[s], 0.5);
+  (void)ns_per_tick;
+  return stats;
+}
+
+void print_table(const char* title, const std::vector<Stats>& stats, double ns_per_tick, size_t n) {
+  std::printf("\n%s (%zu problems)\n\n", title, n);
+  std::printf(
+      "| solver | median ns | p99 ns | chunk mean ns | truth recovered (1e-6) | within 1e-3 | "
+      "error median | error p99 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (const Stats& s : stats) {
+    std::printf("| %s | %.0f | %.0f | %.0f | %.6f | %.6f | %.1e | %.1e |\n", s.name.c_str(),
+                quantile(s.ticks, 0.5) * ns_per_tick, quantile(s.ticks, 0.99) * ns_per_tick,
+                s.mean_ns, double(s.recovered) / n, double(s.near) / n, quantile(s.error, 0.5),
+                quantile(s.error, 0.99));
+  }
+}
+
+void print_ratios(const std::vector<Stats>& stats, double ns_per_tick) {
+  // Ratios to Lambda Twist, measured in this run.
+  const Stats* lt = nullptr;
+  for (const Stats& s : stats) {
+    if (s.name == "lambda-twist") lt = &s;
+  }
+  if (!lt) return;
+  std::printf("\nratio to lambda-twist (same run): ");
+  for (const Stats& s : stats) {
+    if (&s == lt) continue;
+    std::printf("%s median %.2fx p99 %.2fx mean %.2fx;  ", s.name.c_str(),
+                quantile(s.ticks, 0.5) / quantile(lt->ticks, 0.5),
+                quantile(s.ticks, 0.99) / quantile(lt->ticks, 0.99), s.mean_ns / lt->mean_ns);
+  }
+  std::printf("\n");
+  (void)ns_per_tick;
+}
+
+#ifdef TANDEM_HAVE_OPENCV
+int solve_opencv(const Problem& p, P3PSolutions& out, int flags) {
+  cv::Mat object(3, 3, CV_64F), image(3, 2, CV_64F);
+  for (int i = 0; i < 3; ++i) {
+    for (int c = 0; c < 3; ++c)
+      object.at<double>(i, c) = p.points[i][c];
+    image.at<double>(i, 0) = p.bearings[i].x() / p.bearings[i].z();
+    image.at<double>(i, 1) = p.bearings[i].y() / p.bearings[i].z();
+  }
+  std::vector<cv::Mat> rvecs, tvecs;
+  const int n =
+      cv::solveP3P(object, image, cv::Mat::eye(3, 3, CV_64F), cv::Mat(), rvecs, tvecs, flags);
+  int count = 0;
+  for (int k = 0; k < n && count < 4; ++k) {
+    cv::Mat r;
+    cv::Rodrigues(rvecs[k], r);
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b)
+        out[count].R(a, b) = r.at<double>(a, b);
+      out[count].t[a] = tvecs[k].at<double>(a);
+    }
+    ++count;
+  }
+  return count;
+}
+#endif
+
+// The estimator on noisy pixel centres: errors by distance, and the paper's Table I
+// setting (hover 1.6 m behind) for several noise levels.
+void estimator_accuracy() {
+  const auto cam = camera::CameraModel::reference();
+  const auto pattern = geometry::MarkerPattern::paper();
+  const auto mount = geometry::CameraMount::paper_vertical();
+  PoseEstimatorConfig cfg;
+  cfg.correct_sphere_bias = false;  // the inputs are exact centre projections plus noise
+  const PoseEstimator est(cam, pattern, mount, cfg);
+  synthetic::OperatingRange range;
+  range.max_relative_yaw_rad = 15.0 * M_PI / 180;
+  std::printf(
+      "\nPoseEstimator, sigma 0.5 px on the centres, gravity given, relative yaw <= 15 deg, "
+      "tilts <= 20 deg (10^4 frames per bin)\n\n");
+  std::printf(
+      "| distance | ok | ambiguous | no solution | wrong | position error median | p90 | "
+      "rotation error median | p90 |\n|---|---|---|---|---|---|---|---|---|\n");
+  for (double lo : {0.3, 1.0, 2.0, 3.0, 4.0}) {
+    synthetic::OperatingRange r = range;
+    r.min_distance_m = lo;
+    r.max_distance_m = lo < 0.5 ? 1.0 : lo + 1.0;
+    synthetic::SceneGenerator gen(cam, pattern, mount, r, 1000 + static_cast<int>(10 * lo));
+    std::normal_distribution<double> noise(0, 0.5);
+    int ok = 0, amb = 0, none = 0, wrong = 0;
+    std::vector<double> pe, re;
+    for (int c = 0; c < 10000; ++c) {
+      const synthetic::Scene s = gen.next();
+      PoseInput in;
+      for (int i = 0; i < 3; ++i) {
+        in.markers[i] = {s.pixels[i] + Eigen::Vector2d(noise(gen.rng()), noise(gen.rng())),
+                         s.radius_px[i]};
+      }
+      in.gravity_cam = s.gravity_cam;
+      const PoseEstimate e = est.estimate(in);
+      ok += e.status == PoseStatus::kOk;
+      amb += e.status == PoseStatus::kAmbiguous;
+      none += e.status == PoseStatus::kNoSolution;
+      if (e.status != PoseStatus::kOk) continue;
+      const Eigen::Matrix3d d =
+          e.pose.camera_from_pattern.linear().transpose() * s.camera_from_pattern.linear();
+      const double rot = std::acos(std::clamp(0.5 * (d.trace() - 1), -1.0, 1.0)) * 180 / M_PI;
+      wrong += rot > 30;
+      re.push_back(rot);
+      pe.push_back(
+          (e.pose.camera_from_pattern.translation() - s.camera_from_pattern.translation()).norm());
+    }
+    std::printf(
+        "| %.1f-%.1f m | %.4f | %.4f | %.4f | %d | %.1f mm | %.1f mm | %.2f deg | %.2f deg |\n",
+        r.min_distance_m, r.max_distance_m, ok / 1e4, amb / 1e4, none / 1e4, wrong,
+        1e3 * quantile(pe, 0.5), 1e3 * quantile(pe, 0.9), quantile(re, 0.5), quantile(re, 0.9));
+  }
+  std::printf(
+      "\nTable I setting: hovering 1.6 m behind (1.5-1.7 m, tilts and relative yaw <= 5 deg), "
+      "follower position in the paper's frame, 10^4 frames\n\n");
+  std::printf(
+      "| centre noise | RMSE x | RMSE y | RMSE z | std x | std y | std z | max |x| | max |y| | max "
+      "|z| |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  synthetic::OperatingRange hover;
+  hover.min_distance_m = 1.5, hover.max_distance_m = 1.7;
+  hover.max_leader_tilt_rad = hover.max_follower_tilt_rad = hover.max_relative_yaw_rad =
+      5.0 * M_PI / 180;
+  for (double sigma : {0.1, 0.25, 0.5}) {
+    synthetic::SceneGenerator gen(cam, pattern, mount, hover, 77);
+    std::normal_distribution<double> noise(0, sigma);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sq = Eigen::Vector3d::Zero(),
+                    mx = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int c = 0; c < 10000; ++c) {
+      const synthetic::Scene s = gen.next();
+      PoseInput in;
+      for (int i = 0; i < 3; ++i) {
+        in.markers[i] = {s.pixels[i] + Eigen::Vector2d(noise(gen.rng()), noise(gen.rng())),
+                         s.radius_px[i]};
+      }
+      in.gravity_cam = s.gravity_cam;
+      const PoseEstimate e = est.estimate(in);
+      if (e.status != PoseStatus::kOk) continue;
+      const Eigen::Isometry3d truth =
+          s.camera_from_pattern.inverse() * mount.body_from_camera.inverse();
+      const Eigen::Vector3d err =
+          e.pose.follower_in_paper_m - geometry::pattern_to_paper(truth.translation());
+      sum += err, sq += err.cwiseAbs2(), mx = mx.cwiseMax(err.cwiseAbs());
+      ++n;
+    }
+    const Eigen::Vector3d rmse = (sq / n).cwiseSqrt();
+    const Eigen::Vector3d mean = sum / n;
+    const Eigen::Vector3d sd = (sq / n - mean.cwiseAbs2()).cwiseSqrt();
+    std::printf(
+        "| %.2f px | %.2f cm | %.2f cm | %.2f cm | %.2f cm | %.2f cm | %.2f cm | %.2f cm | %.2f cm "
+        "| %.2f cm |\n",
+        sigma, 100 * rmse.x(), 100 * rmse.y(), 100 * rmse.z(), 100 * sd.x(), 100 * sd.y(),
+        100 * sd.z(), 100 * mx.x(), 100 * mx.y(), 100 * mx.z());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::max(100, std::atoi(argv[1])) : 100000;
+  // Timer calibration: ticks per ns over a steady_clock interval, and the empty timer.
+  const auto c0 = std::chrono::steady_clock::now();
+  const std::uint64_t k0 = ticks();
+  std::vector<double> empty;
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t a = ticks();
+    const std::uint64_t b = ticks();
+    empty.push_back(static_cast<double>(b - a));
+  }
+  while (std::chrono::steady_clock::now() - c0 < std::chrono::milliseconds(200)) {
+  }
+  const double ns_per_tick =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - c0).count() /
+      static_cast<double>(ticks() - k0);
+  const double overhead = quantile(empty, 0.5);
+  double load[3] = {0, 0, 0};
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = -1;
+    std::fclose(f);
+  }
+  std::printf(
+      "bench_p3p: %d problems; timer overhead %.0f ticks removed, %.3f ns per tick; load average "
+      "%.2f\n"
+      "error = |R - R*|_F + |t - t*| / (1 + |t*|) of the best solution; ratios are from this run\n",
+      n, overhead, ns_per_tick, load[0]);
+
+  std::vector<std::pair<std::string, Solve>> solvers = {
+      {"inscribed-angle",
+       [](const Problem& p, P3PSolutions& o) {
+         return solve_p3p(P3PSolver::kInscribedAngle, p.bearings, p.points, o);
+       }},
+      {"lambda-twist",
+       [](const Problem& p, P3PSolutions& o) {
+         return solve_p3p(P3PSolver::kLambdaTwist, p.bearings, p.points, o);
+       }},
+      {"inscribed-angle tracking",
+       [](const Problem& p, P3PSolutions& o) {
+         return solve_p3p_tracking(p.bearings, p.points, p.previous, o).count;
+       }},
+  };
+  std::vector<std::pair<std::string, Solve>> slow = {
+      {"inscribed-angle sampled (reference)",
+       [](const Problem& p, P3PSolutions& o) {
+         return solve_p3p(P3PSolver::kInscribedAngleSampled, p.bearings, p.points, o);
+       }},
+#ifdef TANDEM_HAVE_OPENCV
+      {"OpenCV SOLVEPNP_P3P (cv::solveP3P)",
+       [](const Problem& p, P3PSolutions& o) { return solve_opencv(p, o, cv::SOLVEPNP_P3P); }},
+      {"OpenCV SOLVEPNP_AP3P (cv::solveP3P)",
+       [](const Problem& p, P3PSolutions& o) { return solve_opencv(p, o, cv::SOLVEPNP_AP3P); }},
+#endif
+  };
+
+  const std::vector<Problem> op = operating_range_problems(n, 4242);
+  std::vector<Stats> fast = run(op, solvers, 5, ns_per_tick, overhead);
+  std::vector<Stats> rest = run(op, slow, 1, ns_per_tick, overhead);
+  fast.insert(fast.end(), rest.begin(), rest.end());
+  print_table(
+      "Operating range: follower behind the leader, 0.3-5 m, tilts <= 20 deg, relative yaw <= 30 "
+      "deg",
+      fast, ns_per_tick, op.size());
+  print_ratios(fast, ns_per_tick);
+#ifndef TANDEM_HAVE_OPENCV
+  std::printf(
+      "(OpenCV not found at configure time: its rows are missing; scripts/bootstrap bench)\n");
+#else
+  std::printf(
+      "(OpenCV %s: cv::solveP3P time is dominated by its API: InputArray checks, Mat allocation, "
+      "undistortPoints, Rodrigues; the solvers inside are sub-microsecond)\n",
+      CV_VERSION);
+#endif
+
+  const std::vector<Problem> gen = generic_problems(n, 99);
+  std::vector<Stats> g = run(gen, {solvers[0], solvers[1]}, 3, ns_per_tick, overhead);
+  print_table(
+      "Generic problems: normalised image points in [-1,1]^2, depths 0.1-100 m, random triangles",
+      g, ns_per_tick, gen.size());
+  print_ratios(g, ns_per_tick);
+
+  // The whole estimator per frame (undistortion, P3P, bias correction, checks).
+  {
+    const auto cam = camera::CameraModel::reference();
+    const auto pattern = geometry::MarkerPattern::paper();
+    const auto mount = geometry::CameraMount::paper_vertical();
+    synthetic::OperatingRange range;
+    range.max_relative_yaw_rad = 15.0 * M_PI / 180;
+    synthetic::SceneGenerator sg(cam, pattern, mount, range, 5);
+    std::vector<PoseInput> inputs(std::min(n, 20000));
+    for (auto& in : inputs) {
+      const synthetic::Scene s = sg.next();
+      for (int i = 0; i < 3; ++i)
+        in.markers[i] = {s.pixels[i], s.radius_px[i]};
+      in.gravity_cam = s.gravity_cam;
+    }
+    std::printf("\nPoseEstimator::estimate per frame (%zu frames, no previous pose)\n\n",
+                inputs.size());
+    std::printf("| configuration | median us | p99 us |\n|---|---|---|\n");
+    for (bool bias : {false, true}) {
+      PoseEstimatorConfig cfg;
+      cfg.correct_sphere_bias = bias;
+      const PoseEstimator est(cam, pattern, mount, cfg);
+      std::vector<double> t;
+      volatile int sink = 0;
+      for (const PoseInput& in : inputs) {
+        const std::uint64_t a = ticks();
+        const PoseEstimate e = est.estimate(in);
+        const std::uint64_t b = ticks();
+        sink = sink + e.candidate_count;
+        t.push_back((static_cast<double>(b - a) - overhead) * ns_per_tick * 1e-3);
+      }
+      std::printf("| %s | %.2f | %.2f |\n",
+                  bias ? "with sphere-bias correction" : "no bias correction", quantile(t, 0.5),
+                  quantile(t, 0.99));
+    }
+  }
+  estimator_accuracy();
+  return 0;
+}

@@ -229,6 +229,61 @@ int solve_opencv(const Problem& p, P3PSolutions& out, int flags) {
   }
   return count;
 }
+
+// Where cv::solveP3P's time goes: the call alone, and the API pieces it runs around the
+// solver (point undistortion, one Rodrigues conversion per solution), per call.
+void opencv_breakdown(const std::vector<Problem>& problems, double ns_per_tick, double overhead) {
+  std::vector<double> call[2], undistort, rodrigues, project;
+  const size_t n = std::min<size_t>(problems.size(), 20000);
+  volatile int sink = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Problem& p = problems[i];
+    cv::Mat object(3, 3, CV_64F), image(3, 2, CV_64F);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c)
+        object.at<double>(r, c) = p.points[r][c];
+      image.at<double>(r, 0) = p.bearings[r].x() / p.bearings[r].z();
+      image.at<double>(r, 1) = p.bearings[r].y() / p.bearings[r].z();
+    }
+    const cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
+    for (int f = 0; f < 2; ++f) {
+      std::vector<cv::Mat> rvecs, tvecs;
+      const std::uint64_t a = ticks();
+      sink = sink + cv::solveP3P(object, image, k, cv::Mat(), rvecs, tvecs,
+                                 f ? cv::SOLVEPNP_AP3P : cv::SOLVEPNP_P3P);
+      const std::uint64_t b = ticks();
+      call[f].push_back((static_cast<double>(b - a) - overhead) * ns_per_tick);
+    }
+    cv::Mat und;
+    std::uint64_t a = ticks();
+    cv::undistortPoints(image.reshape(2), und, k, cv::Mat());
+    std::uint64_t b = ticks();
+    undistort.push_back((static_cast<double>(b - a) - overhead) * ns_per_tick);
+    cv::Mat rm = cv::Mat::eye(3, 3, CV_64F), rv;
+    a = ticks();
+    cv::Rodrigues(rm, rv);
+    b = ticks();
+    rodrigues.push_back((static_cast<double>(b - a) - overhead) * ns_per_tick);
+    cv::Mat projected, tv = cv::Mat::zeros(3, 1, CV_64F);
+    tv.at<double>(2) = 2.0;
+    a = ticks();
+    cv::projectPoints(object, rv, tv, k, cv::Mat(), projected);
+    b = ticks();
+    project.push_back((static_cast<double>(b - a) - overhead) * ns_per_tick);
+    sink = sink + und.rows + rv.rows + projected.rows;
+  }
+  // OpenCV 4.6's solveP3P undistorts the points, solves, then per solution converts R
+  // with Rodrigues and reprojects the points (projectPoints) to sort the solutions.
+  const double pieces =
+      quantile(undistort, 0.5) + 2 * (quantile(rodrigues, 0.5) + quantile(project, 0.5));
+  std::printf(
+      "\ncv::solveP3P breakdown (%zu calls, median ns): the call alone P3P %.0f, AP3P %.0f; its "
+      "API "
+      "pieces measured alone: undistortPoints of 3 points %.0f, per solution Rodrigues %.0f + "
+      "projectPoints %.0f; with two solutions the pieces sum to %.0f ns, before any Mat set-up\n",
+      n, quantile(call[0], 0.5), quantile(call[1], 0.5), quantile(undistort, 0.5),
+      quantile(rodrigues, 0.5), quantile(project, 0.5), pieces);
+}
 #endif
 
 // The estimator on noisy pixel centres: errors by distance, and the paper's Table I
@@ -327,6 +382,103 @@ void estimator_accuracy() {
   }
 }
 
+// Design figures behind the defaults (docs/pose.md §6): how far the other P3P solution
+// is from the constraints, the sort's correspondence errors by azimuth, the blob bias.
+void design_figures(int n) {
+  const auto cam = camera::CameraModel::reference();
+  const auto pattern = geometry::MarkerPattern::paper();
+  const auto mount = geometry::CameraMount::paper_vertical();
+  const P3PPoints pts{pattern.left, pattern.middle, pattern.right};
+  {
+    synthetic::SceneGenerator gen(cam, pattern, mount, synthetic::OperatingRange{}, 31);
+    const Eigen::Vector3d body_up =
+        mount.body_from_camera.linear().transpose() * -Eigen::Vector3d::UnitZ();
+    std::vector<double> v[2][3];  // [true/other][tilt gravity, tilt body, view]
+    for (int c = 0; c < n; ++c) {
+      const synthetic::Scene s = gen.next();
+      P3PSolutions sols;
+      const int m = solve_p3p(P3PSolver::kInscribedAngle,
+                              {s.bearings[0], s.bearings[1], s.bearings[2]}, pts, sols);
+      for (int k = 0; k < m; ++k) {
+        const bool truth = (sols[k].R - s.camera_from_pattern.linear()).norm() +
+                               (sols[k].t - s.camera_from_pattern.translation()).norm() <
+                           1e-6;
+        const Plausibility g = assess_plausibility(sols[k], -s.gravity_cam, true, {});
+        const Plausibility b = assess_plausibility(sols[k], body_up, false, {});
+        v[truth ? 0 : 1][0].push_back(g.tilt_rad * 180 / M_PI);
+        v[truth ? 0 : 1][1].push_back(b.tilt_rad * 180 / M_PI);
+        v[truth ? 0 : 1][2].push_back(g.view_angle_rad * 180 / M_PI);
+      }
+    }
+    std::printf("\nThe P3P solutions in the operating range (%d poses): true vs other, degrees\n\n",
+                n);
+    std::printf(
+        "| solution | tilt vs gravity p99 / max | min | tilt vs body up p99 / max | min | view "
+        "angle p99 / max | min |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (int w = 0; w < 2; ++w) {
+      std::printf("| %s (%zu) | %.1f / %.1f | %.1f | %.1f / %.1f | %.1f | %.1f / %.1f | %.1f |\n",
+                  w ? "other" : "true", v[w][0].size(), quantile(v[w][0], 0.99),
+                  quantile(v[w][0], 1.0), quantile(v[w][0], 0.0), quantile(v[w][1], 0.99),
+                  quantile(v[w][1], 1.0), quantile(v[w][1], 0.0), quantile(v[w][2], 0.99),
+                  quantile(v[w][2], 1.0), quantile(v[w][2], 0.0));
+    }
+  }
+  {
+    // The paper's rule alone (the sort trusted at any azimuth), noise-free, no previous.
+    PoseEstimatorConfig cfg;
+    cfg.correct_sphere_bias = false;
+    cfg.max_sorted_azimuth_rad = M_PI;
+    const PoseEstimator est(cam, pattern, mount, cfg);
+    synthetic::SceneGenerator gen(cam, pattern, mount, synthetic::OperatingRange{}, 32);
+    int right[8] = {}, wrong[8] = {};
+    for (int c = 0; c < n; ++c) {
+      const synthetic::Scene s = gen.next();
+      PoseInput in;
+      for (int i = 0; i < 3; ++i)
+        in.markers[i] = {s.pixels[i], s.radius_px[i]};
+      const PoseEstimate e = est.estimate(in);
+      if (e.status != PoseStatus::kOk) continue;
+      const Eigen::Vector3d centre = e.pose.camera_in_pattern_m;
+      const int bin = std::min(
+          7, static_cast<int>(std::fabs(std::atan2(centre.y(), centre.x())) * 180 / M_PI / 10));
+      ((e.pose.camera_from_pattern.linear() - s.camera_from_pattern.linear()).norm() > 0.3
+           ? wrong
+           : right)[bin]++;
+    }
+    std::printf(
+        "\nThe sort by image y alone (trusted at any azimuth), noise-free, no previous pose: "
+        "chosen poses by "
+        "their azimuth from the leader's back\n\n| azimuth | right | wrong correspondence "
+        "|\n|---|---|---|\n");
+    for (int b = 0; b < 8; ++b) {
+      std::printf("| %d-%d deg | %d | %d |\n", 10 * b, 10 * b + 10, right[b], wrong[b]);
+    }
+  }
+  {
+    std::printf(
+        "\nBlob-centre bias (bounding-box centre minus the centre's projection, px), ball 28 deg "
+        "off axis "
+        "along image x\n\n| distance | pinhole | pinhole closed form | reference lens (k1 = -0.36) "
+        "|\n"
+        "|---|---|---|---|\n");
+    const camera::CameraModel pinhole(camera::Intrinsics{}, camera::Distortion{});
+    for (double d : {0.3, 0.5, 1.0, 2.0}) {
+      const double th = 28.0 * M_PI / 180;
+      const Eigen::Vector3d c(std::sin(th) * d, 0, std::cos(th) * d);
+      Eigen::Vector2d pp, pr;
+      pinhole.project(c, &pp);
+      cam.project(c, &pr);
+      const double closed =
+          600 * (sphere_image_centre(Eigen::Vector2d(std::tan(th), 0), std::asin(0.02 / d)).x() -
+                 std::tan(th));
+      std::printf("| %.1f m | %+.3f | %+.3f | %+.3f |\n", d,
+                  (blob_centre_px(pinhole, c, 0.02, BlobCentre::kBoundingBox) - pp).x(), closed,
+                  (blob_centre_px(cam, c, 0.02, BlobCentre::kBoundingBox) - pr).x());
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -398,9 +550,9 @@ int main(int argc, char** argv) {
       "(OpenCV not found at configure time: its rows are missing; scripts/bootstrap bench)\n");
 #else
   std::printf(
-      "(OpenCV %s: cv::solveP3P time is dominated by its API: InputArray checks, Mat allocation, "
-      "undistortPoints, Rodrigues; the solvers inside are sub-microsecond)\n",
+      "(OpenCV %s; the rows include building the input Mats and converting rvecs back to R)\n",
       CV_VERSION);
+  opencv_breakdown(op, ns_per_tick, overhead);
 #endif
 
   const std::vector<Problem> gen = generic_problems(n, 99);
@@ -447,5 +599,6 @@ int main(int argc, char** argv) {
     }
   }
   estimator_accuracy();
+  design_figures(n);
   return 0;
 }

@@ -114,31 +114,44 @@ TEST_CASE("sphere-bias correction on bounding-box centres of the balls' images",
   synthetic::SceneGenerator gen(kCamera, kPattern, kMount, close, 62);
   const PoseEstimator with(kCamera, kPattern, kMount);
   const PoseEstimator without(kCamera, kPattern, kMount, no_bias());
-  std::vector<double> err_with, err_without;
+  std::vector<double> err_with, err_without, err_pinhole;
   for (int c = 0; c < 2000; ++c) {
     const synthetic::Scene s = gen.next();
-    PoseInput in;
+    PoseInput in, pinhole_corrected;
     for (int i = 0; i < 3; ++i) {
       in.markers[i] = {synthetic::blob_centre_px(kCamera, s.centres_cam[i], kPattern.ball_radius_m),
                        s.radius_px[i]};
+      // The pinhole formula applied in the undistorted plane, even with the true depths.
+      Eigen::Vector2d n;
+      REQUIRE(kCamera.undistort(kCamera.pixel_to_normalized(in.markers[i].centre_px), &n));
+      const double rho = std::asin(kPattern.ball_radius_m / s.centres_cam[i].norm());
+      pinhole_corrected.markers[i] = {
+          kCamera.normalized_to_pixel(kCamera.distort(sphere_centre_from_image_centre(n, rho))),
+          s.radius_px[i]};
     }
     const PoseEstimate a = with.estimate(in), b = without.estimate(in);
-    if (a.status != PoseStatus::kOk || b.status != PoseStatus::kOk) continue;
+    const PoseEstimate p = without.estimate(pinhole_corrected);
+    if (a.status != PoseStatus::kOk || b.status != PoseStatus::kOk || p.status != PoseStatus::kOk)
+      continue;
     const Eigen::Vector3d truth = s.camera_from_pattern.inverse().translation();
     err_with.push_back((a.pose.camera_in_pattern_m - truth).norm());
     err_without.push_back((b.pose.camera_in_pattern_m - truth).norm());
+    err_pinhole.push_back((p.pose.camera_in_pattern_m - truth).norm());
   }
   REQUIRE(err_with.size() > 1500);
   std::sort(err_with.begin(), err_with.end());
   std::sort(err_without.begin(), err_without.end());
+  std::sort(err_pinhole.begin(), err_pinhole.end());
   const size_t n = err_with.size();
   std::printf(
-      "sphere bias, 0.3-1.5 m, bbox centres: camera position error median %.3g / %.3g mm, "
-      "p90 %.3g / %.3g mm (corrected / not)\n",
-      1e3 * err_with[n / 2], 1e3 * err_without[n / 2], 1e3 * err_with[n * 9 / 10],
-      1e3 * err_without[n * 9 / 10]);
+      "sphere bias, 0.3-1.5 m, bbox centres: camera position error median %.3g / %.3g / %.3g mm, "
+      "p90 %.3g / %.3g / %.3g mm (lens-aware correction / none / pinhole formula)\n",
+      1e3 * err_with[n / 2], 1e3 * err_without[n / 2], 1e3 * err_pinhole[n / 2],
+      1e3 * err_with[n * 9 / 10], 1e3 * err_without[n * 9 / 10], 1e3 * err_pinhole[n * 9 / 10]);
   CHECK(err_with[n / 2] < 0.2 * err_without[n / 2]);
   CHECK(err_with[n * 9 / 10] < 0.2 * err_without[n * 9 / 10]);
+  // Through the barrel lens the pinhole formula over-corrects: worse than nothing.
+  CHECK(err_pinhole[n / 2] > err_without[n / 2]);
 }
 
 TEST_CASE("pixel noise: the paper's hover 1.6 m behind, error scales with the noise",

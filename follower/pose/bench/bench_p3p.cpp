@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tandem/pose/p3p.hpp"
+#include "tandem/pose/polynomial_roots.hpp"
 #include "tandem/pose/pose_estimator.hpp"
 #include "tandem/pose/synthetic_scenes.hpp"
 
@@ -385,6 +386,29 @@ void estimator_accuracy() {
 // Design figures behind the defaults (docs/pose.md §6): how far the other P3P solution
 // is from the constraints, the sort's correspondence errors by azimuth, the blob bias.
 void design_figures(int n) {
+  {
+    // The cube root inside both cubic solvers.
+    std::vector<double> xs(1 << 14);
+    std::mt19937_64 rng(3);
+    for (double& x : xs)
+      x = std::exp(std::uniform_real_distribution<double>(-20, 20)(rng));
+    volatile double sink = 0;
+    const std::uint64_t a = ticks();
+    for (int k = 0; k < 20; ++k) {
+      for (double x : xs)
+        sink = sink + std::cbrt(x);
+    }
+    const std::uint64_t b = ticks();
+    for (int k = 0; k < 20; ++k) {
+      for (double x : xs)
+        sink = sink + cbrt_fast(x);
+    }
+    const std::uint64_t c = ticks();
+    const double per = 1.0 / (20.0 * xs.size());
+    std::printf(
+        "\ncube root: std::cbrt %.1f ticks, cbrt_fast %.1f ticks per call (accumulated chain)\n",
+        static_cast<double>(b - a) * per, static_cast<double>(c - b) * per);
+  }
   const auto cam = camera::CameraModel::reference();
   const auto pattern = geometry::MarkerPattern::paper();
   const auto mount = geometry::CameraMount::paper_vertical();

@@ -69,7 +69,7 @@ TEST_CASE("degenerate input gives no solution", "[pose][p3p][degenerate]") {
   }
 }
 
-TEST_CASE("bearings need not be unit vectors; the scale of the pattern is free",
+TEST_CASE("bearings need not be unit vectors, and the pattern scale is free",
           "[pose][p3p][degenerate]") {
   const Eigen::Vector3d centre(1.7, -0.2, 0.5);
   const P3PBearings unit = look_from(centre, kPoints);

@@ -247,9 +247,6 @@ int solve_inscribed_angle_sampled(const P3PBearings& bearings, const P3PPoints& 
   return count;
 }
 
-namespace detail {
-
-// Newton on G from the previous frame's root; see solve_p3p_tracking().
 TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
                                      const P3PSolution& previous, P3PSolutions& out) {
   TrackingResult res;
@@ -292,7 +289,5 @@ TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoint
   res.count = solve_inscribed_angle(bearings, points, out);
   return res;
 }
-
-}  // namespace detail
 
 }  // namespace tandem::pose

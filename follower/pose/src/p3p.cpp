@@ -5,11 +5,6 @@
 
 namespace tandem::pose {
 
-namespace detail {
-TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
-                                     const P3PSolution& previous, P3PSolutions& out);
-}  // namespace detail
-
 std::string_view to_string(P3PSolver solver) {
   switch (solver) {
     case P3PSolver::kInscribedAngle:
@@ -37,7 +32,7 @@ int solve_p3p(P3PSolver solver, const P3PBearings& bearings, const P3PPoints& po
 
 TrackingResult solve_p3p_tracking(const P3PBearings& bearings, const P3PPoints& points,
                                   const P3PSolution& previous, P3PSolutions& out) {
-  return detail::track_inscribed_angle(bearings, points, previous, out);
+  return track_inscribed_angle(bearings, points, previous, out);
 }
 
 }  // namespace tandem::pose

@@ -34,6 +34,12 @@ FeasibleSet inscribed_angle_feasible_set(const P3PBearings& bearings, const P3PP
 // The primary solver (P3PSolver::kInscribedAngle).
 int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, P3PSolutions& out);
 
+// Tracking (solve_p3p_tracking): the previous frame's root k0 = d_j / d_i and branch
+// from `previous`, up to six Newton steps on G, accepted if they converge inside the
+// feasible set on the same branch; else the full search.
+TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
+                                     const P3PSolution& previous, P3PSolutions& out);
+
 // The reference search (P3PSolver::kInscribedAngleSampled): on each feasible interval of
 // the arc angle theta, `samples` + 1 cosine-clustered samples of F- (ascending) then F+
 // (descending), every sign change refined by Illinois to 1e-14 rad.

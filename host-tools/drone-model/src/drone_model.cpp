@@ -62,6 +62,14 @@ void DroneModel::command_link_lost() {
   takeoff_bit_ = false;
 }
 
+void DroneModel::set_limits(double euler_angle_max_rad, double vz_max_m_s,
+                            double yaw_rate_max_rad_s, double altitude_max_m) {
+  config_.euler_angle_max_rad = euler_angle_max_rad;
+  config_.vz_max_m_s = vz_max_m_s;
+  config_.yaw_rate_max_rad_s = yaw_rate_max_rad_s;
+  config_.altitude_max_m = altitude_max_m;
+}
+
 bool DroneModel::airborne() const {
   return truth_.phase == FlightPhase::TakingOff || truth_.phase == FlightPhase::Flying ||
          truth_.phase == FlightPhase::Landing ||

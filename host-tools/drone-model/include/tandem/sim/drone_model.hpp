@@ -94,6 +94,10 @@ class DroneModel {
   bool flat_trim();
   // The drone lost its client for good (com lost): it lands.
   void command_link_lost();
+  // AT*CONFIG of control:euler_angle_max, control_vz_max, control_yaw, altitude_max:
+  // replaces the limits the PCMD fractions refer to (units as in DroneModelConfig).
+  void set_limits(double euler_angle_max_rad, double vz_max_m_s, double yaw_rate_max_rad_s,
+                  double altitude_max_m);
 
   // Advances the model; internally in steps of at most 1 ms.
   void step(double dt_s);

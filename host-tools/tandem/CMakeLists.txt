@@ -3,6 +3,12 @@ add_executable(tandem
   main.cpp
   verb_protocol.cpp
   verb_avr_run.cpp
+  verb_drone_sim.cpp
+  verb_navdump.cpp
+  verb_send.cpp
+  verb_monitor.cpp
+  verb_deploy.cpp
 )
-target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim)
+target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
+  tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core)
 tandem_hosted(tandem)

@@ -8,6 +8,11 @@ namespace {
 constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_protocol,
     tandem::cli::add_avr_run,
+    tandem::cli::add_drone_sim,
+    tandem::cli::add_navdump,
+    tandem::cli::add_send,
+    tandem::cli::add_monitor,
+    tandem::cli::add_deploy,
 };
 }  // namespace
 

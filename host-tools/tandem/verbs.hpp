@@ -23,5 +23,10 @@ using AddVerb = void (*)(CLI::App& app, Context& ctx);
 
 void add_protocol(CLI::App& app, Context& ctx);
 void add_avr_run(CLI::App& app, Context& ctx);
+void add_drone_sim(CLI::App& app, Context& ctx);
+void add_navdump(CLI::App& app, Context& ctx);
+void add_send(CLI::App& app, Context& ctx);
+void add_monitor(CLI::App& app, Context& ctx);
+void add_deploy(CLI::App& app, Context& ctx);
 
 }  // namespace tandem::cli

@@ -60,9 +60,9 @@ void NavdataClient::begin_configuring(uint64_t now_us) {
     at_.push_back({AtRequest::Kind::Ctrl, {}, {}, false, ardrone::kCtrlAckControl, 0});
   } else {
     pre_clear_ = false;
-    send_step(now_us);
   }
   log("navdata: stream up, configuring (" + std::to_string(steps_.size()) + " settings)");
+  if (!pre_clear_) send_step(now_us);
 }
 
 void NavdataClient::send_step(uint64_t now_us) {

@@ -1,0 +1,255 @@
+#include <pcap/pcap.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <tuple>
+
+#include "tandem/navdump/navdump.hpp"
+
+namespace tandem::navdump {
+
+namespace {
+uint16_t le16(const uint8_t* p) { return static_cast<uint16_t>(p[0] | (p[1] << 8)); }
+uint16_t be16(const uint8_t* p) { return static_cast<uint16_t>((p[0] << 8) | p[1]); }
+uint32_t be32(const uint8_t* p) {
+  return (static_cast<uint32_t>(p[0]) << 24) | (static_cast<uint32_t>(p[1]) << 16) |
+         (static_cast<uint32_t>(p[2]) << 8) | p[3];
+}
+
+bool magic_at(const std::vector<uint8_t>& b, size_t o) {
+  return o + 4 <= b.size() && b[o] == 0x88 && b[o + 1] == 0x77 && b[o + 2] == 0x66 &&
+         (b[o + 3] == 0x55);
+}
+
+// Length of the packet starting at `o` by walking its options, or 0 with *why set.
+size_t walk(const std::vector<uint8_t>& b, size_t o, std::string* why) {
+  if (b.size() - o < ardrone::kHeaderSize + ardrone::kChecksumSize) {
+    *why = "truncated packet (" + std::to_string(b.size() - o) + " bytes)";
+    return 0;
+  }
+  size_t off = o + ardrone::kHeaderSize;
+  while (true) {
+    if (b.size() - off < 4) {
+      *why = "truncated packet: ends inside the options";
+      return 0;
+    }
+    const uint16_t tag = le16(&b[off]);
+    const uint16_t size = le16(&b[off + 2]);
+    if (size < 4) {
+      *why = "option " + std::to_string(tag) + " at offset " + std::to_string(off) + " has size " +
+             std::to_string(size);
+      return 0;
+    }
+    if (size > b.size() - off) {
+      *why = "truncated packet: option " + std::to_string(tag) + " runs past the end of the file";
+      return 0;
+    }
+    off += size;
+    if (tag == ardrone::tag::kChecksum) return off - o;
+  }
+}
+}  // namespace
+
+bool looks_like_capture(const std::vector<uint8_t>& h) {
+  if (h.size() < 4) return false;
+  const uint32_t m = be32(h.data());
+  return m == 0xA1B2C3D4u || m == 0xD4C3B2A1u || m == 0xA1B23C4Du || m == 0x4D3CB2A1u ||
+         m == 0x0A0D0D0Au;  // pcap (us/ns, both byte orders), pcapng section header
+}
+
+Source split_raw(const std::vector<uint8_t>& b) {
+  Source s;
+  size_t o = 0;
+  while (o < b.size()) {
+    if (!magic_at(b, o)) {
+      size_t next = o + 1;
+      while (next < b.size() && !magic_at(b, next))
+        ++next;
+      s.errors.push_back("offset " + std::to_string(o) + ": " + std::to_string(next - o) +
+                         " bytes that are not a navdata packet");
+      o = next;
+      continue;
+    }
+    std::string why;
+    const size_t n = walk(b, o, &why);
+    if (n == 0) {
+      // Keep the broken packet as a record (its header still decodes), then resync.
+      size_t next = o + 1;
+      while (next < b.size() && !magic_at(b, next))
+        ++next;
+      Datagram d;
+      d.bytes.assign(b.begin() + static_cast<std::ptrdiff_t>(o),
+                     b.begin() + static_cast<std::ptrdiff_t>(next));
+      d.offset = o;
+      s.datagrams.push_back(std::move(d));
+      o = next;
+      continue;
+    }
+    Datagram d;
+    d.bytes.assign(b.begin() + static_cast<std::ptrdiff_t>(o),
+                   b.begin() + static_cast<std::ptrdiff_t>(o + n));
+    d.offset = o;
+    s.datagrams.push_back(std::move(d));
+    o += n;
+  }
+  return s;
+}
+
+namespace {
+struct FragKey {
+  uint32_t src, dst;
+  uint16_t id;
+  bool operator<(const FragKey& o) const {
+    return std::tie(src, dst, id) < std::tie(o.src, o.dst, o.id);
+  }
+};
+struct Fragments {
+  std::map<uint32_t, std::vector<uint8_t>> parts;  // offset -> bytes
+  uint32_t total = 0;                              // known once the last fragment is seen
+};
+
+// The IPv4 packet inside a link-layer frame, or nullptr.
+const uint8_t* ip_of(int linktype, const uint8_t* p, uint32_t n, uint32_t* ip_len) {
+  uint32_t off = 0;
+  uint16_t proto = 0x0800;
+  switch (linktype) {
+    case DLT_EN10MB:
+      if (n < 14) return nullptr;
+      proto = be16(p + 12);
+      off = 14;
+      while ((proto == 0x8100 || proto == 0x88A8) && n >= off + 4) {
+        proto = be16(p + off + 2);
+        off += 4;
+      }
+      break;
+    case DLT_LINUX_SLL:
+      if (n < 16) return nullptr;
+      proto = be16(p + 14);
+      off = 16;
+      break;
+#ifdef DLT_LINUX_SLL2
+    case DLT_LINUX_SLL2:
+      if (n < 20) return nullptr;
+      proto = be16(p);
+      off = 20;
+      break;
+#endif
+    case DLT_NULL:
+    case DLT_LOOP: {
+      if (n < 4) return nullptr;
+      const uint32_t fam_le = static_cast<uint32_t>(p[0] | (p[1] << 8) | (p[2] << 16) | (p[3] << 24));
+      if (fam_le != 2 && be32(p) != 2) return nullptr;  // AF_INET
+      off = 4;
+      break;
+    }
+    case DLT_RAW:
+#ifdef DLT_IPV4
+    case DLT_IPV4:
+#endif
+    case 101:  // LINKTYPE_RAW as stored in files
+      off = 0;
+      break;
+    default:
+      return nullptr;
+  }
+  if (proto != 0x0800 || n <= off) return nullptr;
+  *ip_len = n - off;
+  return p + off;
+}
+}  // namespace
+
+Source read_capture(const std::string& path, uint16_t port) {
+  Source s;
+  s.is_capture = true;
+  char errbuf[PCAP_ERRBUF_SIZE] = {};
+  pcap_t* pc = pcap_open_offline(path.c_str(), errbuf);
+  if (!pc) {
+    s.readable = false;
+    s.errors.push_back(std::string("not a readable capture: ") + errbuf);
+    return s;
+  }
+  const int linktype = pcap_datalink(pc);
+  std::map<FragKey, Fragments> pending;
+  pcap_pkthdr* h = nullptr;
+  const u_char* data = nullptr;
+  size_t frame = 0;
+  int rc;
+  auto emit = [&](const uint8_t* udp, uint32_t n, double t) {
+    if (n < 8) return;
+    const uint16_t sport = be16(udp), ulen = be16(udp + 4);
+    if (sport != port) return;
+    if (ulen < 8 || ulen > n) {
+      s.errors.push_back("frame " + std::to_string(frame) + ": bad UDP length");
+      return;
+    }
+    Datagram d;
+    d.bytes.assign(udp + 8, udp + ulen);
+    d.time_s = t;
+    d.frame = frame;
+    s.datagrams.push_back(std::move(d));
+  };
+  while ((rc = pcap_next_ex(pc, &h, &data)) == 1) {
+    ++frame;
+    const double t = static_cast<double>(h->ts.tv_sec) + static_cast<double>(h->ts.tv_usec) * 1e-6;
+    if (h->caplen < h->len) {
+      s.errors.push_back("frame " + std::to_string(frame) + ": only " + std::to_string(h->caplen) +
+                         " of " + std::to_string(h->len) + " bytes captured (snap length)");
+    }
+    uint32_t ip_len = 0;
+    const uint8_t* ip = ip_of(linktype, data, h->caplen, &ip_len);
+    if (!ip || ip_len < 20 || (ip[0] >> 4) != 4) continue;
+    const uint32_t ihl = (ip[0] & 0x0Fu) * 4u;
+    const uint32_t total = std::min<uint32_t>(be16(ip + 2), ip_len);
+    if (ihl < 20 || total < ihl || ip[9] != 17) continue;
+    const uint16_t frag = be16(ip + 6);
+    const bool more = (frag & 0x2000) != 0;
+    const uint32_t frag_off = (frag & 0x1FFFu) * 8u;
+    const uint8_t* payload = ip + ihl;
+    const uint32_t plen = total - ihl;
+    if (!more && frag_off == 0) {
+      emit(payload, plen, t);
+      continue;
+    }
+    // A fragment: collect until every byte of the datagram is there.
+    const FragKey key{be32(ip + 12), be32(ip + 16), be16(ip + 4)};
+    Fragments& f = pending[key];
+    f.parts[frag_off].assign(payload, payload + plen);
+    if (!more) f.total = frag_off + plen;
+    if (f.total == 0) continue;
+    std::vector<uint8_t> whole;
+    for (const auto& [o, bytes] : f.parts) {
+      if (o != whole.size()) break;
+      whole.insert(whole.end(), bytes.begin(), bytes.end());
+    }
+    if (whole.size() != f.total) continue;
+    pending.erase(key);
+    emit(whole.data(), static_cast<uint32_t>(whole.size()), t);
+  }
+  if (rc == -1) {
+    s.errors.push_back("capture damaged after frame " + std::to_string(frame) + ": " +
+                       pcap_geterr(pc));
+  }
+  for (const auto& [k, f] : pending)
+    s.errors.push_back("incomplete IPv4 fragments of datagram id " + std::to_string(k.id));
+  pcap_close(pc);
+  return s;
+}
+
+Source read_source(const std::string& path, uint16_t port) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    Source s;
+    s.readable = false;
+    s.errors.push_back("cannot open");
+    return s;
+  }
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (looks_like_capture(bytes)) return read_capture(path, port);
+  Source s = split_raw(bytes);
+  if (bytes.empty()) s.errors.push_back("empty file");
+  return s;
+}
+
+}  // namespace tandem::navdump

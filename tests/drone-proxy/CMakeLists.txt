@@ -3,3 +3,23 @@ add_executable(drone_proxy_tests proxy_core_test.cpp)
 target_link_libraries(drone_proxy_tests PRIVATE tandem_proxy_core tandem_drone_sim Catch2::Catch2WithMain)
 tandem_hosted(drone_proxy_tests)
 catch_discover_tests(drone_proxy_tests TEST_PREFIX "host:drone-proxy:" PROPERTIES LABELS host)
+
+# End to end with real processes (emulator + proxy binary + pty). The same test runs the
+# armel binary under qemu-arm -cpu arm926 (label arm).
+add_executable(drone_proxy_e2e_tests end_to_end_test.cpp)
+target_link_libraries(drone_proxy_e2e_tests PRIVATE tandem_common Catch2::Catch2WithMain util)
+target_compile_definitions(drone_proxy_e2e_tests PRIVATE
+  TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>" TANDEM_CLI_BIN="$<TARGET_FILE:tandem>")
+add_dependencies(drone_proxy_e2e_tests drone-proxy tandem)
+tandem_hosted(drone_proxy_e2e_tests)
+catch_discover_tests(drone_proxy_e2e_tests TEST_PREFIX "host:drone-proxy:e2e:"
+  PROPERTIES LABELS host TIMEOUT 120)
+if(TANDEM_CROSS)
+  foreach(name "take-off, move, hover, land; serial silence hovers, then lands"
+               "the proxy re-handshakes when the emulator restarts"
+               "bad arguments and an unopenable device give clear errors")
+    add_test(NAME "arm:drone-proxy:e2e:${name}" COMMAND drone_proxy_e2e_tests "${name}")
+    set_tests_properties("arm:drone-proxy:e2e:${name}" PROPERTIES LABELS arm TIMEOUT 180
+      ENVIRONMENT "TANDEM_PROXY_CMD=qemu-arm -cpu arm926 ${TANDEM_SUB_ARM}/drone-proxy")
+  endforeach()
+endif()

@@ -69,6 +69,7 @@ void DroneEmulator::update_watchdogs(double t_s) {
   com_watchdog_ = silent >= config_.com_watchdog_s;
   if (had_traffic_ && !com_lost_ && silent >= config_.com_lost_s) {
     com_lost_ = true;
+    stop_streaming_ = true;
     ++stats_.com_lost_events;
     model_.command_link_lost();
   }
@@ -85,7 +86,10 @@ void DroneEmulator::advance(double t_s, std::vector<std::vector<uint8_t>>* out) 
     ++stats_.navdata_sent;
     next_packet_s_ += period_s();
     // Com lost: Parrot's program stops talking to the client after telling it once.
-    if (com_lost_) streaming_ = false;
+    if (stop_streaming_) {
+      streaming_ = false;
+      stop_streaming_ = false;
+    }
   }
   model_.step(t_s - time_s_);
   time_s_ = t_s;

@@ -96,6 +96,7 @@ class DroneEmulator {
   bool command_ack_ = false;
   bool com_watchdog_ = true;
   bool com_lost_ = false;
+  bool stop_streaming_ = false;  // com lost: send one more packet, then stop
   bool had_traffic_ = false;
   double last_command_s_ = 0;
   uint32_t last_seq_ = 0;

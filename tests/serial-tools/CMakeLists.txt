@@ -1,0 +1,11 @@
+# tandem send / monitor through libserialport on ptys. The shim fakes the modem-control
+# ioctls ptys lack (test-only; see the test file and docs/drone-proxy.md).
+add_library(tandem_pty_ioctl_shim MODULE pty_ioctl_shim.c)
+target_link_libraries(tandem_pty_ioctl_shim PRIVATE dl)
+add_executable(serial_tools_tests serial_tools_test.cpp)
+target_link_libraries(serial_tools_tests PRIVATE tandem_serial_tools Catch2::Catch2WithMain util)
+target_compile_definitions(serial_tools_tests PRIVATE TANDEM_CLI_BIN="$<TARGET_FILE:tandem>"
+  TANDEM_PTY_SHIM="$<TARGET_FILE:tandem_pty_ioctl_shim>")
+add_dependencies(serial_tools_tests tandem tandem_pty_ioctl_shim)
+tandem_hosted(serial_tools_tests)
+catch_discover_tests(serial_tools_tests TEST_PREFIX "host:serial-tools:" PROPERTIES LABELS host)

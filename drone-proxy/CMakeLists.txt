@@ -2,3 +2,6 @@
 add_subdirectory(ardrone)
 add_subdirectory(core)
 add_subdirectory(runtime)
+if(TANDEM_TARGET STREQUAL "host")
+  add_subdirectory(bench)
+endif()

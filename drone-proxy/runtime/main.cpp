@@ -18,6 +18,7 @@
 #include <ctime>
 #include <string>
 
+#include "tandem/proxy/latency_histogram.hpp"
 #include "tandem/proxy/proxy_args.hpp"
 #include "tandem/proxy/proxy_core.hpp"
 #include "termios_serial.hpp"
@@ -136,6 +137,24 @@ int main(int argc, char** argv) {
                                : std::string("every packet")));
 
   ProxyCore core(config, monotonic_us());
+  // Datagram received -> NavState frame written, per frame (reported in the statistics).
+  tandem::proxy::LatencyHistogram latency;
+  auto stats_line = [&] {
+    const auto& ns = core.navdata().stats();
+    const auto& ps = core.stats();
+    return "navdata " + std::to_string(ns.accepted) + " ok, " + std::to_string(ns.rejected) +
+           " rejected, " + std::to_string(ns.stale) + " stale, " +
+           std::to_string(ns.handshakes) + " handshakes; NavState " +
+           std::to_string(ps.navstate_queued) + " queued, " +
+           std::to_string(ps.navstate_decimated) + " decimated, " +
+           std::to_string(core.serial_out().dropped()) + " dropped (serial busy); relay " +
+           std::to_string(latency.count()) + " frames p50 " +
+           std::to_string(latency.quantile_us(0.5)) + " us p99 " +
+           std::to_string(latency.quantile_us(0.99)) + " us max " +
+           std::to_string(latency.max_us()) + " us; Command " + std::to_string(ps.commands_ok) +
+           " ok, " + std::to_string(core.serial_in().errors()) + " bad frames; AT " +
+           std::to_string(ps.at_datagrams) + " datagrams";
+  };
   uint8_t buf[4096];
   uint64_t serial_retry_us = 0;
   uint64_t next_stats_us = monotonic_us() + 10000000ull;
@@ -166,21 +185,15 @@ int main(int argc, char** argv) {
           want_out = true;
           break;
         }
-        core.serial_out().consume(static_cast<size_t>(w), nullptr);
+        uint64_t rx_us = 0;
+        if (core.serial_out().consume(static_cast<size_t>(w), &rx_us))
+          latency.add(monotonic_us() - rx_us);
       }
     }
     for (const auto& line : core.take_log())
       log_line(line);
     if (config.verbose && now >= next_stats_us) {
-      const auto& ns = core.navdata().stats();
-      const auto& ps = core.stats();
-      log_line("stats: navdata " + std::to_string(ns.accepted) + " ok, " +
-               std::to_string(ns.rejected) + " rejected, " + std::to_string(ns.stale) +
-               " stale; NavState " + std::to_string(ps.navstate_queued) + " queued, " +
-               std::to_string(core.serial_out().dropped()) + " dropped; Command " +
-               std::to_string(ps.commands_ok) + " ok, " +
-               std::to_string(core.serial_in().errors()) + " bad; AT " +
-               std::to_string(ps.at_datagrams) + " datagrams");
+      log_line("stats: " + stats_line());
       next_stats_us = now + 10000000ull;
     }
 
@@ -226,6 +239,6 @@ int main(int argc, char** argv) {
       serial_retry_us = now + 500000;
     }
   }
-  log_line("stopping");
+  log_line("stopping: " + stats_line());
   return 0;
 }

@@ -37,7 +37,8 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
   if (o.dry_run) {
     step("dry run: nothing is sent to " + target);
     for (size_t i = 0; i < o.binaries.size(); ++i)
-      step("FTP STOR (binary) " + o.binaries[i] + " -> " + deploy::remote_path(o, o.binaries[i]) +
+      step("FTP STOR (binary) " + o.binaries[i] + " -> " +
+           deploy::remote_path(o, deploy::upload_name(o.binaries[i])) +
            " (" + std::to_string(files[i].size()) + " bytes)");
     const std::string dev = serial_given ? o.serial_device : "<detected: /dev/ttyPA0 or /dev/ttyO3>";
     if (!serial_given) step("telnet: " + deploy::version_probe_command());
@@ -72,8 +73,7 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
     {
       deploy::FtpClient ftp(o.drone, o.ftp_port);
       for (size_t i = 0; i < o.binaries.size(); ++i) {
-        const std::string name = deploy::basename_of(o.binaries[i]);
-        ftp.store(name, files[i]);
+        ftp.store(deploy::upload_name(o.binaries[i]), files[i]);
         step("uploaded " + o.binaries[i] + " -> " + deploy::remote_path(o, o.binaries[i]) + " (" +
              std::to_string(files[i].size()) + " bytes, size checked)");
       }

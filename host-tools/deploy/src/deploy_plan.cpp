@@ -29,6 +29,8 @@ std::string basename_of(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+std::string upload_name(const std::string& local) { return basename_of(local) + ".tandem-upload"; }
+
 std::string remote_path(const DeployOptions& o, const std::string& local) {
   std::string dir = o.remote_dir;
   while (dir.size() > 1 && dir.back() == '/')
@@ -67,8 +69,13 @@ std::vector<std::string> start_commands(const DeployOptions& o, const std::strin
   // An earlier instance holds the serial port: stop it first.
   c.push_back("[ -f " + shell_quote(pidfile(o)) + " ] && kill $(cat " + shell_quote(pidfile(o)) +
               ") 2>/dev/null; true");
-  for (const auto& b : o.binaries)
+  // Uploads land under a temporary name: a running binary cannot be overwritten ("text
+  // file busy"), but it can be replaced by a rename.
+  for (const auto& b : o.binaries) {
+    c.push_back("mv -f " + shell_quote(remote_path(o, upload_name(b))) + " " +
+                shell_quote(remote_path(o, b)));
     c.push_back("chmod 755 " + shell_quote(remote_path(o, b)));
+  }
   // The debug port is also the kernel console: keep printk off the MCU's line.
   if (console_port) c.push_back("dmesg -n 1");
   c.push_back(start_command(o, serial_device));

@@ -33,11 +33,13 @@ std::string serial_device_for(DroneVersion v);
 
 std::string basename_of(const std::string& path);
 std::string remote_path(const DeployOptions& o, const std::string& local);
+// The name a file is uploaded under before start_commands() renames it into place.
+std::string upload_name(const std::string& local);
 std::string shell_quote(const std::string& s);
 
 // Command line that starts the program in the background and records its pid.
 std::string start_command(const DeployOptions& o, const std::string& serial_device);
-// Commands, in order: stop an earlier instance, chmod, (quiet the kernel console when
+// Commands, in order: stop an earlier instance, rename the uploads into place, chmod, (quiet the kernel console when
 // the port is the drone's console), start.
 std::vector<std::string> start_commands(const DeployOptions& o, const std::string& serial_device,
                                         bool console_port);

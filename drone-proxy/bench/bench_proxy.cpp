@@ -110,8 +110,9 @@ RunResult run_proxy(const std::string& binary, size_t packets, double hz, const 
   uint16_t nav_port, at_port;
   const int nav = udp_socket(&nav_port), at = udp_socket(&at_port);
   const std::string np = std::to_string(nav_port), ap = std::to_string(at_port);
-  std::vector<std::string> args = {binary, "--serial", name, "--drone", "127.0.0.1",
-                                   "--navdata-port", np, "--at-port", ap, "--rate", rate};
+  std::vector<std::string> args = {binary,      "--serial",       name, "--drone",
+                                   "127.0.0.1", "--navdata-port", np,   "--at-port",
+                                   ap,          "--rate",         rate};
   std::vector<char*> argv;
   for (auto& a : args)
     argv.push_back(a.data());
@@ -200,7 +201,8 @@ RunResult run_proxy(const std::string& binary, size_t packets, double hz, const 
   std::ifstream lf(log);
   std::string line;
   while (std::getline(lf, line))
-    if (line.find("stopping: ") != std::string::npos) r.proxy_stats = line.substr(line.find("stopping: ") + 10);
+    if (line.find("stopping: ") != std::string::npos)
+      r.proxy_stats = line.substr(line.find("stopping: ") + 10);
   ::unlink(log.c_str());
   const auto pos = r.proxy_stats.find(" frames p50 ");
   if (pos != std::string::npos)
@@ -307,7 +309,8 @@ double core_cpu_us_per_packet(size_t packets) {
       core.serial_out().consume(n, nullptr);
   }
   ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
-  const double s = static_cast<double>(b.tv_sec - a.tv_sec) + static_cast<double>(b.tv_nsec - a.tv_nsec) / 1e9;
+  const double s =
+      static_cast<double>(b.tv_sec - a.tv_sec) + static_cast<double>(b.tv_nsec - a.tv_nsec) / 1e9;
   return s * 1e6 / static_cast<double>(packets);
 }
 
@@ -326,8 +329,9 @@ int main(int argc, char** argv) {
 
   Stats base = baseline(4000, 200);
   const double base_p50 = base.pct(0.5), base_p99 = base.pct(0.99);
-  std::printf("baseline (UDP -> thread -> pty, no proxy), 4000 @ 200 Hz: p50 %.1f us, p99 %.1f us\n",
-              base_p50, base_p99);
+  std::printf(
+      "baseline (UDP -> thread -> pty, no proxy), 4000 @ 200 Hz: p50 %.1f us, p99 %.1f us\n",
+      base_p50, base_p99);
 
   RunResult a = run_proxy(binary, 4000, 200, "100");
   const double a50 = a.latency_us.pct(0.5), a99 = a.latency_us.pct(0.99);
@@ -338,9 +342,10 @@ int main(int argc, char** argv) {
   std::printf("   in the proxy (datagram received -> frame written): p50 %.0f us, p99 %.0f us\n",
               a.proxy_p50_us, a.proxy_p99_us);
   std::printf("   proxy: %s\n", a.proxy_stats.c_str());
-  std::printf("   CPU %.3f s in %.1f s: %.3f %% of one core, %.1f us per packet\n", a.cpu_s, a.wall_s,
-              100 * a.cpu_s / a.wall_s, 1e6 * a.cpu_s / static_cast<double>(a.sent));
-  std::printf("   peak RSS %ld KiB (%.2f MiB)\n", a.max_rss_kb, static_cast<double>(a.max_rss_kb) / 1024);
+  std::printf("   CPU %.3f s in %.1f s: %.3f %% of one core, %.1f us per packet\n", a.cpu_s,
+              a.wall_s, 100 * a.cpu_s / a.wall_s, 1e6 * a.cpu_s / static_cast<double>(a.sent));
+  std::printf("   peak RSS %ld KiB (%.2f MiB)\n", a.max_rss_kb,
+              static_cast<double>(a.max_rss_kb) / 1024);
 
   RunResult b = run_proxy(binary, 100000, 2000, "0");
   const double b50 = b.latency_us.pct(0.5), b99 = b.latency_us.pct(0.99);
@@ -349,19 +354,21 @@ int main(int argc, char** argv) {
               b.latency_us.pct(0.999), b.latency_us.pct(1.0));
   std::printf("   in the proxy: p50 %.0f us, p99 %.0f us\n", b.proxy_p50_us, b.proxy_p99_us);
   std::printf("   proxy: %s\n", b.proxy_stats.c_str());
-  std::printf("   CPU %.1f us per packet; peak RSS %ld KiB\n", 1e6 * b.cpu_s / static_cast<double>(b.sent),
-              b.max_rss_kb);
+  std::printf("   CPU %.1f us per packet; peak RSS %ld KiB\n",
+              1e6 * b.cpu_s / static_cast<double>(b.sent), b.max_rss_kb);
 
   const double core_us = core_cpu_us_per_packet(100000);
-  std::printf("C  core only, 100000 packets in simulated time: %.2f us CPU per packet "
-              "(%.3f %% of one core at 200 Hz)\n",
-              core_us, core_us * 200 / 1e4);
+  std::printf(
+      "C  core only, 100000 packets in simulated time: %.2f us CPU per packet "
+      "(%.3f %% of one core at 200 Hz)\n",
+      core_us, core_us * 200 / 1e4);
 
   const bool lat = a.proxy_p99_us >= 0 && a.proxy_p99_us <= 1000 && b.proxy_p99_us <= 1000;
   const bool cpu = 100 * a.cpu_s / a.wall_s <= 1.0, rss = a.max_rss_kb <= 4096;
-  std::printf("\ngoals: relay p99 <= 1 ms in the proxy: %s; end to end incl. kernel UDP+pty: %s "
-              "(baseline p99 %.0f us); <= 1 %% of a core at 200 Hz: %s; RSS <= 4 MiB: %s\n",
-              lat ? "met" : "NOT met", a99 <= 1000 && b99 <= 1000 ? "met" : "NOT met", base_p99,
-              cpu ? "met" : "NOT met", rss ? "met" : "NOT met");
+  std::printf(
+      "\ngoals: relay p99 <= 1 ms in the proxy: %s; end to end incl. kernel UDP+pty: %s "
+      "(baseline p99 %.0f us); <= 1 %% of a core at 200 Hz: %s; RSS <= 4 MiB: %s\n",
+      lat ? "met" : "NOT met", a99 <= 1000 && b99 <= 1000 ? "met" : "NOT met", base_p99,
+      cpu ? "met" : "NOT met", rss ? "met" : "NOT met");
   return 0;
 }

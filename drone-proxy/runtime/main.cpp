@@ -30,7 +30,9 @@ using tandem::proxy::ProxyConfig;
 using tandem::proxy::ProxyCore;
 
 volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+void on_signal(int) {
+  g_stop = 1;
+}
 
 uint64_t monotonic_us() {
   timespec ts{};
@@ -143,9 +145,8 @@ int main(int argc, char** argv) {
     const auto& ns = core.navdata().stats();
     const auto& ps = core.stats();
     return "navdata " + std::to_string(ns.accepted) + " ok, " + std::to_string(ns.rejected) +
-           " rejected, " + std::to_string(ns.stale) + " stale, " +
-           std::to_string(ns.handshakes) + " handshakes; NavState " +
-           std::to_string(ps.navstate_queued) + " queued, " +
+           " rejected, " + std::to_string(ns.stale) + " stale, " + std::to_string(ns.handshakes) +
+           " handshakes; NavState " + std::to_string(ps.navstate_queued) + " queued, " +
            std::to_string(ps.navstate_decimated) + " decimated, " +
            std::to_string(core.serial_out().dropped()) + " dropped (serial busy); relay " +
            std::to_string(latency.count()) + " frames p50 " +
@@ -204,7 +205,8 @@ int main(int argc, char** argv) {
     uint64_t deadline = core.next_deadline_us();
     if (serial < 0) deadline = std::min(deadline, serial_retry_us);
     const int timeout_ms =
-        deadline <= now ? 0 : static_cast<int>(std::min<uint64_t>((deadline - now + 999) / 1000, 1000));
+        deadline <= now ? 0
+                        : static_cast<int>(std::min<uint64_t>((deadline - now + 999) / 1000, 1000));
     if (::poll(fds, static_cast<nfds_t>(nfds), timeout_ms) < 0 && errno != EINTR)
       die(std::string("poll: ") + std::strerror(errno));
     now = monotonic_us();

@@ -4,7 +4,8 @@
 #include "verbs.hpp"
 
 namespace {
-// In the order `tandem --help` lists them.
+// In the order `tandem --help` lists them; one verb per line.
+// clang-format off
 constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_protocol,
     tandem::cli::add_avr_run,
@@ -14,6 +15,7 @@ constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_monitor,
     tandem::cli::add_deploy,
 };
+// clang-format on
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -20,7 +20,9 @@ std::vector<uint8_t> read_binary(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-void step(const std::string& s) { std::cout << "deploy: " << s << std::endl; }
+void step(const std::string& s) {
+  std::cout << "deploy: " << s << std::endl;
+}
 
 void run(const deploy::DeployOptions& o, bool serial_given) {
   if (!proxy::is_ipv4_literal(o.drone))
@@ -38,9 +40,10 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
     step("dry run: nothing is sent to " + target);
     for (size_t i = 0; i < o.binaries.size(); ++i)
       step("FTP STOR (binary) " + o.binaries[i] + " -> " +
-           deploy::remote_path(o, deploy::upload_name(o.binaries[i])) +
-           " (" + std::to_string(files[i].size()) + " bytes)");
-    const std::string dev = serial_given ? o.serial_device : "<detected: /dev/ttyPA0 or /dev/ttyO3>";
+           deploy::remote_path(o, deploy::upload_name(o.binaries[i])) + " (" +
+           std::to_string(files[i].size()) + " bytes)");
+    const std::string dev =
+        serial_given ? o.serial_device : "<detected: /dev/ttyPA0 or /dev/ttyO3>";
     if (!serial_given) step("telnet: " + deploy::version_probe_command());
     for (const auto& c : deploy::start_commands(o, dev, !serial_given))
       step("telnet: " + c);
@@ -64,8 +67,9 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
       const auto v = deploy::parse_version_probe(probe.output);
       dev = deploy::serial_device_for(v);
       if (dev.empty())
-        throw Failure("cannot tell the drone version (neither /dev/ttyO3 nor /dev/ttyPA0 exists); "
-                      "pass --serial-device");
+        throw Failure(
+            "cannot tell the drone version (neither /dev/ttyO3 nor /dev/ttyPA0 exists); "
+            "pass --serial-device");
       step(std::string("AR.Drone ") + (v == deploy::DroneVersion::V1 ? "1.0" : "2.0") +
            ": debug serial port " + dev);
       console = true;
@@ -86,16 +90,20 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
     }
     for (const auto& c : deploy::start_commands(o, dev, console)) {
       const auto r = shell.run(c);
-      if (r.status != 0) throw Failure("on the drone: '" + c + "' failed (" + std::to_string(r.status) + "): " + r.output);
+      if (r.status != 0)
+        throw Failure("on the drone: '" + c + "' failed (" + std::to_string(r.status) +
+                      "): " + r.output);
     }
     const auto v = shell.run(deploy::verify_command(o));
     if (v.output.find("TANDEM_RUNNING") == std::string::npos) {
       const auto log = shell.run(deploy::log_tail_command(o));
-      throw Failure(deploy::basename_of(o.binaries[0]) + " is not running on the drone; its log:\n" +
-                    log.output);
+      throw Failure(deploy::basename_of(o.binaries[0]) +
+                    " is not running on the drone; its log:\n" + log.output);
     }
     step(deploy::basename_of(o.binaries[0]) + " is running on " + dev + " (" +
-         v.output.substr(v.output.find("pid")) .substr(0, v.output.substr(v.output.find("pid")).find('\n')) + ")");
+         v.output.substr(v.output.find("pid"))
+             .substr(0, v.output.substr(v.output.find("pid")).find('\n')) +
+         ")");
     if (o.autostart) {
       for (const auto& c : deploy::autostart_commands(o, default_boot)) {
         const auto r = shell.run(c);
@@ -114,8 +122,9 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
 
 void add_deploy(CLI::App& app, Context&) {
   auto* verb = app.add_subcommand(
-      "deploy", "Upload programs to an AR.Drone (FTP), start the first one on the debug serial "
-                "port (telnet), optionally at every boot");
+      "deploy",
+      "Upload programs to an AR.Drone (FTP), start the first one on the debug serial "
+      "port (telnet), optionally at every boot");
   static deploy::DeployOptions o;
   static int ftp_port = 21, telnet_port = 23;
   verb->add_option("binaries", o.binaries, "Files to upload; the first one is started")->required();
@@ -130,7 +139,9 @@ void add_deploy(CLI::App& app, Context&) {
       ->capture_default_str();
   verb->add_option("--boot-script", o.boot_script, "Boot script to hook autostart into")
       ->capture_default_str();
-  verb->add_option("--ftp-port", ftp_port, "FTP port")->capture_default_str()->check(CLI::Range(1, 65535));
+  verb->add_option("--ftp-port", ftp_port, "FTP port")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
   verb->add_option("--telnet-port", telnet_port, "Telnet port")
       ->capture_default_str()
       ->check(CLI::Range(1, 65535));

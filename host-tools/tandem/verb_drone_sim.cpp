@@ -25,7 +25,9 @@ namespace tandem::cli {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+void on_signal(int) {
+  g_stop = 1;
+}
 
 const char* phase_name(sim::FlightPhase p) {
   switch (p) {
@@ -134,8 +136,7 @@ void run(const Options& o) {
             << std::setprecision(4) << s.x_m << ',' << s.y_m << ',' << s.altitude_m << ','
             << s.vx_m_s << ',' << s.vy_m_s << ',' << s.vz_up_m_s << ',' << s.roll_rad << ','
             << s.pitch_rad << ',' << s.yaw_rad << ',' << s.yaw_rate_rad_s << ','
-            << std::setprecision(2) << emu.model().battery_pct() << ',' << emu.last_state()
-            << '\n';
+            << std::setprecision(2) << emu.model().battery_pct() << ',' << emu.last_state() << '\n';
         next_log += 0.02;
       }
     }
@@ -151,7 +152,8 @@ void run(const Options& o) {
     }
 
     const double next = std::min(emu.next_navdata_s(), now + 0.02 * o.speed);
-    const int timeout_ms = std::max(0, static_cast<int>(std::ceil((next - sim_now()) / o.speed * 1000)));
+    const int timeout_ms =
+        std::max(0, static_cast<int>(std::ceil((next - sim_now()) / o.speed * 1000)));
     pollfd fds[2] = {{nav, POLLIN, 0}, {at, POLLIN, 0}};
     if (::poll(fds, 2, timeout_ms) < 0 && errno != EINTR)
       throw Failure(std::string("poll: ") + std::strerror(errno));
@@ -159,7 +161,8 @@ void run(const Options& o) {
       sockaddr_in from{};
       socklen_t len = sizeof from;
       ssize_t n;
-      while ((n = ::recvfrom(nav, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len)) >= 0) {
+      while ((n = ::recvfrom(nav, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len)) >=
+             0) {
         const double t = sim_now();
         emu.advance(t, &out);
         flush();
@@ -180,8 +183,8 @@ void run(const Options& o) {
         const double t = sim_now();
         emu.advance(t, &out);
         flush();
-        emu.on_at_datagram(t, std::string_view(reinterpret_cast<const char*>(buf),
-                                               static_cast<size_t>(n)));
+        emu.on_at_datagram(
+            t, std::string_view(reinterpret_cast<const char*>(buf), static_cast<size_t>(n)));
       }
     }
   }
@@ -202,15 +205,18 @@ void add_drone_sim(CLI::App& app, Context&) {
       "drone-sim",
       "AR.Drone emulator on UDP (navdata, AT commands) flying the AR.Drone dynamics model");
   static Options o;
-  verb->add_option("--address", o.address, "Numeric IPv4 address to serve on")->capture_default_str();
+  verb->add_option("--address", o.address, "Numeric IPv4 address to serve on")
+      ->capture_default_str();
   verb->add_option("--navdata-port", o.navdata_port, "Navdata port (0: any free port)")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
   verb->add_option("--at-port", o.at_port, "AT command port (0: any free port)")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
-  verb->add_option("--seed", o.seed, "Random seed of the sensor noise and drift")->capture_default_str();
-  verb->add_option("--speed", o.speed, "Simulated seconds per wall-clock second")->capture_default_str();
+  verb->add_option("--seed", o.seed, "Random seed of the sensor noise and drift")
+      ->capture_default_str();
+  verb->add_option("--speed", o.speed, "Simulated seconds per wall-clock second")
+      ->capture_default_str();
   verb->add_option("--log", o.log_path, "Write the true state as CSV (every 20 ms simulated)");
   verb->add_option("--drone-version", o.drone_version, "1 or 2 (2: CONFIG_IDS multiconfig rule)")
       ->capture_default_str()

@@ -14,7 +14,9 @@ namespace tandem::cli {
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+void on_signal(int) {
+  g_stop = 1;
+}
 
 std::string counters(const Receiver& r) {
   const auto& f = r.frame_stats();
@@ -37,8 +39,10 @@ void add_monitor(CLI::App& app, Context& ctx) {
   static double duration = 0, stats_every = 5;
   verb->add_option("--serial", device, "Serial device")->required();
   verb->add_option("--baud", baud, "Baud rate")->capture_default_str();
-  verb->add_option("--count", count, "Stop after this many messages (0: never)")->capture_default_str();
-  verb->add_option("--duration", duration, "Stop after this many seconds (0: never)")->capture_default_str();
+  verb->add_option("--count", count, "Stop after this many messages (0: never)")
+      ->capture_default_str();
+  verb->add_option("--duration", duration, "Stop after this many seconds (0: never)")
+      ->capture_default_str();
   verb->add_option("--stats-every", stats_every, "Print the error counters every N seconds")
       ->capture_default_str();
   verb->callback([&ctx] {
@@ -54,14 +58,14 @@ void add_monitor(CLI::App& app, Context& ctx) {
       };
       double next_stats = stats_every;
       uint8_t buf[256];
-      while (!g_stop && (count == 0 || messages < count) && (duration == 0 || elapsed() < duration)) {
+      while (!g_stop && (count == 0 || messages < count) &&
+             (duration == 0 || elapsed() < duration)) {
         const size_t n = port.read_some(buf, sizeof buf, 100);
         for (size_t i = 0; i < n && (count == 0 || messages < count); ++i) {
           if (!rx.push(buf[i])) continue;
           ++messages;
           std::cout << std::fixed << std::setprecision(3) << elapsed() << " seq=" << +rx.seq()
-                    << " " << serial::message_text(rx.id(), rx.payload(), rx.payload_len())
-                    << "\n";
+                    << " " << serial::message_text(rx.id(), rx.payload(), rx.payload_len()) << "\n";
         }
         std::cout.flush();
         if (stats_every > 0 && elapsed() >= next_stats) {

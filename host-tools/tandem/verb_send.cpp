@@ -20,14 +20,19 @@ void add_send(CLI::App& app, Context&) {
   static double roll = 0, pitch = 0, gaz = 0, yaw = 0, duration = 1.0, rate = 50;
   verb->add_option("--serial", device, "Serial device")->required();
   verb->add_option("--baud", baud, "Baud rate")->capture_default_str();
-  verb->add_option("action", action, "takeoff | land | hover | emergency | reset-emergency | ftrim | move")
+  verb->add_option("action", action,
+                   "takeoff | land | hover | emergency | reset-emergency | ftrim | move")
       ->required()
-      ->check(CLI::IsMember({"takeoff", "land", "hover", "emergency", "reset-emergency", "ftrim",
-                             "move"}));
-  verb->add_option("--roll", roll, "move: fraction of euler_angle_max, + tilts right")->check(CLI::Range(-1.0, 1.0));
-  verb->add_option("--pitch", pitch, "move: fraction of euler_angle_max, + nose up")->check(CLI::Range(-1.0, 1.0));
-  verb->add_option("--gaz", gaz, "move: fraction of control_vz_max, + climbs")->check(CLI::Range(-1.0, 1.0));
-  verb->add_option("--yaw", yaw, "move: fraction of control_yaw, + clockwise")->check(CLI::Range(-1.0, 1.0));
+      ->check(CLI::IsMember(
+          {"takeoff", "land", "hover", "emergency", "reset-emergency", "ftrim", "move"}));
+  verb->add_option("--roll", roll, "move: fraction of euler_angle_max, + tilts right")
+      ->check(CLI::Range(-1.0, 1.0));
+  verb->add_option("--pitch", pitch, "move: fraction of euler_angle_max, + nose up")
+      ->check(CLI::Range(-1.0, 1.0));
+  verb->add_option("--gaz", gaz, "move: fraction of control_vz_max, + climbs")
+      ->check(CLI::Range(-1.0, 1.0));
+  verb->add_option("--yaw", yaw, "move: fraction of control_yaw, + clockwise")
+      ->check(CLI::Range(-1.0, 1.0));
   verb->add_option("--duration", duration, "Seconds to keep sending (0: one frame)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));
@@ -52,7 +57,8 @@ void add_send(CLI::App& app, Context&) {
       size_t sent = 0;
       uint8_t payload[frame::kMaxPayload];
       const uint8_t plen = msg::encode_payload(c, payload, sizeof payload);
-      const std::string text = serial::message_text(static_cast<uint8_t>(msg::MsgId::Command), payload, plen);
+      const std::string text =
+          serial::message_text(static_cast<uint8_t>(msg::MsgId::Command), payload, plen);
       do {
         const uint8_t n = sender.encode(c, frame, sizeof frame);
         port.write_all(frame, n);

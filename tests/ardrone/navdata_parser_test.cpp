@@ -51,10 +51,10 @@ TEST_CASE("the real AR.Drone 2.0 capture decodes to the published values", "[nav
   CHECK(p.vision_defined == 1u);
 
   const std::vector<std::pair<uint16_t, uint16_t>> expected = {
-      {0, 148}, {1, 8},   {2, 52},  {3, 46},  {4, 16},   {5, 12},  {6, 88},  {7, 16},
-      {8, 24},  {9, 76},  {10, 56}, {11, 16}, {12, 44},  {13, 92}, {14, 108}, {15, 364},
-      {16, 328}, {17, 8}, {18, 40}, {19, 65}, {20, 12},  {21, 18}, {22, 75}, {23, 56},
-      {24, 72}, {25, 32}, {26, 8},  {27, 216}, {65535, 8}};
+      {0, 148},  {1, 8},   {2, 52},  {3, 46},   {4, 16},   {5, 12},  {6, 88},   {7, 16},
+      {8, 24},   {9, 76},  {10, 56}, {11, 16},  {12, 44},  {13, 92}, {14, 108}, {15, 364},
+      {16, 328}, {17, 8},  {18, 40}, {19, 65},  {20, 12},  {21, 18}, {22, 75},  {23, 56},
+      {24, 72},  {25, 32}, {26, 8},  {27, 216}, {65535, 8}};
   REQUIRE(p.option_count == expected.size());
   for (size_t i = 0; i < expected.size(); ++i) {
     CHECK(p.options[i].tag == expected[i].first);
@@ -109,7 +109,7 @@ TEST_CASE("every single-byte change before the checksum option is rejected", "[n
     for (int k = 0; k < 4; ++k) {
       auto d = good;
       const uint8_t old = d[i];
-      d[i] = k == 0 ? static_cast<uint8_t>(old + 1)
+      d[i] = k == 0   ? static_cast<uint8_t>(old + 1)
              : k == 1 ? static_cast<uint8_t>(old - 1)
              : k == 2 ? static_cast<uint8_t>(old ^ 0x80)
                       : static_cast<uint8_t>(old == 0 ? 0xFF : 0);

@@ -22,3 +22,12 @@ target_link_libraries(common_vectors_arm PRIVATE tandem_common)
 tandem_hosted(common_vectors_arm)
 tandem_arm_binary_check(common_vectors_arm)
 add_test(NAME arm:common:vectors COMMAND common_vectors_arm)
+
+# The AR.Drone protocol library (navdata parser on the real capture, AT codec) on ARM.
+add_executable(ardrone_tests_arm ${PROJECT_SOURCE_DIR}/tests/ardrone/navdata_parser_test.cpp
+                                 ${PROJECT_SOURCE_DIR}/tests/ardrone/at_commands_test.cpp)
+target_link_libraries(ardrone_tests_arm PRIVATE tandem_ardrone tandem_catch_main_arm)
+target_compile_definitions(ardrone_tests_arm PRIVATE TANDEM_FIXTURE_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
+tandem_hosted(ardrone_tests_arm)
+tandem_arm_binary_check(ardrone_tests_arm)
+add_test(NAME arm:ardrone:tests COMMAND ardrone_tests_arm)

@@ -27,3 +27,6 @@ set_tests_properties(arm:common:tests PROPERTIES LABELS arm)
 
 # Sub-builds must be current before these run (ctest does not build): the host
 # build depends on them, see the top-level CMakeLists.txt.
+
+add_test(NAME arm:ardrone:tests COMMAND ${qemu} ${TANDEM_SUB_ARM}/ardrone_tests_arm)
+set_tests_properties(arm:ardrone:tests PROPERTIES LABELS arm)

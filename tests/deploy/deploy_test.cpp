@@ -7,11 +7,11 @@
 #include <sys/stat.h>
 #include <termios.h>
 
+#include <poll.h>
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <fstream>
 #include <iterator>
-#include <poll.h>
 #include <sstream>
 
 #include "../support/process.hpp"
@@ -28,7 +28,9 @@ std::string port_of(const Process& p) {
   in >> w >> port;
   return port;
 }
-std::string slurp(const std::string& path) { return test::read_text(path); }
+std::string slurp(const std::string& path) {
+  return test::read_text(path);
+}
 size_t count(const std::string& s, const std::string& needle) {
   size_t n = 0;
   for (size_t p = s.find(needle); p != std::string::npos; p = s.find(needle, p + 1))
@@ -62,8 +64,9 @@ TEST_CASE("deploy plan: version probe, serial device, quoting, autostart hook", 
   CHECK(hook.front() == "mount -o remount,rw / 2>/dev/null; true");
   bool sed = false;
   for (const auto& c : hook)
-    sed = sed || c.find("sed -i '/check_update.sh/i [ -x /data/video/tandem-autostart.sh ] && "
-                        "/data/video/tandem-autostart.sh &'") != std::string::npos;
+    sed = sed || c.find(
+                     "sed -i '/check_update.sh/i [ -x /data/video/tandem-autostart.sh ] && "
+                     "/data/video/tandem-autostart.sh &'") != std::string::npos;
   CHECK(sed);
 }
 
@@ -98,10 +101,26 @@ TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[de
   ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
 
   const std::vector<std::string> deploy_cmd = {
-      TANDEM_CLI_BIN, "deploy", "--drone", "127.0.0.1", "--ftp-port", ftp_port, "--telnet-port",
-      telnet_port, "--remote-dir", remote, "--serial-device", name, "--program-args",
-      "--drone 127.0.0.1 --navdata-port " + nav_port + " --at-port " + at_port, "--autostart",
-      "--boot-script", boot, "--verify-after", "1", TANDEM_PROXY_BIN};
+      TANDEM_CLI_BIN,
+      "deploy",
+      "--drone",
+      "127.0.0.1",
+      "--ftp-port",
+      ftp_port,
+      "--telnet-port",
+      telnet_port,
+      "--remote-dir",
+      remote,
+      "--serial-device",
+      name,
+      "--program-args",
+      "--drone 127.0.0.1 --navdata-port " + nav_port + " --at-port " + at_port,
+      "--autostart",
+      "--boot-script",
+      boot,
+      "--verify-after",
+      "1",
+      TANDEM_PROXY_BIN};
   std::string out;
   int rc = test::run_command(deploy_cmd, &out, 60);
   INFO(out << "\nftp:\n" << ftp.log() << "\ntelnet:\n" << telnet.log());
@@ -164,9 +183,19 @@ TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[de
     std::ofstream s(bad);
     s << "#!/bin/sh\necho 'cannot open /dev/ttyO3' >&2\nexit 3\n";
   }
-  std::vector<std::string> bad_cmd = {TANDEM_CLI_BIN, "deploy", "--drone", "127.0.0.1",
-                                      "--ftp-port", ftp_port, "--telnet-port", telnet_port,
-                                      "--remote-dir", remote, "--serial-device", name, bad};
+  std::vector<std::string> bad_cmd = {TANDEM_CLI_BIN,
+                                      "deploy",
+                                      "--drone",
+                                      "127.0.0.1",
+                                      "--ftp-port",
+                                      ftp_port,
+                                      "--telnet-port",
+                                      telnet_port,
+                                      "--remote-dir",
+                                      remote,
+                                      "--serial-device",
+                                      name,
+                                      bad};
   rc = test::run_command(bad_cmd, &out, 60);
   CHECK(rc == 1);
   CHECK(out.find("broken-proxy is not running on the drone; its log:") != std::string::npos);
@@ -186,9 +215,9 @@ TEST_CASE("deploy: dry run, bad address, nothing listening", "[deploy]") {
   CHECK(out.find("/data/video/drone-proxy") != std::string::npos);
   CHECK(out.find("TANDEM_V2") != std::string::npos);
   CHECK(out.find("check_update.sh") != std::string::npos);
-  CHECK(test::run_command({TANDEM_CLI_BIN, "deploy", "--drone", "drone.local", "--dry-run",
-                           TANDEM_PROXY_BIN},
-                          &out) == 2);
+  CHECK(test::run_command(
+            {TANDEM_CLI_BIN, "deploy", "--drone", "drone.local", "--dry-run", TANDEM_PROXY_BIN},
+            &out) == 2);
   CHECK(out.find("not a numeric IPv4 address") != std::string::npos);
   CHECK(test::run_command({TANDEM_CLI_BIN, "deploy", "--drone", "127.0.0.1", "--dry-run",
                            "/nonexistent/drone-proxy"},

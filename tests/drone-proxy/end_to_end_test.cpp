@@ -6,13 +6,13 @@
 #include <pty.h>
 #include <termios.h>
 
+#include <poll.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <poll.h>
 #include <sstream>
 
-#include "tandem/link.hpp"
 #include "../support/process.hpp"
+#include "tandem/link.hpp"
 
 using namespace tandem;
 using test::Process;
@@ -115,8 +115,8 @@ struct Rig {
 
   void start_sim(const std::string& np = "0", const std::string& ap = "0") {
     sim = std::make_unique<Process>(
-        std::vector<std::string>{TANDEM_CLI_BIN, "drone-sim", "--navdata-port", np, "--at-port",
-                                 ap, "--seed", "7", "--log", dir + "/truth.csv"},
+        std::vector<std::string>{TANDEM_CLI_BIN, "drone-sim", "--navdata-port", np, "--at-port", ap,
+                                 "--seed", "7", "--log", dir + "/truth.csv"},
         dir + "/sim.log");
     const std::string line = sim->wait_for_line("listening", 10);
     REQUIRE(!line.empty());
@@ -142,8 +142,9 @@ struct Rig {
   ~Rig() {
     if (proxy) proxy->stop();
     if (sim) sim->stop();
-    UNSCOPED_INFO("proxy log:\n" << (proxy ? proxy->log() : "") << "\nsim log:\n"
-                                 << (sim ? sim->log() : ""));
+    UNSCOPED_INFO("proxy log:\n"
+                  << (proxy ? proxy->log() : "") << "\nsim log:\n"
+                  << (sim ? sim->log() : ""));
   }
 };
 
@@ -215,9 +216,8 @@ TEST_CASE("the proxy re-handshakes when the emulator restarts", "[e2e]") {
   const size_t navs_gone = ctl.navs;
   rig.start_sim(rig.nav_port, rig.at_port);
   // The new drone's sequence starts again from 1: NavState with a lower number.
-  REQUIRE(ctl.run(&hover, 20, [&] {
-    return ctl.navs >= navs_gone + 5 && ctl.nav.navdata_seq < seq_before;
-  }));
+  REQUIRE(ctl.run(&hover, 20,
+                  [&] { return ctl.navs >= navs_gone + 5 && ctl.nav.navdata_seq < seq_before; }));
   const std::string log = rig.proxy->log();
   size_t wakes = 0;
   for (size_t p = log.find("waking the drone"); p != std::string::npos;

@@ -37,8 +37,7 @@ ClosedLoop flying_loop(const proxy::ProxyConfig& pc = {}) {
 }
 }  // namespace
 
-TEST_CASE("handshake: wake-up, navdata_demo, ACK, CTRL, options, then demo NavState",
-          "[proxy]") {
+TEST_CASE("handshake: wake-up, navdata_demo, ACK, CTRL, options, then demo NavState", "[proxy]") {
   ClosedLoop loop;
   loop.run(1.5);
   CHECK(loop.proxy().navdata().state() == proxy::LinkState::Streaming);
@@ -194,8 +193,7 @@ TEST_CASE("a silent drone is woken again until it answers", "[proxy]") {
   CHECK(loop.proxy().navdata().state() == proxy::LinkState::Streaming);
 }
 
-TEST_CASE("full navdata at 200 Hz is decimated to 100 Hz; every packet with rate 0",
-          "[proxy]") {
+TEST_CASE("full navdata at 200 Hz is decimated to 100 Hz; every packet with rate 0", "[proxy]") {
   for (double rate : {100.0, 0.0}) {
     proxy::ProxyConfig pc;
     pc.navdata_demo = false;
@@ -296,14 +294,16 @@ TEST_CASE("navdata client: stale and duplicate packets dropped, watchdog resets 
   client.take_at_requests();
   CHECK(feed(5000, packet(st::kComWatchdog, 3, 2048600000ull)) != nullptr);
   const auto req = client.take_at_requests();
-  CHECK(std::any_of(req.begin(), req.end(),
-                    [](const proxy::AtRequest& r) { return r.kind == proxy::AtRequest::Kind::Comwdg; }));
+  CHECK(std::any_of(req.begin(), req.end(), [](const proxy::AtRequest& r) {
+    return r.kind == proxy::AtRequest::Kind::Comwdg;
+  }));
   CHECK(feed(6000, packet(0, 4, 2048700000ull)) != nullptr);
   // Corrupt packets are counted by cause.
   auto bad = packet(0, 5, 0);
   bad[30] ^= 1;
   CHECK(feed(7000, bad) == nullptr);
-  CHECK(client.stats().rejected_by_cause[static_cast<size_t>(ardrone::NavdataError::ChecksumMismatch)] == 1);
+  CHECK(client.stats()
+            .rejected_by_cause[static_cast<size_t>(ardrone::NavdataError::ChecksumMismatch)] == 1);
 }
 
 TEST_CASE("serial garbage and bad frames do not count as Commands", "[proxy][failsafe]") {
@@ -325,8 +325,7 @@ TEST_CASE("serial garbage and bad frames do not count as Commands", "[proxy][fai
   CHECK(loop.now_us() - silent_from > 300000);
 }
 
-TEST_CASE("serial queue: newest NavState wins, other frames bounded, drops counted",
-          "[proxy]") {
+TEST_CASE("serial queue: newest NavState wins, other frames bounded, drops counted", "[proxy]") {
   proxy::SerialOutQueue q;
   const uint8_t a[3] = {0, 1, 0}, b[3] = {0, 2, 0}, c[3] = {0, 3, 0}, h[3] = {0, 9, 0};
   q.push_navstate(a, 3, 1);
@@ -341,7 +340,7 @@ TEST_CASE("serial queue: newest NavState wins, other frames bounded, drops count
   uint64_t rx = 0;
   CHECK_FALSE(q.consume(3, &rx));
   p = q.peek(&n);
-  CHECK(p[1] == 3);  // the newest NavState
+  CHECK(p[1] == 3);                // the newest NavState
   CHECK_FALSE(q.consume(1, &rx));  // a partial write keeps the frame in flight
   q.push_navstate(a, 3, 4);
   p = q.peek(&n);
@@ -377,8 +376,8 @@ TEST_CASE("config file and command line parsing", "[proxy][config]") {
   CHECK_FALSE(proxy::is_common_config_key("control:euler_angle_max"));
 
   proxy::ProxyArgs a;
-  const char* ok[] = {"drone-proxy", "--serial", "/dev/ttyO3", "--drone", "127.0.0.1",
-                      "--navdata-port=6554", "--rate", "0", "--verbose"};
+  const char* ok[] = {"drone-proxy",         "--serial", "/dev/ttyO3", "--drone",  "127.0.0.1",
+                      "--navdata-port=6554", "--rate",   "0",          "--verbose"};
   CHECK(proxy::parse_proxy_args(9, ok, &a) == "");
   CHECK(a.serial == "/dev/ttyO3");
   CHECK(a.navdata_port == 6554);

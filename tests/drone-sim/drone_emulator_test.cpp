@@ -126,7 +126,7 @@ TEST_CASE("navdata_demo FALSE: every modelled option at 200 Hz, valid checksums"
   CHECK(p.has_phys_measures);
   CHECK(p.has_euler_angles);
   CHECK(p.has_altitude);
-  CHECK(p.raw_measures.vbat_raw_mv > 12000);  // full battery
+  CHECK(p.raw_measures.vbat_raw_mv > 12000);                        // full battery
   CHECK(p.phys_measures.phys_accs[2] == Approx(-1000).margin(20));  // level: 1 g down
 }
 
@@ -193,8 +193,7 @@ TEST_CASE("watchdogs: 50 ms sets bit 30, 2 s is com lost: land, stop navdata", "
   CHECK((b.last().state & st::kComLost) == 0);
 }
 
-TEST_CASE("a 2.0 ignores user-category CONFIG without CONFIG_IDS; a 1.0 does not",
-          "[drone-sim]") {
+TEST_CASE("a 2.0 ignores user-category CONFIG without CONFIG_IDS; a 1.0 does not", "[drone-sim]") {
   for (int version : {2, 1}) {
     sim::EmulatorConfig c;
     c.drone_version = version;

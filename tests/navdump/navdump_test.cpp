@@ -79,9 +79,9 @@ Bytes ethernet() {
 }
 Bytes linux_sll() {
   Bytes s;
-  be(s, 0, 2);       // packet type: to us
-  be(s, 1, 2);       // ARPHRD_ETHER
-  be(s, 6, 2);       // address length
+  be(s, 0, 2);  // packet type: to us
+  be(s, 1, 2);  // ARPHRD_ETHER
+  be(s, 6, 2);  // address length
   s.insert(s.end(), 8, 0x02);
   be(s, 0x0800, 2);  // protocol
   return s;
@@ -159,7 +159,8 @@ TEST_CASE("a raw capture file decodes to JSON with every documented value", "[na
   REQUIRE(s.datagrams.size() == 1);
   ardrone::NavdataPacket p;
   const auto& d = s.datagrams[0];
-  REQUIRE(ardrone::parse_navdata(d.bytes.data(), d.bytes.size(), &p) == ardrone::NavdataError::None);
+  REQUIRE(ardrone::parse_navdata(d.bytes.data(), d.bytes.size(), &p) ==
+          ardrone::NavdataError::None);
   const auto j = navdump::to_json("f.bin", 0, d, ardrone::NavdataError::None, p);
   CHECK(j["ok"] == true);
   CHECK(j["header"] == "0x55667788");
@@ -203,8 +204,8 @@ TEST_CASE("concatenated raw packets: garbage and bad packets reported, good ones
   b.insert(b.end(), tail.begin(), tail.begin() + 100);  // truncated
   const auto s = navdump::split_raw(b);
   REQUIRE(s.errors.size() == 1);
-  CHECK(s.errors[0] == "offset " + std::to_string(2120 + demo.size()) +
-                           ": 7 bytes that are not a navdata packet");
+  CHECK(s.errors[0] ==
+        "offset " + std::to_string(2120 + demo.size()) + ": 7 bytes that are not a navdata packet");
   REQUIRE(s.datagrams.size() == 4);
   std::vector<ardrone::NavdataError> e;
   for (const auto& d : s.datagrams) {
@@ -262,7 +263,8 @@ TEST_CASE("tandem navdump: bad inputs named, exit 1, every good packet printed",
                               dir + "/missing.bin", dir + "/cap.pcap"},
                              &out);
   CHECK(rc == 1);
-  CHECK(out.find("tandem navdump: " + dir + "/bad.bin: packet 0 (offset 0, 180 bytes): checksum mismatch") !=
+  CHECK(out.find("tandem navdump: " + dir +
+                 "/bad.bin: packet 0 (offset 0, 180 bytes): checksum mismatch") !=
         std::string::npos);
   CHECK(out.find("tandem navdump: " + dir + "/missing.bin: cannot open") != std::string::npos);
   CHECK(count(out, "{\"file\":") == 3);

@@ -9,8 +9,8 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include <catch2/catch.hpp>
 #include <poll.h>
+#include <catch2/catch.hpp>
 
 #include "../support/process.hpp"
 #include "tandem/link.hpp"
@@ -41,10 +41,13 @@ struct Pty {
 
 TEST_CASE("Command construction and message text", "[serial-tools]") {
   using M = msg::CommandMode;
-  const std::pair<const char*, M> actions[] = {
-      {"takeoff", M::TakeOff}, {"land", M::Land},       {"hover", M::Hover},
-      {"emergency", M::Emergency}, {"reset-emergency", M::ResetEmergency},
-      {"ftrim", M::FlatTrim},  {"move", M::Move}};
+  const std::pair<const char*, M> actions[] = {{"takeoff", M::TakeOff},
+                                               {"land", M::Land},
+                                               {"hover", M::Hover},
+                                               {"emergency", M::Emergency},
+                                               {"reset-emergency", M::ResetEmergency},
+                                               {"ftrim", M::FlatTrim},
+                                               {"move", M::Move}};
   for (const auto& [name, mode] : actions)
     CHECK(serial::make_command(name, 0, 0, 0, 0).mode == mode);
   const auto m = serial::make_command("move", 0.5, -0.25, 1.0, -1.0);
@@ -72,13 +75,13 @@ TEST_CASE("Command construction and message text", "[serial-tools]") {
 TEST_CASE("without the ioctl shim libserialport cannot open a pty: clear error", "[serial-tools]") {
   Pty pty;
   std::string out;
-  const int rc = test::run_command({TANDEM_CLI_BIN, "send", "--serial", pty.path, "hover",
-                                    "--duration", "0"},
-                                   &out);
+  const int rc = test::run_command(
+      {TANDEM_CLI_BIN, "send", "--serial", pty.path, "hover", "--duration", "0"}, &out);
   CHECK(rc == 1);
   CHECK(out.find("tandem send: " + pty.path + ": cannot open") != std::string::npos);
   CHECK(out.find("libserialport cannot open ptys") != std::string::npos);
-  CHECK(test::run_command({TANDEM_CLI_BIN, "send", "--serial", "/nonexistent/tty", "hover"}, &out) == 1);
+  CHECK(test::run_command({TANDEM_CLI_BIN, "send", "--serial", "/nonexistent/tty", "hover"},
+                          &out) == 1);
   CHECK(out.find("/nonexistent/tty: no such serial port") != std::string::npos);
 }
 
@@ -121,8 +124,8 @@ TEST_CASE("tandem send writes Command frames at the requested rate", "[serial-to
 TEST_CASE("tandem monitor prints one line per frame and the error counters", "[serial-tools]") {
   Pty pty;
   const std::string dir = test::temp_dir("monitor");
-  test::Process mon({TANDEM_CLI_BIN, "monitor", "--serial", pty.path, "--count", "6",
-                     "--duration", "20", "--stats-every", "0"},
+  test::Process mon({TANDEM_CLI_BIN, "monitor", "--serial", pty.path, "--count", "6", "--duration",
+                     "20", "--stats-every", "0"},
                     dir + "/out.txt", {kShim});
   Sender tx;
   msg::Heartbeat hb;

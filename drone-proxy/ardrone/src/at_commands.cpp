@@ -6,12 +6,17 @@
 
 namespace tandem::ardrone {
 
-int32_t at_float(float v) { return std::bit_cast<int32_t>(v); }
-float at_float_value(int32_t bits) { return std::bit_cast<float>(bits); }
+int32_t at_float(float v) {
+  return std::bit_cast<int32_t>(v);
+}
+float at_float_value(int32_t bits) {
+  return std::bit_cast<float>(bits);
+}
 
 bool AtBatch::add(const char* name, std::string_view body) {
   char head[48];
-  const int n = std::snprintf(head, sizeof head, "AT*%s=%lu", name, static_cast<unsigned long>(*seq_));
+  const int n =
+      std::snprintf(head, sizeof head, "AT*%s=%lu", name, static_cast<unsigned long>(*seq_));
   if (n <= 0) return false;
   const size_t len = static_cast<size_t>(n) + body.size() + 1;
   if (text_.size() + len > kAtDatagramMax) return false;
@@ -37,8 +42,12 @@ bool AtBatch::pcmd(int flag, float roll, float pitch, float gaz, float yaw) {
   return add("PCMD", std::string_view(b, static_cast<size_t>(n)));
 }
 
-bool AtBatch::ftrim() { return add("FTRIM", {}); }
-bool AtBatch::comwdg() { return add("COMWDG", {}); }
+bool AtBatch::ftrim() {
+  return add("FTRIM", {});
+}
+bool AtBatch::comwdg() {
+  return add("COMWDG", {});
+}
 
 bool AtBatch::ctrl(int mode, int arg) {
   char b[32];
@@ -66,8 +75,7 @@ bool AtBatch::config(std::string_view key, std::string_view value) {
   return add("CONFIG", body);
 }
 
-bool AtBatch::config_ids(std::string_view session, std::string_view profile,
-                         std::string_view app) {
+bool AtBatch::config_ids(std::string_view session, std::string_view profile, std::string_view app) {
   if (!quotable(session) || !quotable(profile) || !quotable(app)) return false;
   std::string body;
   for (std::string_view s : {session, profile, app}) {

@@ -22,7 +22,9 @@ void NavdataWriter::u32(uint32_t v) {
   for (int i = 0; i < 4; ++i)
     buf_.push_back(static_cast<uint8_t>(v >> (8 * i)));
 }
-void NavdataWriter::f32(float v) { u32(std::bit_cast<uint32_t>(v)); }
+void NavdataWriter::f32(float v) {
+  u32(std::bit_cast<uint32_t>(v));
+}
 void NavdataWriter::begin(uint16_t tag, uint16_t size) {
   u16(tag);
   u16(size);
@@ -59,9 +61,9 @@ void NavdataWriter::raw_measures(const RawMeasures& m) {
   for (int16_t g : m.raw_gyros_110)
     u16(static_cast<uint16_t>(g));
   u32(m.vbat_raw_mv);
-  for (uint16_t v : {m.us_debut_echo, m.us_fin_echo, m.us_association_echo, m.us_distance_echo,
-                     m.us_courbe_temps, m.us_courbe_valeur, m.us_courbe_ref, m.flag_echo_ini,
-                     m.nb_echo})
+  for (uint16_t v :
+       {m.us_debut_echo, m.us_fin_echo, m.us_association_echo, m.us_distance_echo,
+        m.us_courbe_temps, m.us_courbe_valeur, m.us_courbe_ref, m.flag_echo_ini, m.nb_echo})
     u16(v);
   u32(m.sum_echo);
   i32(m.alt_temp_raw);

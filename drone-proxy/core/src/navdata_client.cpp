@@ -28,8 +28,8 @@ const char* to_string(LinkState s) {
 NavdataClient::NavdataClient(const ProxyConfig& config, uint64_t now_us) : config_(config) {
   if (config_.navdata_demo) {
     steps_.push_back({"general:navdata_demo", "TRUE", false});
-    const uint32_t mask = ardrone::option_bit(ardrone::tag::kDemo) |
-                          ardrone::option_bit(ardrone::tag::kTime);
+    const uint32_t mask =
+        ardrone::option_bit(ardrone::tag::kDemo) | ardrone::option_bit(ardrone::tag::kTime);
     steps_.push_back({"general:navdata_options", std::to_string(mask), false});
   } else {
     steps_.push_back({"general:navdata_demo", "FALSE", false});

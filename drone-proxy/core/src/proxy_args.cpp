@@ -82,9 +82,8 @@ std::string parse_proxy_args(int argc, const char* const* argv, ProxyArgs* out) 
       name = opt.substr(0, eq);
       value = opt.substr(eq + 1);
     } else {
-      if (name != "--serial" && name != "--baud" && name != "--drone" &&
-          name != "--navdata-port" && name != "--at-port" && name != "--rate" &&
-          name != "--config")
+      if (name != "--serial" && name != "--baud" && name != "--drone" && name != "--navdata-port" &&
+          name != "--at-port" && name != "--rate" && name != "--config")
         return "unknown argument '" + opt + "'";
       if (i + 1 >= argc) return name + " needs a value";
       value = argv[++i];

@@ -72,17 +72,21 @@ std::string apply_setting(ProxyConfig& c, const std::string& key, const std::str
   if (key == "ack_timeout_ms") return u32(&c.ack_timeout_ms);
   if (key == "heartbeat_interval_ms") return u32(&c.heartbeat_interval_ms);
   if (key == "navdata") {
-    if (value == "demo") c.navdata_demo = true;
-    else if (value == "full") c.navdata_demo = false;
-    else return bad + " (demo or full)";
+    if (value == "demo")
+      c.navdata_demo = true;
+    else if (value == "full")
+      c.navdata_demo = false;
+    else
+      return bad + " (demo or full)";
     return "";
   }
   if (key == "config_ids") return to_bool(value, &c.config_ids) ? "" : bad;
   if (key == "verbose") return to_bool(value, &c.verbose) ? "" : bad;
   if (key == "session_id" || key == "profile_id" || key == "application_id") {
     if (!hex8(value)) return bad + " (8 hex digits)";
-    (key == "session_id" ? c.session_id : key == "profile_id" ? c.profile_id : c.application_id) =
-        value;
+    (key == "session_id"   ? c.session_id
+     : key == "profile_id" ? c.profile_id
+                           : c.application_id) = value;
     return "";
   }
   if (key.rfind("drone.", 0) == 0) {
@@ -112,7 +116,8 @@ std::vector<std::string> parse_config_text(ProxyConfig& c, const std::string& te
       if (eq == std::string::npos) {
         errors.push_back("line " + std::to_string(line_no) + ": expected key = value");
       } else {
-        const std::string err = apply_setting(c, trim(line.substr(0, eq)), trim(line.substr(eq + 1)));
+        const std::string err =
+            apply_setting(c, trim(line.substr(0, eq)), trim(line.substr(eq + 1)));
         if (!err.empty()) errors.push_back("line " + std::to_string(line_no) + ": " + err);
       }
     }

@@ -184,8 +184,8 @@ std::vector<std::string> ProxyCore::take_log() {
 }
 
 uint64_t ProxyCore::next_deadline_us() const {
-  uint64_t d = std::min({next_at_us_, navdata_.next_deadline_us(), control_.next_deadline_us(),
-                         next_heartbeat_us_});
+  uint64_t d = std::min(
+      {next_at_us_, navdata_.next_deadline_us(), control_.next_deadline_us(), next_heartbeat_us_});
   if (at_urgent_) d = 0;
   return d;
 }

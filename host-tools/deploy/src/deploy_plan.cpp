@@ -29,7 +29,9 @@ std::string basename_of(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-std::string upload_name(const std::string& local) { return basename_of(local) + ".tandem-upload"; }
+std::string upload_name(const std::string& local) {
+  return basename_of(local) + ".tandem-upload";
+}
 
 std::string remote_path(const DeployOptions& o, const std::string& local) {
   std::string dir = o.remote_dir;
@@ -51,9 +53,15 @@ std::string shell_quote(const std::string& s) {
 }
 
 namespace {
-std::string program(const DeployOptions& o) { return remote_path(o, o.binaries.at(0)); }
-std::string pidfile(const DeployOptions& o) { return program(o) + ".pid"; }
-std::string logfile(const DeployOptions& o) { return program(o) + ".log"; }
+std::string program(const DeployOptions& o) {
+  return remote_path(o, o.binaries.at(0));
+}
+std::string pidfile(const DeployOptions& o) {
+  return program(o) + ".pid";
+}
+std::string logfile(const DeployOptions& o) {
+  return program(o) + ".log";
+}
 }  // namespace
 
 std::string start_command(const DeployOptions& o, const std::string& serial_device) {
@@ -94,7 +102,9 @@ std::string log_tail_command(const DeployOptions& o) {
   return "tail -n 5 " + shell_quote(logfile(o)) + " 2>/dev/null";
 }
 
-std::string autostart_script_name() { return "tandem-autostart.sh"; }
+std::string autostart_script_name() {
+  return "tandem-autostart.sh";
+}
 
 std::string autostart_script(const DeployOptions& o, const std::string& serial_device,
                              bool console_port) {

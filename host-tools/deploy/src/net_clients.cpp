@@ -14,7 +14,9 @@
 namespace tandem::deploy {
 
 namespace {
-[[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what); }
+[[noreturn]] void fail(const std::string& what) {
+  throw std::runtime_error(what);
+}
 }  // namespace
 
 TcpConnection::TcpConnection(const std::string& ipv4, uint16_t port, double timeout_s)
@@ -66,7 +68,9 @@ size_t TcpConnection::recv_some(void* buf, size_t cap) {
   }
 }
 
-void TcpConnection::shutdown_write() { ::shutdown(fd_, SHUT_WR); }
+void TcpConnection::shutdown_write() {
+  ::shutdown(fd_, SHUT_WR);
+}
 
 // ---- FTP ----------------------------------------------------------------------------------------
 
@@ -121,9 +125,8 @@ void FtpClient::store(const std::string& name, const std::vector<uint8_t>& data)
   if (r.code != 227) fail("FTP PASV refused: " + r.text);
   const auto open = r.text.find('(');
   unsigned h[6];
-  if (open == std::string::npos ||
-      std::sscanf(r.text.c_str() + open, "(%u,%u,%u,%u,%u,%u)", &h[0], &h[1], &h[2], &h[3], &h[4],
-                  &h[5]) != 6)
+  if (open == std::string::npos || std::sscanf(r.text.c_str() + open, "(%u,%u,%u,%u,%u,%u)", &h[0],
+                                               &h[1], &h[2], &h[3], &h[4], &h[5]) != 6)
     fail("FTP: cannot parse PASV reply: " + r.text);
   // Connect to the control connection's address: the advertised one may be wrong (NAT).
   TcpConnection data_conn(ip_, static_cast<uint16_t>(h[4] * 256 + h[5]), timeout_s_);
@@ -154,8 +157,7 @@ void FtpClient::quit() {
 // ---- telnet -------------------------------------------------------------------------------------
 
 namespace {
-constexpr unsigned char IAC = 255, DONT = 254, DO = 253, WONT = 252, WILL = 251, SB = 250,
-                        SE = 240;
+constexpr unsigned char IAC = 255, DONT = 254, DO = 253, WONT = 252, WILL = 251, SB = 250, SE = 240;
 }
 
 TelnetClient::TelnetClient(const std::string& ipv4, uint16_t port, double timeout_s)
@@ -187,11 +189,14 @@ void TelnetClient::pump(std::string* text) {
       if (i + 2 >= pending_.size()) break;
       const unsigned char opt = static_cast<unsigned char>(pending_[i + 2]);
       // Refuse everything: a plain network virtual terminal is all a shell needs.
-      if (cmd == DO) reply += {static_cast<char>(IAC), static_cast<char>(WONT), static_cast<char>(opt)};
-      if (cmd == WILL) reply += {static_cast<char>(IAC), static_cast<char>(DONT), static_cast<char>(opt)};
+      if (cmd == DO)
+        reply += {static_cast<char>(IAC), static_cast<char>(WONT), static_cast<char>(opt)};
+      if (cmd == WILL)
+        reply += {static_cast<char>(IAC), static_cast<char>(DONT), static_cast<char>(opt)};
       i += 3;
     } else if (cmd == SB) {
-      const size_t end = pending_.find(std::string{static_cast<char>(IAC), static_cast<char>(SE)}, i);
+      const size_t end =
+          pending_.find(std::string{static_cast<char>(IAC), static_cast<char>(SE)}, i);
       if (end == std::string::npos) break;
       i = end + 2;
     } else {

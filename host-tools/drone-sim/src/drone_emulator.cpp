@@ -32,7 +32,7 @@ bool parse_double(const std::string& s, double* out) {
 }
 
 // Options the emulator models, in tag order.
-constexpr uint16_t kModelled[] = {tg::kDemo,     tg::kTime,         tg::kRawMeasures,
+constexpr uint16_t kModelled[] = {tg::kDemo,         tg::kTime,        tg::kRawMeasures,
                                   tg::kPhysMeasures, tg::kEulerAngles, tg::kAltitude,
                                   tg::kVisionDetect};
 }  // namespace
@@ -133,9 +133,9 @@ void DroneEmulator::apply(double t_s, const ardrone::AtCommand& c) {
     model_.set_ref((bits & ardrone::kRefTakeoff) != 0, (bits & ardrone::kRefEmergency) != 0);
   } else if (c.name == "PCMD" || c.name == "PCMD_MAG") {
     const int flag = c.int_arg(0);
-    model_.set_pcmd((flag & ardrone::kPcmdProgressive) != 0,
-                    ardrone::at_float_value(c.int_arg(1)), ardrone::at_float_value(c.int_arg(2)),
-                    ardrone::at_float_value(c.int_arg(3)), ardrone::at_float_value(c.int_arg(4)));
+    model_.set_pcmd((flag & ardrone::kPcmdProgressive) != 0, ardrone::at_float_value(c.int_arg(1)),
+                    ardrone::at_float_value(c.int_arg(2)), ardrone::at_float_value(c.int_arg(3)),
+                    ardrone::at_float_value(c.int_arg(4)));
   } else if (c.name == "FTRIM") {
     model_.flat_trim();
   } else if (c.name == "CONFIG_IDS") {
@@ -170,10 +170,10 @@ void DroneEmulator::apply_config(const std::string& key, const std::string& valu
     const DroneModelConfig& m = model_.config();
     double e = m.euler_angle_max_rad, vz = m.vz_max_m_s, yaw = m.yaw_rate_max_rad_s,
            alt = m.altitude_max_m;
-    if (key == "control:euler_angle_max") e = d;          // rad
-    if (key == "control:control_vz_max") vz = d / 1000;   // mm/s
-    if (key == "control:control_yaw") yaw = d;            // rad/s
-    if (key == "control:altitude_max") alt = d / 1000;    // mm
+    if (key == "control:euler_angle_max") e = d;         // rad
+    if (key == "control:control_vz_max") vz = d / 1000;  // mm/s
+    if (key == "control:control_yaw") yaw = d;           // rad/s
+    if (key == "control:altitude_max") alt = d / 1000;   // mm
     model_.set_limits(e, vz, yaw, alt);
   }
 }
@@ -238,7 +238,8 @@ std::vector<uint8_t> DroneEmulator::make_packet() {
         a.altitude_vision_mm = t.demo.altitude_mm;
         a.altitude_raw_mm = t.demo.altitude_mm;
         a.altitude_vz_mm_s = -t.demo.vz_mm_s;
-        a.altitude_ref_mm = static_cast<int32_t>(std::lround(model_.config().takeoff_height_m * 1000));
+        a.altitude_ref_mm =
+            static_cast<int32_t>(std::lround(model_.config().takeoff_height_m * 1000));
         w.altitude(a);
         break;
       }

@@ -10,17 +10,40 @@ namespace tandem::navdump {
 using nlohmann::ordered_json;
 
 namespace {
-constexpr const char* kBitNames[32] = {
-    "flying",           "video_enabled",      "vision_enabled",     "control_algo",
-    "altitude_control", "user_feedback_start", "command_ack",       "camera_ready",
-    "travelling",       "usb_ready",          "navdata_demo",       "navdata_bootstrap",
-    "motors_problem",   "com_lost",           "software_fault",     "low_battery",
-    "user_emergency_landing", "timer_elapsed", "magneto_needs_calib", "angles_out_of_range",
-    "too_much_wind",    "ultrasound_deaf",    "cutout",             "pic_version_ok",
-    "atcodec_thread_on", "navdata_thread_on", "video_thread_on",    "acquisition_thread_on",
-    "ctrl_watchdog",    "adc_watchdog",       "com_watchdog",       "emergency"};
+constexpr const char* kBitNames[32] = {"flying",
+                                       "video_enabled",
+                                       "vision_enabled",
+                                       "control_algo",
+                                       "altitude_control",
+                                       "user_feedback_start",
+                                       "command_ack",
+                                       "camera_ready",
+                                       "travelling",
+                                       "usb_ready",
+                                       "navdata_demo",
+                                       "navdata_bootstrap",
+                                       "motors_problem",
+                                       "com_lost",
+                                       "software_fault",
+                                       "low_battery",
+                                       "user_emergency_landing",
+                                       "timer_elapsed",
+                                       "magneto_needs_calib",
+                                       "angles_out_of_range",
+                                       "too_much_wind",
+                                       "ultrasound_deaf",
+                                       "cutout",
+                                       "pic_version_ok",
+                                       "atcodec_thread_on",
+                                       "navdata_thread_on",
+                                       "video_thread_on",
+                                       "acquisition_thread_on",
+                                       "ctrl_watchdog",
+                                       "adc_watchdog",
+                                       "com_watchdog",
+                                       "emergency"};
 
-constexpr const char* kMajor[] = {"default", "init",       "landed",  "flying",   "hovering",
+constexpr const char* kMajor[] = {"default", "init",       "landed",   "flying",  "hovering",
                                   "test",    "taking_off", "goto_fix", "landing", "looping"};
 
 std::string hex32(uint32_t v) {
@@ -30,7 +53,9 @@ std::string hex32(uint32_t v) {
 }
 
 // JSON has no NaN/Inf: such floats (corrupted sensors) are written as null.
-ordered_json num(float v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+ordered_json num(float v) {
+  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
+}
 template <size_t N>
 ordered_json arr(const float (&a)[N]) {
   ordered_json j = ordered_json::array();
@@ -47,7 +72,9 @@ ordered_json arr(const T (&a)[N]) {
 }
 }  // namespace
 
-const char* state_bit_name(int bit) { return bit >= 0 && bit < 32 ? kBitNames[bit] : "?"; }
+const char* state_bit_name(int bit) {
+  return bit >= 0 && bit < 32 ? kBitNames[bit] : "?";
+}
 
 std::vector<std::string> state_bit_names(uint32_t state) {
   std::vector<std::string> out;
@@ -132,10 +159,12 @@ ordered_json to_json(const std::string& file, size_t index, const Datagram& d,
   }
   if (p.has_phys_measures) {
     const auto& m = p.phys_measures;
-    j["phys_measures"] = {{"accs_temp", num(m.accs_temp)}, {"gyro_temp", m.gyro_temp},
+    j["phys_measures"] = {{"accs_temp", num(m.accs_temp)},
+                          {"gyro_temp", m.gyro_temp},
                           {"phys_accs_mg", arr(m.phys_accs)},
                           {"phys_gyros_deg_s", arr(m.phys_gyros)},
-                          {"alim3v3", m.alim3v3}, {"vref_epson", m.vref_epson},
+                          {"alim3v3", m.alim3v3},
+                          {"vref_epson", m.vref_epson},
                           {"vref_idg", m.vref_idg}};
   }
   if (p.has_gyros_offsets) j["gyros_offsets"] = arr(p.gyros_offsets.offset);
@@ -221,9 +250,9 @@ std::string to_csv(const std::string& file, size_t index, const Datagram& d,
   if (p.has_demo) {
     const uint32_t major = p.demo.ctrl_state >> 16;
     o << (major < 10 ? kMajor[major] : "unknown") << ',' << (p.demo.ctrl_state & 0xFFFFu) << ','
-      << p.demo.battery_percent << ',' << f(p.demo.theta_mdeg) << ',' << f(p.demo.phi_mdeg)
-      << ',' << f(p.demo.psi_mdeg) << ',' << p.demo.altitude_mm << ',' << f(p.demo.vx_mm_s)
-      << ',' << f(p.demo.vy_mm_s) << ',' << f(p.demo.vz_mm_s) << ',';
+      << p.demo.battery_percent << ',' << f(p.demo.theta_mdeg) << ',' << f(p.demo.phi_mdeg) << ','
+      << f(p.demo.psi_mdeg) << ',' << p.demo.altitude_mm << ',' << f(p.demo.vx_mm_s) << ','
+      << f(p.demo.vy_mm_s) << ',' << f(p.demo.vz_mm_s) << ',';
   } else {
     o << ",,,,,,,,,,";
   }

@@ -11,8 +11,12 @@
 namespace tandem::navdump {
 
 namespace {
-uint16_t le16(const uint8_t* p) { return static_cast<uint16_t>(p[0] | (p[1] << 8)); }
-uint16_t be16(const uint8_t* p) { return static_cast<uint16_t>((p[0] << 8) | p[1]); }
+uint16_t le16(const uint8_t* p) {
+  return static_cast<uint16_t>(p[0] | (p[1] << 8));
+}
+uint16_t be16(const uint8_t* p) {
+  return static_cast<uint16_t>((p[0] << 8) | p[1]);
+}
 uint32_t be32(const uint8_t* p) {
   return (static_cast<uint32_t>(p[0]) << 24) | (static_cast<uint32_t>(p[1]) << 16) |
          (static_cast<uint32_t>(p[2]) << 8) | p[3];
@@ -139,7 +143,8 @@ const uint8_t* ip_of(int linktype, const uint8_t* p, uint32_t n, uint32_t* ip_le
     case DLT_NULL:
     case DLT_LOOP: {
       if (n < 4) return nullptr;
-      const uint32_t fam_le = static_cast<uint32_t>(p[0] | (p[1] << 8) | (p[2] << 16) | (p[3] << 24));
+      const uint32_t fam_le =
+          static_cast<uint32_t>(p[0] | (p[1] << 8) | (p[2] << 16) | (p[3] << 24));
       if (fam_le != 2 && be32(p) != 2) return nullptr;  // AF_INET
       off = 4;
       break;
@@ -245,7 +250,8 @@ Source read_source(const std::string& path, uint16_t port) {
     s.errors.push_back("cannot open");
     return s;
   }
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
   if (looks_like_capture(bytes)) return read_capture(path, port);
   Source s = split_raw(bytes);
   if (bytes.empty()) s.errors.push_back("empty file");

@@ -9,12 +9,24 @@ namespace tandem::serial {
 namespace {
 using namespace ::tandem::msg;
 
-[[maybe_unused]] void put(std::ostream& o, uint8_t v) { o << static_cast<unsigned>(v); }
-[[maybe_unused]] void put(std::ostream& o, int8_t v) { o << static_cast<int>(v); }
-[[maybe_unused]] void put(std::ostream& o, uint16_t v) { o << v; }
-[[maybe_unused]] void put(std::ostream& o, int16_t v) { o << v; }
-[[maybe_unused]] void put(std::ostream& o, uint32_t v) { o << v; }
-[[maybe_unused]] void put(std::ostream& o, int32_t v) { o << v; }
+[[maybe_unused]] void put(std::ostream& o, uint8_t v) {
+  o << static_cast<unsigned>(v);
+}
+[[maybe_unused]] void put(std::ostream& o, int8_t v) {
+  o << static_cast<int>(v);
+}
+[[maybe_unused]] void put(std::ostream& o, uint16_t v) {
+  o << v;
+}
+[[maybe_unused]] void put(std::ostream& o, int16_t v) {
+  o << v;
+}
+[[maybe_unused]] void put(std::ostream& o, uint32_t v) {
+  o << v;
+}
+[[maybe_unused]] void put(std::ostream& o, int32_t v) {
+  o << v;
+}
 template <typename Rep, int F, typename U>
 void put(std::ostream& o, Fixed<Rep, F, U> v) {
   if (F == 0) {
@@ -29,10 +41,10 @@ void put(std::ostream& o, Fixed<Rep, F, U> v) {
   case value:                                \
     o << #name;                              \
     return;
-#define TANDEM_X_ENUM_PUT(Name, doc)                                   \
-  void put(std::ostream& o, Name v) {                                  \
+#define TANDEM_X_ENUM_PUT(Name, doc)                                            \
+  void put(std::ostream& o, Name v) {                                           \
     switch (static_cast<uint8_t>(v)) { TANDEM_ENUM_##Name(TANDEM_X_ENUM_NAME) } \
-    o << static_cast<unsigned>(v);                                     \
+    o << static_cast<unsigned>(v);                                              \
   }
 TANDEM_ENUMS(TANDEM_X_ENUM_PUT)
 #undef TANDEM_X_ENUM_PUT
@@ -42,9 +54,9 @@ TANDEM_ENUMS(TANDEM_X_ENUM_PUT)
     o << (first ? "" : "|") << #name;     \
     first = false;                        \
   }
-#define TANDEM_X_BITS_PUT(Name, RepT, doc)    \
-  void put(std::ostream& o, Name v) {         \
-    bool first = true;                        \
+#define TANDEM_X_BITS_PUT(Name, RepT, doc)                     \
+  void put(std::ostream& o, Name v) {                          \
+    bool first = true;                                         \
     TANDEM_BITS_##Name(TANDEM_X_BIT_NAME) if (first) o << "-"; \
   }
 TANDEM_BITSETS(TANDEM_X_BITS_PUT)
@@ -62,10 +74,10 @@ struct Printer {
 #define TANDEM_X_FIELD_PUT(T, name, doc) \
   o << " " #name "=";                    \
   put(o, m.name);
-#define TANDEM_X_MSG_PUT(Name, id, doc) \
-  void operator()(const Name& m) {      \
-    o << #Name;                         \
-    TANDEM_FIELDS_##Name(TANDEM_X_FIELD_PUT)    \
+#define TANDEM_X_MSG_PUT(Name, id, doc)      \
+  void operator()(const Name& m) {           \
+    o << #Name;                              \
+    TANDEM_FIELDS_##Name(TANDEM_X_FIELD_PUT) \
   }
   TANDEM_MESSAGES(TANDEM_X_MSG_PUT)
 #undef TANDEM_X_MSG_PUT
@@ -82,14 +94,22 @@ std::string message_text(uint8_t id, const uint8_t* payload, uint8_t len) {
 msg::Command make_command(const std::string& action, double roll, double pitch, double gaz,
                           double yaw) {
   msg::Command c;
-  if (action == "takeoff") c.mode = CommandMode::TakeOff;
-  else if (action == "land") c.mode = CommandMode::Land;
-  else if (action == "hover") c.mode = CommandMode::Hover;
-  else if (action == "emergency") c.mode = CommandMode::Emergency;
-  else if (action == "reset-emergency") c.mode = CommandMode::ResetEmergency;
-  else if (action == "ftrim") c.mode = CommandMode::FlatTrim;
-  else if (action == "move") c.mode = CommandMode::Move;
-  else throw std::invalid_argument("unknown action '" + action + "'");
+  if (action == "takeoff")
+    c.mode = CommandMode::TakeOff;
+  else if (action == "land")
+    c.mode = CommandMode::Land;
+  else if (action == "hover")
+    c.mode = CommandMode::Hover;
+  else if (action == "emergency")
+    c.mode = CommandMode::Emergency;
+  else if (action == "reset-emergency")
+    c.mode = CommandMode::ResetEmergency;
+  else if (action == "ftrim")
+    c.mode = CommandMode::FlatTrim;
+  else if (action == "move")
+    c.mode = CommandMode::Move;
+  else
+    throw std::invalid_argument("unknown action '" + action + "'");
   for (double v : {roll, pitch, gaz, yaw})
     if (!std::isfinite(v) || v < -1 || v > 1)
       throw std::invalid_argument("move values are fractions in [-1, 1]");

@@ -7,8 +7,8 @@
 
 #include <cerrno>
 #include <climits>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 namespace tandem::serial {
@@ -45,14 +45,16 @@ SerialPort::SerialPort(const std::string& path, int baud) : path_(path) {
       const char* tmp = std::getenv("TMPDIR");
       std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/tandem-serial-XXXXXX";
       if (!::mkdtemp(dir.data()))
-        throw std::runtime_error(path + ": cannot make a temporary symlink: " + std::strerror(errno));
+        throw std::runtime_error(path +
+                                 ": cannot make a temporary symlink: " + std::strerror(errno));
       temp_dir_ = dir;
       temp_link_ = dir + "/port";
       char resolved[PATH_MAX];
       const std::string target = ::realpath(path.c_str(), resolved) ? resolved : path;
       if (::symlink(target.c_str(), temp_link_.c_str()) != 0) {
         ::rmdir(temp_dir_.c_str());
-        throw std::runtime_error(path + ": cannot make a temporary symlink: " + std::strerror(errno));
+        throw std::runtime_error(path +
+                                 ": cannot make a temporary symlink: " + std::strerror(errno));
       }
       link = temp_link_;
     }
@@ -69,16 +71,16 @@ SerialPort::SerialPort(const std::string& path, int baud) : path_(path) {
     cleanup_link();
     std::string hint;
     if (why.find("TIOCM") != std::string::npos || why.find("ioctl") != std::string::npos)
-      hint = "; libserialport cannot open ptys (no modem lines): use a real adapter, or see "
-             "tests/serial-tools for the test shim";
+      hint =
+          "; libserialport cannot open ptys (no modem lines): use a real adapter, or see "
+          "tests/serial-tools for the test shim";
     throw std::runtime_error(path + ": cannot open: " + why + hint);
   }
   sp_port_config* c = nullptr;
   bool ok = sp_new_config(&c) == SP_OK;
   ok = ok && sp_get_config(port_, c) == SP_OK;
   ok = ok && sp_set_config_baudrate(c, baud) == SP_OK && sp_set_config_bits(c, 8) == SP_OK &&
-       sp_set_config_parity(c, SP_PARITY_NONE) == SP_OK &&
-       sp_set_config_stopbits(c, 1) == SP_OK &&
+       sp_set_config_parity(c, SP_PARITY_NONE) == SP_OK && sp_set_config_stopbits(c, 1) == SP_OK &&
        sp_set_config_flowcontrol(c, SP_FLOWCONTROL_NONE) == SP_OK &&
        sp_set_config(port_, c) == SP_OK;
   if (c) sp_free_config(c);
@@ -88,8 +90,7 @@ SerialPort::SerialPort(const std::string& path, int baud) : path_(path) {
     sp_free_port(port_);
     port_ = nullptr;
     cleanup_link();
-    throw std::runtime_error(path + ": cannot configure " + std::to_string(baud) +
-                             " 8N1: " + why);
+    throw std::runtime_error(path + ": cannot configure " + std::to_string(baud) + " 8N1: " + why);
   }
 }
 
@@ -120,6 +121,8 @@ size_t SerialPort::read_some(uint8_t* buf, size_t cap, unsigned timeout_ms) {
   return static_cast<size_t>(r);
 }
 
-void SerialPort::drain() { sp_drain(port_); }
+void SerialPort::drain() {
+  sp_drain(port_);
+}
 
 }  // namespace tandem::serial

@@ -15,9 +15,9 @@ constexpr size_t kAtDatagramMax = 1024;  // DG p.36
 
 // AT*REF bit-field: bits 18, 20, 22, 24 and 28 are always set (never send 0: it can
 // corrupt the drone's persistent trims).
-constexpr uint32_t kRefBase = 0x11540000u;     // 290717696: land / idle
-constexpr uint32_t kRefTakeoff = 1u << 9;      // 1: take off / keep flying
-constexpr uint32_t kRefEmergency = 1u << 8;    // toggles emergency on its rising edge
+constexpr uint32_t kRefBase = 0x11540000u;   // 290717696: land / idle
+constexpr uint32_t kRefTakeoff = 1u << 9;    // 1: take off / keep flying
+constexpr uint32_t kRefEmergency = 1u << 8;  // toggles emergency on its rising edge
 constexpr uint32_t ref_bits(bool takeoff, bool emergency) {
   return kRefBase | (takeoff ? kRefTakeoff : 0u) | (emergency ? kRefEmergency : 0u);
 }

@@ -41,7 +41,9 @@ constexpr uint16_t kChecksum = 0xFFFF;
 }  // namespace tag
 
 // Bit of `general:navdata_options` that requests option `t` (1 << tag).
-constexpr uint32_t option_bit(uint16_t t) { return t < 32 ? (1u << t) : 0u; }
+constexpr uint32_t option_bit(uint16_t t) {
+  return t < 32 ? (1u << t) : 0u;
+}
 
 // Name of a documented tag ("demo", "raw_measures", ...), or nullptr for an unknown one.
 const char* option_name(uint16_t t);
@@ -80,10 +82,10 @@ struct RawMeasures {
 
 // Option 3: calibrated sensors.
 struct PhysMeasures {
-  float accs_temp = 0;      // accelerometer temperature (sensor units)
-  uint16_t gyro_temp = 0;   // gyro temperature (sensor units)
-  float phys_accs[3] = {};  // accelerations, mg
-  float phys_gyros[3] = {}; // angular rates, deg/s
+  float accs_temp = 0;                                 // accelerometer temperature (sensor units)
+  uint16_t gyro_temp = 0;                              // gyro temperature (sensor units)
+  float phys_accs[3] = {};                             // accelerations, mg
+  float phys_gyros[3] = {};                            // angular rates, deg/s
   uint32_t alim3v3 = 0, vref_epson = 0, vref_idg = 0;  // supply/reference voltages (ADC)
 };
 

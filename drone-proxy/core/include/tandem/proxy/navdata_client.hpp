@@ -32,11 +32,11 @@ const char* to_string(LinkState s);
 struct NavdataStats {
   uint32_t datagrams = 0;
   uint32_t accepted = 0;
-  uint32_t rejected = 0;  // parse errors, all causes
+  uint32_t rejected = 0;                // parse errors, all causes
   uint32_t rejected_by_cause[12] = {};  // indexed by NavdataError
-  uint32_t stale = 0;     // sequence not above the last accepted one
-  uint32_t handshakes = 0;  // times the client (re)started waking the drone
-  uint32_t comwdg = 0;      // packets showing the com-watchdog bit
+  uint32_t stale = 0;                   // sequence not above the last accepted one
+  uint32_t handshakes = 0;              // times the client (re)started waking the drone
+  uint32_t comwdg = 0;                  // packets showing the com-watchdog bit
 };
 
 // One accepted packet, with its reception time and the unwrapped drone clock.

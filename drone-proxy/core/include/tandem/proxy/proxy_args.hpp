@@ -9,16 +9,16 @@
 namespace tandem::proxy {
 
 struct ProxyArgs {
-  std::string serial;              // --serial DEV (required)
-  uint32_t baud = 115200;          // --baud: the drones' debug consoles run at 115200
+  std::string serial;                 // --serial DEV (required)
+  uint32_t baud = 115200;             // --baud: the drones' debug consoles run at 115200
   std::string drone = "192.168.1.1";  // --drone: numeric IPv4 only (no name lookups)
-  uint16_t navdata_port = 5554;    // --navdata-port
-  uint16_t at_port = 5556;         // --at-port
-  std::string config_file;         // --config FILE (key = value)
-  bool rate_given = false;         // --rate overrides the config file
+  uint16_t navdata_port = 5554;       // --navdata-port
+  uint16_t at_port = 5556;            // --at-port
+  std::string config_file;            // --config FILE (key = value)
+  bool rate_given = false;            // --rate overrides the config file
   double rate_hz = 100;
-  bool verbose = false;            // --verbose
-  bool help = false;               // --help
+  bool verbose = false;  // --verbose
+  bool help = false;     // --help
 };
 
 extern const char* const kProxyUsage;

@@ -25,7 +25,7 @@ namespace tandem::proxy {
 
 struct ProxyStats {
   uint32_t navstate_queued = 0;
-  uint32_t navstate_decimated = 0;  // accepted packets not forwarded (rate limit)
+  uint32_t navstate_decimated = 0;      // accepted packets not forwarded (rate limit)
   uint32_t navstate_unconvertible = 0;  // no demo option, or non-finite values
   uint32_t at_datagrams = 0;
   uint32_t at_commands = 0;

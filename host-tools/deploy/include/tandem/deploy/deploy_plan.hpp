@@ -39,8 +39,8 @@ std::string shell_quote(const std::string& s);
 
 // Command line that starts the program in the background and records its pid.
 std::string start_command(const DeployOptions& o, const std::string& serial_device);
-// Commands, in order: stop an earlier instance, rename the uploads into place, chmod, (quiet the kernel console when
-// the port is the drone's console), start.
+// Commands, in order: stop an earlier instance, rename the uploads into place, chmod, (quiet the
+// kernel console when the port is the drone's console), start.
 std::vector<std::string> start_commands(const DeployOptions& o, const std::string& serial_device,
                                         bool console_port);
 // Prints TANDEM_RUNNING when the recorded pid is alive after verify_after_s.

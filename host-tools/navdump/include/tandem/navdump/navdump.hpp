@@ -18,9 +18,9 @@ namespace tandem::navdump {
 
 struct Datagram {
   std::vector<uint8_t> bytes;
-  size_t offset = 0;     // raw files: byte offset in the file
-  double time_s = -1;    // captures: capture time stamp (s since the epoch)
-  size_t frame = 0;      // captures: 1-based capture frame number (of the last fragment)
+  size_t offset = 0;   // raw files: byte offset in the file
+  double time_s = -1;  // captures: capture time stamp (s since the epoch)
+  size_t frame = 0;    // captures: 1-based capture frame number (of the last fragment)
 };
 
 struct Source {

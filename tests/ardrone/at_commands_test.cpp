@@ -53,7 +53,7 @@ TEST_CASE("a batch numbers every command and formats it like the SDK", "[at]") {
   CHECK(seq == 8);
 }
 
-TEST_CASE("a datagram never exceeds 1024 bytes; refused commands keep their number", "[at]") {
+TEST_CASE("a datagram never exceeds 1024 bytes and refused commands keep their number", "[at]") {
   uint32_t seq = 100;
   AtBatch b(&seq);
   size_t added = 0;

@@ -71,7 +71,8 @@ TEST_CASE("deploy plan: version probe, serial device, quoting, autostart hook", 
 }
 
 TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[deploy]") {
-  const std::string dir = test::temp_dir("deploy");
+  test::TempDir tmp("deploy");
+  const std::string dir = tmp.path;
   const std::string root = dir + "/drone", remote = root + "/data/video",
                     boot = root + "/etc/init.d/rcS";
   REQUIRE(::system(("mkdir -p " + remote + " " + root + "/etc/init.d").c_str()) == 0);

@@ -2,7 +2,7 @@
 add_executable(drone_proxy_tests proxy_core_test.cpp)
 target_link_libraries(drone_proxy_tests PRIVATE tandem_proxy_core tandem_drone_sim Catch2::Catch2WithMain)
 tandem_hosted(drone_proxy_tests)
-catch_discover_tests(drone_proxy_tests TEST_PREFIX "host:drone-proxy:" PROPERTIES LABELS host)
+catch_discover_tests(drone_proxy_tests EXTRA_ARGS -w NoTests TEST_PREFIX "host:drone-proxy:" PROPERTIES LABELS host)
 
 # End to end with real processes (emulator + proxy binary + pty). The same test runs the
 # armel binary under qemu-arm -cpu arm926 (label arm).
@@ -12,13 +12,13 @@ target_compile_definitions(drone_proxy_e2e_tests PRIVATE
   TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>" TANDEM_CLI_BIN="$<TARGET_FILE:tandem>")
 add_dependencies(drone_proxy_e2e_tests drone-proxy tandem)
 tandem_hosted(drone_proxy_e2e_tests)
-catch_discover_tests(drone_proxy_e2e_tests TEST_PREFIX "host:drone-proxy:e2e:"
+catch_discover_tests(drone_proxy_e2e_tests EXTRA_ARGS -w NoTests TEST_PREFIX "host:drone-proxy:e2e:"
   PROPERTIES LABELS host TIMEOUT 120)
 if(TANDEM_CROSS)
-  foreach(name "take-off, move, hover, land; serial silence hovers, then lands"
+  foreach(name "take-off move hover and land then serial silence hovers and lands"
                "the proxy re-handshakes when the emulator restarts"
                "bad arguments and an unopenable device give clear errors")
-    add_test(NAME "arm:drone-proxy:e2e:${name}" COMMAND drone_proxy_e2e_tests "${name}")
+    add_test(NAME "arm:drone-proxy:e2e:${name}" COMMAND drone_proxy_e2e_tests -w NoTests "${name}")
     set_tests_properties("arm:drone-proxy:e2e:${name}" PROPERTIES LABELS arm TIMEOUT 180
       ENVIRONMENT "TANDEM_PROXY_CMD=qemu-arm -cpu arm926 ${TANDEM_SUB_ARM}/drone-proxy")
   endforeach()

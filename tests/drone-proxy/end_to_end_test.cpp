@@ -108,7 +108,8 @@ msg::Command command(msg::CommandMode m, double roll = 0, double pitch = 0) {
 }
 
 struct Rig {
-  std::string dir = test::temp_dir("e2e");
+  test::TempDir tmp{"e2e"};
+  std::string dir = tmp.path;
   Pty pty;
   std::unique_ptr<Process> sim, proxy;
   std::string nav_port, at_port;
@@ -150,7 +151,7 @@ struct Rig {
 
 }  // namespace
 
-TEST_CASE("take-off, move, hover, land; serial silence hovers, then lands", "[e2e]") {
+TEST_CASE("take-off move hover and land then serial silence hovers and lands", "[e2e]") {
   Rig rig;
   rig.start_sim();
   rig.start_proxy();
@@ -228,7 +229,6 @@ TEST_CASE("the proxy re-handshakes when the emulator restarts", "[e2e]") {
 }
 
 TEST_CASE("bad arguments and an unopenable device give clear errors", "[e2e]") {
-  const std::string dir = test::temp_dir("args");
   struct Case {
     std::vector<std::string> args;
     std::string message;

@@ -193,7 +193,8 @@ TEST_CASE("a silent drone is woken again until it answers", "[proxy]") {
   CHECK(loop.proxy().navdata().state() == proxy::LinkState::Streaming);
 }
 
-TEST_CASE("full navdata at 200 Hz is decimated to 100 Hz; every packet with rate 0", "[proxy]") {
+TEST_CASE("full navdata at 200 Hz is decimated to 100 Hz, or forwarded whole with rate 0",
+          "[proxy]") {
   for (double rate : {100.0, 0.0}) {
     proxy::ProxyConfig pc;
     pc.navdata_demo = false;

@@ -193,7 +193,8 @@ TEST_CASE("watchdogs: 50 ms sets bit 30, 2 s is com lost: land, stop navdata", "
   CHECK((b.last().state & st::kComLost) == 0);
 }
 
-TEST_CASE("a 2.0 ignores user-category CONFIG without CONFIG_IDS; a 1.0 does not", "[drone-sim]") {
+TEST_CASE("a 2.0 ignores user-category CONFIG without CONFIG_IDS but a 1.0 does not",
+          "[drone-sim]") {
   for (int version : {2, 1}) {
     sim::EmulatorConfig c;
     c.drone_version = version;
@@ -210,7 +211,7 @@ TEST_CASE("a 2.0 ignores user-category CONFIG without CONFIG_IDS; a 1.0 does not
   }
 }
 
-TEST_CASE("emergency bit 8 cuts the motors; state bit 31 shows it", "[drone-sim]") {
+TEST_CASE("emergency bit 8 cuts the motors and state bit 31 shows it", "[drone-sim]") {
   Bench b;
   b.wake();
   b.config("general:navdata_demo", "TRUE");

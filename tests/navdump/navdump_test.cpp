@@ -231,7 +231,8 @@ TEST_CASE("pcap: fragments reassembled, only navdata from port 5554, damage repo
     frames.push_back(f);
   for (auto& f : udp_frames(demo_packet(6), 5554, 40000, 5, ethernet()))
     frames.push_back(f);  // cut short below
-  const std::string dir = test::temp_dir("navdump");
+  test::TempDir tmp("navdump");
+  const std::string dir = tmp.path;
   write_file(dir + "/cap.pcap", pcap(frames, true));
   const auto s = navdump::read_source(dir + "/cap.pcap", 5554);
   CHECK(s.is_capture);
@@ -251,7 +252,8 @@ TEST_CASE("pcap: fragments reassembled, only navdata from port 5554, damage repo
 }
 
 TEST_CASE("tandem navdump: bad inputs named, exit 1, every good packet printed", "[navdump]") {
-  const std::string dir = test::temp_dir("navdump-cli");
+  test::TempDir tmp("navdump-cli");
+  const std::string dir = tmp.path;
   write_file(dir + "/good.bin", fixture());
   Bytes bad = demo_packet(3);
   bad[20] ^= 1;

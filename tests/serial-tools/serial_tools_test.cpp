@@ -89,7 +89,8 @@ TEST_CASE("tandem send writes Command frames at the requested rate", "[serial-to
   Pty pty;
   std::string out;
   // Through a symlink, as with socat's link= option.
-  const std::string dir = test::temp_dir("send");
+  test::TempDir tmp("send");
+  const std::string dir = tmp.path;
   const std::string link = dir + "/ttyDRONE";
   REQUIRE(::symlink(pty.path.c_str(), link.c_str()) == 0);
   const int rc = test::run_command({TANDEM_CLI_BIN, "send", "--serial", link, "move", "--roll",
@@ -123,7 +124,8 @@ TEST_CASE("tandem send writes Command frames at the requested rate", "[serial-to
 
 TEST_CASE("tandem monitor prints one line per frame and the error counters", "[serial-tools]") {
   Pty pty;
-  const std::string dir = test::temp_dir("monitor");
+  test::TempDir tmp("monitor");
+  const std::string dir = tmp.path;
   test::Process mon({TANDEM_CLI_BIN, "monitor", "--serial", pty.path, "--count", "6", "--duration",
                      "20", "--stats-every", "0"},
                     dir + "/out.txt", {kShim});

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -47,6 +48,18 @@ inline std::string temp_dir(const std::string& tag) {
   if (!::mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
   return t;
 }
+
+// Removes a temporary directory tree when it goes out of scope.
+struct TempDir {
+  explicit TempDir(const std::string& tag) : path(temp_dir(tag)) {}
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string path;
+};
 
 class Process {
  public:

@@ -239,6 +239,8 @@ TEST_CASE("bad arguments and an unopenable device give clear errors", "[e2e]") {
       {{"--serial", "/dev/null", "--drone", "drone.local"}, "not a numeric IPv4 address"},
       {{"--drone", "127.0.0.1"}, "--serial DEV is required"},
       {{"--serial", "/dev/null", "--baud", "1234"}, "unsupported --baud"},
+      {{"--serial", "/dev/null", "--config", "/nonexistent/proxy.conf"},
+       "cannot read config /nonexistent/proxy.conf"},
   };
   for (const Case& c : cases) {
     auto cmd = proxy_command();
@@ -248,6 +250,23 @@ TEST_CASE("bad arguments and an unopenable device give clear errors", "[e2e]") {
     CAPTURE(out);
     CHECK(status == 2);
     CHECK(out.find(c.message) != std::string::npos);
+  }
+  // A config file with a bad line: named with its line number, nothing started.
+  test::TempDir tmp("args");
+  const std::string conf = tmp.path + "/proxy.conf";
+  {
+    std::ofstream f(conf);
+    f << "rate = 50\nmax_roll = 2\n";
+  }
+  {
+    auto cmd = proxy_command();
+    for (const std::string& a :
+         {std::string("--serial"), std::string("/dev/null"), std::string("--config"), conf})
+      cmd.push_back(a);
+    std::string out;
+    CHECK(test::run_command(cmd, &out, 30) == 2);
+    CHECK(out.find("bad configuration: max_roll/max_pitch/max_gaz/max_yaw must be in [0, 1]") !=
+          std::string::npos);
   }
   auto cmd = proxy_command();
   cmd.push_back("--help");

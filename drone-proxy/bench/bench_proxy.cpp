@@ -317,7 +317,16 @@ double core_cpu_us_per_packet(size_t packets) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string binary = argc > 1 ? argv[1] : TANDEM_PROXY_BIN;
+  // bench_proxy [BINARY] [--quick]: --quick runs the baseline and A only.
+  std::string binary = TANDEM_PROXY_BIN;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else {
+      binary = argv[i];
+    }
+  }
   std::ifstream in(TANDEM_FIXTURE, std::ios::binary);
   g_fixture.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   if (g_fixture.size() != 2120) {
@@ -347,6 +356,7 @@ int main(int argc, char** argv) {
   std::printf("   peak RSS %ld KiB (%.2f MiB)\n", a.max_rss_kb,
               static_cast<double>(a.max_rss_kb) / 1024);
 
+  if (quick) return 0;
   RunResult b = run_proxy(binary, 100000, 2000, "0");
   const double b50 = b.latency_us.pct(0.5), b99 = b.latency_us.pct(0.99);
   std::printf("B  100000 packets @ 2 kHz, --rate 0: %zu NavState of %zu\n", b.received, b.sent);

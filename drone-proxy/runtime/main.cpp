@@ -211,11 +211,11 @@ int main(int argc, char** argv) {
       die(std::string("poll: ") + std::strerror(errno));
     now = monotonic_us();
     if (fds[0].revents & (POLLIN | POLLERR)) {
-      ssize_t n;
-      while ((n = ::recv(nav, buf, sizeof buf, 0)) >= 0 || errno == ECONNREFUSED) {
-        if (n > 0) core.on_navdata_datagram(now, buf, static_cast<size_t>(n));
-        if (n < 0) continue;  // ICMP port unreachable: the drone is not (yet) there
-      }
+      // One datagram per wake-up: a further one makes poll() return at once, and the
+      // common case (one pending) saves the recv() that would only say EAGAIN.
+      // ECONNREFUSED is an ICMP port unreachable: the drone is not (yet) there.
+      const ssize_t n = ::recv(nav, buf, sizeof buf, 0);
+      if (n > 0) core.on_navdata_datagram(now, buf, static_cast<size_t>(n));
     }
     if (fds[1].revents & (POLLIN | POLLERR)) {
       // Nothing is expected on the AT socket; drain datagrams and pending ICMP errors.

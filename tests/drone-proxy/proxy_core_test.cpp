@@ -2,6 +2,7 @@
 // Command -> AT, failsafe timings, re-handshake; and its parts on crafted input.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "closed_loop.hpp"
@@ -211,6 +212,33 @@ TEST_CASE("full navdata at 200 Hz is decimated to 100 Hz, or forwarded whole wit
     CHECK(pkt_hz == Approx(200).margin(2));
     CHECK(nav_hz == Approx(rate > 0 ? 100 : 200).margin(2));
   }
+}
+
+TEST_CASE("decimation keeps 100 Hz on average with jittered and bunched 200 Hz input", "[proxy]") {
+  proxy::ProxyConfig pc;
+  proxy::ProxyCore core(pc, 0);
+  std::mt19937 rng(42);
+  std::uniform_int_distribution<int> jitter(0, 4000);  // us, up to 80 % of the period
+  size_t frames = 0;
+  const int n = 4000;
+  for (int k = 1; k <= n; ++k) {
+    // Every 50th packet is held back and arrives together with the next one.
+    const uint64_t t = 1000000 + static_cast<uint64_t>(k) * 5000 +
+                       static_cast<uint64_t>(k % 50 == 0 ? 4999 : jitter(rng));
+    ardrone::NavdataWriter w(0, static_cast<uint32_t>(k), 1);
+    w.demo({});
+    w.time(ardrone::TimeOption::from_us(t));
+    const auto p = w.finish();
+    core.on_navdata_datagram(t, p.data(), p.size());
+    size_t len = 0;
+    while (core.serial_out().peek(&len)) {
+      uint64_t rx = 0;
+      frames += core.serial_out().consume(len, &rx) ? 1 : 0;
+    }
+  }
+  CHECK(frames >= n / 2 * 97 / 100);
+  CHECK(frames <= n / 2 + 1);
+  CHECK(core.stats().navstate_decimated == n - frames);
 }
 
 TEST_CASE("commanded values are clamped to the configured limits", "[proxy]") {

@@ -49,12 +49,18 @@ void ProxyCore::forward(const AcceptedNavdata& a) {
     ++stats_.navstate_unconvertible;
     return;
   }
-  // Decimate to the configured rate; 10 % slack so jittery 200 Hz input gives an even
-  // 100 Hz rather than dropping to every third packet.
-  if (min_forward_interval_us_ > 0 && have_forwarded_ &&
-      a.rx_us - last_forward_rx_us_ < min_forward_interval_us_ * 9 / 10) {
-    ++stats_.navstate_decimated;
-    return;
+  // Decimate to the configured rate on a fixed schedule (due times advance by the
+  // interval, not from the last reception), with 10 % slack: jittery or bunched 200 Hz
+  // input still gives 100 Hz on average instead of dropping to every third packet.
+  if (min_forward_interval_us_ > 0) {
+    const uint64_t slack = min_forward_interval_us_ / 10;
+    if (have_forwarded_ && a.rx_us + slack < next_forward_us_) {
+      ++stats_.navstate_decimated;
+      return;
+    }
+    const bool on_schedule =
+        have_forwarded_ && a.rx_us < next_forward_us_ + min_forward_interval_us_;
+    next_forward_us_ = (on_schedule ? next_forward_us_ : a.rx_us) + min_forward_interval_us_;
   }
   msg::NavState nav;
   const uint64_t t = a.has_drone_time ? a.drone_time_us : a.rx_us;
@@ -68,7 +74,6 @@ void ProxyCore::forward(const AcceptedNavdata& a) {
   if (n == 0) return;
   serial_.push_navstate(frame, n, a.rx_us);
   have_forwarded_ = true;
-  last_forward_rx_us_ = a.rx_us;
   ++stats_.navstate_queued;
 }
 

@@ -76,7 +76,7 @@ class ProxyCore {
   std::deque<std::string> at_out_;
   uint64_t next_heartbeat_us_;
   bool have_forwarded_ = false;
-  uint64_t last_forward_rx_us_ = 0;
+  uint64_t next_forward_us_ = 0;  // when the next NavState is due (rate limit)
   uint64_t min_forward_interval_us_ = 0;
   std::vector<std::string> log_;
   ProxyStats stats_;

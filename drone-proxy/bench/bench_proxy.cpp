@@ -193,7 +193,16 @@ RunResult run_proxy(const std::string& binary, size_t packets, double hz, const 
   ::kill(pid, SIGTERM);
   int status;
   rusage ru{};
-  ::wait4(pid, &status, 0, &ru);
+  // A proxy that ignores SIGTERM for 5 s is killed (its figures are then incomplete).
+  const double give_up = now_us() + 5e6;
+  while (::wait4(pid, &status, WNOHANG, &ru) == 0) {
+    if (now_us() > give_up) {
+      ::kill(pid, SIGKILL);
+      ::wait4(pid, &status, 0, &ru);
+      break;
+    }
+    ::usleep(10000);
+  }
   r.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
             static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
   r.max_rss_kb = ru.ru_maxrss;

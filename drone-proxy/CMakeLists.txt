@@ -1,2 +1,7 @@
 # drone-proxy: runs on both AR.Drones (static armel) and natively for tests.
 add_subdirectory(ardrone)
+add_subdirectory(core)
+add_subdirectory(runtime)
+if(TANDEM_TARGET STREQUAL "host")
+  add_subdirectory(bench)
+endif()

@@ -4,11 +4,18 @@
 #include "verbs.hpp"
 
 namespace {
-// In the order `tandem --help` lists them.
+// In the order `tandem --help` lists them; one verb per line.
+// clang-format off
 constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_protocol,
     tandem::cli::add_avr_run,
+    tandem::cli::add_drone_sim,
+    tandem::cli::add_navdump,
+    tandem::cli::add_send,
+    tandem::cli::add_monitor,
+    tandem::cli::add_deploy,
 };
+// clang-format on
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -1,4 +1,15 @@
 # Host test tree. Tests are labelled host, avr or arm; names carry the same prefix.
+
+# Registers every Catch2 case of `tgt` as a ctest test named <prefix><case>, label host
+# (extra test PROPERTIES may follow). -w NoTests makes a case whose name ctest cannot
+# pass back to Catch (e.g. one with ';') fail instead of silently running nothing.
+function(tandem_catch_tests tgt prefix)
+  set(props LABELS host)
+  if(ARGN)
+    list(APPEND props ${ARGN})
+  endif()
+  catch_discover_tests(${tgt} EXTRA_ARGS -w NoTests TEST_PREFIX "${prefix}" PROPERTIES ${props})
+endfunction()
 add_subdirectory(common)
 add_subdirectory(camera)
 add_subdirectory(geometry)

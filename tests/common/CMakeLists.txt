@@ -14,7 +14,7 @@ add_executable(common_tests fixed_test.cpp fixmath_test.cpp frame_test.cpp messa
 target_link_libraries(common_tests PRIVATE tandem_common tandem_protocol_tools Catch2::Catch2WithMain)
 target_compile_definitions(common_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tandem_hosted(common_tests)
-catch_discover_tests(common_tests TEST_PREFIX "host:common:" PROPERTIES LABELS host)
+tandem_catch_tests(common_tests "host:common:")
 
 # The same decoder and codec tests with AddressSanitizer and UBSan: out-of-bounds
 # reads or overflow UB anywhere in common/ fail the run.

@@ -5,4 +5,4 @@ target_compile_definitions(deploy_tests PRIVATE TANDEM_CLI_BIN="$<TARGET_FILE:ta
   TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>" TANDEM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(deploy_tests tandem drone-proxy)
 tandem_hosted(deploy_tests)
-catch_discover_tests(deploy_tests EXTRA_ARGS -w NoTests TEST_PREFIX "host:deploy:" PROPERTIES LABELS host TIMEOUT 120)
+tandem_catch_tests(deploy_tests "host:deploy:" TIMEOUT 120)

@@ -30,7 +30,7 @@ DroneModel flying(uint64_t seed = 1) {
 }
 }  // namespace
 
-TEST_CASE("take-off climbs to the take-off height and hovers; landing comes down",
+TEST_CASE("take-off climbs to the take-off height and hovers, landing comes down",
           "[drone-model]") {
   DroneModel d;
   CHECK(d.truth().phase == FlightPhase::Landed);
@@ -116,7 +116,8 @@ TEST_CASE("at yaw +90 deg, nose-down flight goes to world +y (right of the start
   CHECK(std::fabs(t.demo.vy_mm_s) < 300);
 }
 
-TEST_CASE("emergency cuts the motors; a second toggle on the ground clears it", "[drone-model]") {
+TEST_CASE("emergency cuts the motors and a second toggle on the ground clears it",
+          "[drone-model]") {
   DroneModel d = flying();
   d.set_ref(true, true);
   run(d, 0.05);
@@ -129,7 +130,7 @@ TEST_CASE("emergency cuts the motors; a second toggle on the ground clears it", 
   CHECK(d.truth().phase == FlightPhase::Landed);
 }
 
-TEST_CASE("link loss lands; low battery is flagged; critical battery lands", "[drone-model]") {
+TEST_CASE("link loss lands, low battery is flagged, critical battery lands", "[drone-model]") {
   DroneModel d = flying();
   d.command_link_lost();
   run(d, 3);
@@ -145,7 +146,7 @@ TEST_CASE("link loss lands; low battery is flagged; critical battery lands", "[d
   CHECK(e.truth().phase == FlightPhase::Landed);  // landed by itself at 5 %
 }
 
-TEST_CASE("reported odometry: noise, bounded bias, yaw drift; deterministic per seed",
+TEST_CASE("reported odometry: noise, bounded bias, yaw drift, deterministic per seed",
           "[drone-model]") {
   DroneModel d = flying(7);
   double sum = 0, sum2 = 0;

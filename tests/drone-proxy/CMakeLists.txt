@@ -2,7 +2,7 @@
 add_executable(drone_proxy_tests proxy_core_test.cpp)
 target_link_libraries(drone_proxy_tests PRIVATE tandem_proxy_core tandem_drone_sim Catch2::Catch2WithMain)
 tandem_hosted(drone_proxy_tests)
-catch_discover_tests(drone_proxy_tests EXTRA_ARGS -w NoTests TEST_PREFIX "host:drone-proxy:" PROPERTIES LABELS host)
+tandem_catch_tests(drone_proxy_tests "host:drone-proxy:")
 
 # End to end with real processes (emulator + proxy binary + pty). The same test runs the
 # armel binary under qemu-arm -cpu arm926 (label arm).
@@ -12,8 +12,7 @@ target_compile_definitions(drone_proxy_e2e_tests PRIVATE
   TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>" TANDEM_CLI_BIN="$<TARGET_FILE:tandem>")
 add_dependencies(drone_proxy_e2e_tests drone-proxy tandem)
 tandem_hosted(drone_proxy_e2e_tests)
-catch_discover_tests(drone_proxy_e2e_tests EXTRA_ARGS -w NoTests TEST_PREFIX "host:drone-proxy:e2e:"
-  PROPERTIES LABELS host TIMEOUT 120)
+tandem_catch_tests(drone_proxy_e2e_tests "host:drone-proxy:e2e:" TIMEOUT 120)
 if(TANDEM_CROSS)
   foreach(name "take-off move hover and land then serial silence hovers and lands"
                "the proxy re-handshakes when the emulator restarts"

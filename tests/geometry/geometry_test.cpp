@@ -44,16 +44,16 @@ TEST_CASE("shipped pattern.yaml and mount.yaml equal the defaults", "[geometry]"
   CHECK(d.middle.x() == Approx(0.10));
 }
 
-TEST_CASE("frames are right-handed; the paper's frame is the mirror in z", "[geometry]") {
+TEST_CASE("frames are right-handed and the paper's frame is the mirror in z", "[geometry]") {
   CHECK(MarkerPattern::default_leader_from_pattern().linear().determinant() == Approx(1.0));
   CHECK(CameraMount::paper_vertical().body_from_camera.linear().determinant() == Approx(1.0));
   // Pattern x points to the leader's back, z up (body FRD).
-  const auto& r = MarkerPattern::default_leader_from_pattern().linear();
+  const Eigen::Matrix3d r = MarkerPattern::default_leader_from_pattern().linear();
   CHECK(r.col(0).isApprox(Eigen::Vector3d(-1, 0, 0)));
   CHECK(r.col(2).isApprox(Eigen::Vector3d(0, 0, -1)));
   CHECK(pattern_to_paper({1, 2, 3}) == Eigen::Vector3d(1, 2, -3));
   // Rolled camera: the leader's left/right spread lands on the image y axis.
-  const auto& c = CameraMount::paper_vertical().body_from_camera.linear();
+  const Eigen::Matrix3d c = CameraMount::paper_vertical().body_from_camera.linear();
   CHECK(std::abs(c.transpose().row(1).dot(Eigen::Vector3d(0, 1, 0))) == Approx(1.0));
 }
 

@@ -4,4 +4,4 @@ target_compile_definitions(navdump_tests PRIVATE TANDEM_FIXTURE_DIR="${PROJECT_S
   TANDEM_CLI_BIN="$<TARGET_FILE:tandem>")
 add_dependencies(navdump_tests tandem)
 tandem_hosted(navdump_tests)
-catch_discover_tests(navdump_tests EXTRA_ARGS -w NoTests TEST_PREFIX "host:navdump:" PROPERTIES LABELS host)
+tandem_catch_tests(navdump_tests "host:navdump:")

@@ -3,4 +3,4 @@ add_executable(pose_tests
   relative_pose_test.cpp pose_estimator_test.cpp)
 target_link_libraries(pose_tests PRIVATE tandem_pose tandem_pose_synthetic Catch2::Catch2WithMain)
 tandem_hosted(pose_tests)
-catch_discover_tests(pose_tests TEST_PREFIX "host:pose:" PROPERTIES LABELS host)
+tandem_catch_tests(pose_tests "host:pose:")

@@ -8,4 +8,4 @@ target_compile_definitions(serial_tools_tests PRIVATE TANDEM_CLI_BIN="$<TARGET_F
   TANDEM_PTY_SHIM="$<TARGET_FILE:tandem_pty_ioctl_shim>")
 add_dependencies(serial_tools_tests tandem tandem_pty_ioctl_shim)
 tandem_hosted(serial_tools_tests)
-catch_discover_tests(serial_tools_tests EXTRA_ARGS -w NoTests TEST_PREFIX "host:serial-tools:" PROPERTIES LABELS host)
+tandem_catch_tests(serial_tools_tests "host:serial-tools:")

@@ -109,7 +109,7 @@ void DroneModel::substep(double h) {
     case FlightPhase::TakingOff:
       if (!takeoff_bit_) {
         enter(FlightPhase::Landing);
-      } else if (s.altitude_m >= c.takeoff_height_m) {
+      } else if (s.altitude_m >= c.takeoff_height_m - 0.02) {
         enter(FlightPhase::Flying);
       }
       break;
@@ -161,7 +161,10 @@ void DroneModel::substep(double h) {
       pitch_cmd =
           std::clamp(c.hover_gain_rad_per_m_s * u, -c.euler_angle_max_rad, c.euler_angle_max_rad);
     }
-    if (s.phase == FlightPhase::TakingOff) vz_cmd = c.takeoff_climb_m_s;
+    // The automatic take-off slows down as it nears its height instead of overshooting.
+    if (s.phase == FlightPhase::TakingOff) {
+      vz_cmd = std::min(c.takeoff_climb_m_s, 2.5 * (c.takeoff_height_m - s.altitude_m) + 0.05);
+    }
     if (s.phase == FlightPhase::Landing) vz_cmd = -c.landing_descent_m_s;
     // Approach altitude_max smoothly (the drone's altitude loop does not overshoot it).
     vz_cmd = std::min(vz_cmd, 2.0 * (c.altitude_max_m - s.altitude_m));

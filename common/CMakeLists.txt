@@ -6,6 +6,11 @@ target_include_directories(tandem_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 tandem_freestanding(tandem_common)
 tandem_warnings(tandem_common)
 target_compile_options(tandem_common PRIVATE -Wconversion -Wsign-conversion)
+if(TANDEM_TARGET STREQUAL "avr")
+  # One section per function and object, so firmware links (--gc-sections) keep only
+  # what they call.
+  target_compile_options(tandem_common PRIVATE -ffunction-sections -fdata-sections -mcall-prologues)
+endif()
 
 # Every public header must compile on its own (self-contained), on every target.
 file(GLOB TANDEM_COMMON_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tandem/*.hpp)

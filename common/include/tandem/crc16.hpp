@@ -10,9 +10,10 @@ namespace tandem {
 
 constexpr uint16_t kCrc16Init = 0xFFFFu;
 
-// One byte, table-free (no RAM table on the AVR). `unsigned` is at least 16 bits on
-// every target, so the shifts are well defined where `int` is 16 bits.
-inline uint16_t crc16_update(uint16_t crc, uint8_t byte) {
+// One byte, table-free (no RAM table on the AVR); constexpr so that tables can be hashed
+// at compile time. `unsigned` is at least 16 bits on every target, so the shifts are
+// well defined where `int` is 16 bits.
+constexpr uint16_t crc16_update(uint16_t crc, uint8_t byte) {
   unsigned x = ((static_cast<unsigned>(crc) >> 8) ^ byte) & 0xFFu;
   x ^= x >> 4;
   return static_cast<uint16_t>((static_cast<unsigned>(crc) << 8) ^ (x << 12) ^ (x << 5) ^ x);

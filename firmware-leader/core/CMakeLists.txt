@@ -1,0 +1,41 @@
+# The leader's logic: odometry, trajectories, control, mission, parameters, and the
+# application that ties them to the protocol. Freestanding C++14 with no I/O; the host
+# build is what the unit tests (tests/leader) use.
+add_library(tandem_leader_core STATIC
+  src/angles.cpp
+  src/arith.cpp
+  src/controller.cpp
+  src/leader.cpp
+  src/mission.cpp
+  src/motion_profile.cpp
+  src/odometry.cpp
+  src/params.cpp
+  src/trajectory.cpp
+  src/waypoint_list.cpp
+)
+if(TANDEM_TARGET STREQUAL "host")
+  target_sources(tandem_leader_core PRIVATE src/param_info.cpp)  # names: host tools only
+endif()
+target_include_directories(tandem_leader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tandem_leader_core PUBLIC tandem_common)
+tandem_freestanding(tandem_leader_core)
+tandem_warnings(tandem_leader_core)
+if(TANDEM_TARGET STREQUAL "avr")
+  # Sections for --gc-sections; shared prologue/epilogue routines save ~6 % of flash.
+  target_compile_options(tandem_leader_core PRIVATE -ffunction-sections -fdata-sections
+                                                    -mcall-prologues -mrelax)
+endif()
+
+# Every public header compiles on its own, on every target.
+file(GLOB leader_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tandem/leader/*.hpp)
+set(header_check_sources)
+foreach(h ${leader_headers})
+  get_filename_component(name ${h} NAME_WE)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+  file(CONFIGURE OUTPUT ${src} CONTENT "#include \"tandem/leader/${name}.hpp\"\n#include \"tandem/leader/${name}.hpp\"\n")
+  list(APPEND header_check_sources ${src})
+endforeach()
+add_library(tandem_leader_header_check OBJECT ${header_check_sources})
+target_link_libraries(tandem_leader_header_check PRIVATE tandem_leader_core)
+tandem_freestanding(tandem_leader_header_check)
+tandem_warnings(tandem_leader_header_check)

@@ -1,0 +1,1 @@
+# (firmware-in-the-loop rig: below)

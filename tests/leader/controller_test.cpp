@@ -1,0 +1,120 @@
+// Tracking controller: AR.Drone signs (tilt = acceleration; pitch nose-down flies
+// forward, roll right flies right), the world->body rotation at several yaws, shortest-
+// angle yaw, altitude hold, feed-forward, and the output clamps.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tandem/leader/angles.hpp"
+#include "tandem/leader/controller.hpp"
+#include "test_params.hpp"
+
+using namespace tandem;
+using namespace tandem::leader;
+using test::params;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Setpoint setpoint(double x_mm, double y_mm, int alt_mm = 1000, double yaw_rad = 0) {
+  Setpoint s;
+  s.x = MillimetresQ8::from_raw(static_cast<int32_t>(std::lround(x_mm * 256)));
+  s.y = MillimetresQ8::from_raw(static_cast<int32_t>(std::lround(y_mm * 256)));
+  s.alt = Millimetres16::from_raw(static_cast<int16_t>(alt_mm));
+  s.yaw = angle_from_mrad(static_cast<int16_t>(std::lround(yaw_rad * 1000)));
+  return s;
+}
+Estimate at(double yaw_rad, int alt_mm = 1000) {
+  Estimate e;
+  e.yaw = angle_from_mrad(static_cast<int16_t>(std::lround(yaw_rad * 1000)));
+  e.alt = Millimetres16::from_raw(static_cast<int16_t>(alt_mm));
+  return e;
+}
+double frac(CmdFraction f) {
+  return f.raw() / 32768.0;
+}
+}  // namespace
+
+TEST_CASE("controller: position error -> tilt towards the setpoint, at any yaw", "[controller]") {
+  const Params p = params({{ParamId::PosKp, 1000},
+                           {ParamId::PosKd, 0},
+                           {ParamId::FfDrag, 0},
+                           {ParamId::TiltLimitPct, 100}});
+  // 0.5 m error * 1/s^2 = 500 mm/s^2; full tilt is g * 0.209 rad = 2049 mm/s^2.
+  const double k = 500.0 / (9807.0 * 209 / 1000);
+  struct Case {
+    double yaw_deg, ex, ey, roll, pitch;  // world error (mm) -> expected fractions
+  };
+  const Case cases[] = {
+      {0, 500, 0, 0, -k},   // ahead: nose down
+      {0, 0, 500, k, 0},    // to the right: roll right
+      {0, -500, 0, 0, k},   // behind: nose up
+      {90, 500, 0, -k, 0},  // facing +y, +x is on the left
+      {90, 0, 500, 0, -k},  // facing +y, +y is ahead
+      {180, 500, 0, 0, k},  // facing -x, +x is behind
+      {-90, 500, 0, k, 0},  // facing -y, +x is on the right
+      {45, 500, 500, 0, -k * std::sqrt(2.0)},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.yaw_deg, c.ex, c.ey);
+    const ControlOutput o = control(setpoint(c.ex, c.ey), at(c.yaw_deg * kPi / 180), p);
+    CHECK(frac(o.roll) == Approx(c.roll).margin(2e-3));
+    CHECK(frac(o.pitch) == Approx(c.pitch).margin(2e-3));
+    CHECK(o.gaz.raw() == 0);
+  }
+}
+
+TEST_CASE("controller: velocity and acceleration feed-forward, damping", "[controller]") {
+  const Params p = params({{ParamId::PosKp, 0},
+                           {ParamId::PosKd, 2000},
+                           {ParamId::FfDrag, 500},
+                           {ParamId::TiltLimitPct, 100}});
+  const double full = 9807.0 * 209 / 1000;
+  Setpoint s = setpoint(0, 0);
+  s.vy = MmPerS16::from_raw(400);
+  s.ay = MmPerS2_16::from_raw(300);
+  Estimate e = at(0);
+  // On the setpoint's velocity: only feed-forward, 300 + 0.5 * 400 = 500 mm/s^2 right.
+  e.vy = MmPerS16::from_raw(400);
+  CHECK(frac(control(s, e, p).roll) == Approx(500 / full).margin(1e-3));
+  // Standing still: + Kd * 400 mm/s = 800 more.
+  e.vy = MmPerS16::from_raw(0);
+  CHECK(frac(control(s, e, p).roll) == Approx(1300 / full).margin(1e-3));
+  // Moving too fast forward with no setpoint velocity: braking = nose up.
+  Setpoint still = setpoint(0, 0);
+  Estimate fast = at(0);
+  fast.vx = MmPerS16::from_raw(500);
+  CHECK(frac(control(still, fast, p).pitch) == Approx(1000 / full).margin(1e-3));
+}
+
+TEST_CASE("controller: outputs clamped to the configured limits", "[controller]") {
+  const Params p =
+      params({{ParamId::TiltLimitPct, 40}, {ParamId::YawLimitPct, 30}, {ParamId::GazLimitPct, 50}});
+  for (double yaw : {0.0, 0.7, 2.0, -2.5}) {
+    const ControlOutput o = control(setpoint(20000, -15000, 2500, yaw + 3), at(yaw, 0), p);
+    CHECK(std::fabs(frac(o.roll)) <= 0.40 + 1e-4);
+    CHECK(std::fabs(frac(o.pitch)) <= 0.40 + 1e-4);
+    CHECK(std::fabs(frac(o.yaw_rate)) <= 0.30 + 1e-4);
+    CHECK(frac(o.gaz) == Approx(0.50).margin(1e-4));
+    CHECK(std::hypot(frac(o.roll), frac(o.pitch)) > 0.39);  // saturated, not zero
+  }
+}
+
+TEST_CASE("controller: yaw takes the shortest turn; altitude hold", "[controller]") {
+  const Params p = params({{ParamId::YawKp, 1000},
+                           {ParamId::YawLimitPct, 100},
+                           {ParamId::AltKp, 1000},
+                           {ParamId::GazLimitPct, 100}});
+  // Setpoint 170 deg, estimate -170 deg: 20 deg counter-clockwise, not 340 clockwise.
+  ControlOutput o = control(setpoint(0, 0, 1000, 170 * kPi / 180), at(-170 * kPi / 180), p);
+  CHECK(frac(o.yaw_rate) == Approx(-349.0 / 1745).margin(2e-3));
+  o = control(setpoint(0, 0, 1000, -170 * kPi / 180), at(170 * kPi / 180), p);
+  CHECK(frac(o.yaw_rate) == Approx(349.0 / 1745).margin(2e-3));
+  // Yaw-rate feed-forward adds directly.
+  Setpoint s = setpoint(0, 0);
+  s.yaw_rate = MradPerS16::from_raw(500);
+  CHECK(frac(control(s, at(0), p).yaw_rate) == Approx(500.0 / 1745).margin(2e-3));
+  // 300 mm low: climb at 300 mm/s of 700.
+  CHECK(frac(control(setpoint(0, 0, 1000), at(0, 700), p).gaz) == Approx(300.0 / 700).margin(2e-3));
+  CHECK(frac(control(setpoint(0, 0, 1000), at(0, 1200), p).gaz) ==
+        Approx(-200.0 / 700).margin(2e-3));
+}

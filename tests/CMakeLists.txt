@@ -6,6 +6,7 @@ add_subdirectory(drone-model)
 add_subdirectory(leader)
 if(TANDEM_CROSS)
   add_subdirectory(cross)
+  add_subdirectory(firmware)
 endif()
 
 # One style everywhere: every C/C++ source is clang-formatted with .clang-format.

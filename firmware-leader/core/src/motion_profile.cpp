@@ -36,7 +36,7 @@ bool MotionProfile::plan(uint32_t length_q8, uint16_t speed_mm_s, uint16_t accel
   // Tc = rest / V: rest [Q8 mm] * 1e6 / (256 V) = rest * 15625 / (4 V), as a multiply by
   // 15625 * 2^14 / V (relative error below 1e-5; the distance covered is computed back
   // from Tc, so the profile stays exactly continuous).
-  const uint32_t cruise_us = umul_shift(rest, (15625u << 14) / v, 16);
+  const uint32_t cruise_us = umul_shift(rest, (15625ul << 14) / v, 16);
   if (cruise_us > 0x7FFFFFFFu - 2u * ramp_us) return false;
   ramp_us_ = ramp_us;
   cruise_us_ = cruise_us;

@@ -36,7 +36,9 @@ bool Trajectory::segment(uint8_t i, MotionProfile* m, int16_t* d) const {
   uint32_t sq = 0;
   for (uint8_t k = 0; k < 3; ++k)
     sq += static_cast<uint32_t>(static_cast<int32_t>(d[k]) * d[k]);
-  return m->plan(isqrt32(sq) << 8, to.speed_mm_s != 0 ? to.speed_mm_s : speed_mm_s_, accel_mm_s2_);
+  return m->plan(static_cast<uint32_t>(isqrt32(sq))
+                     << 8,  // 32-bit shift: int is 16 bits on the AVR
+                 to.speed_mm_s != 0 ? to.speed_mm_s : speed_mm_s_, accel_mm_s2_);
 }
 
 PlanResult Trajectory::plan(const Params& p, const WaypointList* waypoints) {

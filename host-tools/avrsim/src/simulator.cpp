@@ -1,11 +1,15 @@
 #include "tandem/avrsim/simulator.hpp"
 
+#include <elf.h>
+
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 extern "C" {
 #include <simavr/avr_eeprom.h>
+#include <simavr/avr_ioport.h>
 #include <simavr/avr_uart.h>
 #include <simavr/sim_avr.h>
 #include <simavr/sim_elf.h>
@@ -24,6 +28,39 @@ void noop_sleep(avr_t*, avr_cycle_count_t) {}
 // only errors, on stderr, so test output stays clean.
 void quiet_logger(avr_t*, const int level, const char* format, va_list args) {
   if (level <= LOG_ERROR) std::vfprintf(stderr, format, args);
+}
+
+// Value of a symbol in an ELF32 file's .symtab (simavr keeps only some symbols).
+bool elf32_symbol(const std::string& path, const char* name, uint32_t* value) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<char> f((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (f.size() < sizeof(Elf32_Ehdr)) return false;
+  Elf32_Ehdr eh;
+  std::memcpy(&eh, f.data(), sizeof eh);
+  if (eh.e_ident[EI_CLASS] != ELFCLASS32 || eh.e_shentsize != sizeof(Elf32_Shdr)) return false;
+  auto section = [&](size_t i, Elf32_Shdr* sh) {
+    const size_t at = eh.e_shoff + i * sizeof(Elf32_Shdr);
+    if (at + sizeof(Elf32_Shdr) > f.size()) return false;
+    std::memcpy(sh, f.data() + at, sizeof *sh);
+    return true;
+  };
+  for (size_t i = 0; i < eh.e_shnum; ++i) {
+    Elf32_Shdr sym, str;
+    if (!section(i, &sym) || sym.sh_type != SHT_SYMTAB || !section(sym.sh_link, &str)) continue;
+    for (size_t k = 0; (k + 1) * sizeof(Elf32_Sym) <= sym.sh_size; ++k) {
+      Elf32_Sym e;
+      const size_t at = sym.sh_offset + k * sizeof(Elf32_Sym);
+      if (at + sizeof e > f.size()) break;
+      std::memcpy(&e, f.data() + at, sizeof e);
+      const size_t n = str.sh_offset + e.st_name;
+      if (n >= f.size()) continue;
+      if (std::strncmp(f.data() + n, name, f.size() - n) == 0) {
+        *value = e.st_value;
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 RunState map_state(int s) {
@@ -76,6 +113,11 @@ Simulator::Simulator(const std::string& elf_path, const SimulatorOptions& option
     fw.frequency = 14745600;
   }
   avr_load_firmware(avr_, &fw);
+  // The end of static RAM, for stack measurements (data addresses carry 0x800000).
+  // __heap_start exists only when malloc is linked; _end (after .noinit) always does.
+  uint32_t heap = 0;
+  if (elf32_symbol(elf_path, "__heap_start", &heap) || elf32_symbol(elf_path, "_end", &heap))
+    heap_start_ = static_cast<uint16_t>(heap & 0xFFFFu);
   std::free(fw.flash);
   std::free(fw.eeprom);
 
@@ -185,10 +227,48 @@ uint16_t Simulator::ramend() const {
   return avr_->ramend;
 }
 
-void Simulator::reset() {
+void Simulator::reset(ResetKind kind) {
   avr_reset(avr_);
+  // simavr 1.6 sets no reset flag itself; the firmware reads MCUSR to learn the cause.
+  const avr_regbit_t flag = kind == ResetKind::PowerOn    ? avr_->reset_flags.porf
+                            : kind == ResetKind::Watchdog ? avr_->reset_flags.wdrf
+                            : kind == ResetKind::BrownOut ? avr_->reset_flags.borf
+                                                          : avr_->reset_flags.extrf;
+  avr_->data[flag.reg] = static_cast<uint8_t>(avr_->data[flag.reg] | (1u << flag.bit));
   xon_ = true;
   rx_queue_.clear();
+}
+
+void Simulator::paint_stack(uint8_t pattern) {
+  if (heap_start_ == 0) throw std::runtime_error("the ELF has no __heap_start or _end symbol");
+  paint_ = pattern;
+  // Up to the stack pointer: everything below it is free now.
+  const uint16_t sp = static_cast<uint16_t>(avr_->data[0x5D] | (avr_->data[0x5E] << 8));
+  for (uint32_t a = heap_start_; a <= sp && a <= avr_->ramend; ++a)
+    avr_->data[a] = pattern;
+}
+
+uint16_t Simulator::stack_high_water_bytes() const {
+  uint32_t a = heap_start_;
+  while (a <= avr_->ramend && avr_->data[a] == paint_)
+    ++a;
+  return static_cast<uint16_t>(avr_->ramend + 1 - a);
+}
+
+void Simulator::on_pin_irq(avr_irq_t*, uint32_t value, void* param) {
+  auto* w = static_cast<PinWatch*>(param);
+  const bool level = value != 0;
+  if (level == w->level) return;  // simavr also reports writes that change nothing
+  w->level = level;
+  w->callback(level, w->sim->cycle());
+}
+
+void Simulator::on_pin_change(char port, uint8_t pin,
+                              std::function<void(bool, uint64_t)> callback) {
+  avr_irq_t* irq = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ(port), pin);
+  if (irq == nullptr) throw std::runtime_error(std::string("no I/O port ") + port);
+  pin_watches_.push_back(std::make_unique<PinWatch>(PinWatch{this, false, std::move(callback)}));
+  avr_irq_register_notify(irq, on_pin_irq, pin_watches_.back().get());
 }
 
 VerdictResult run_verdict(const std::string& elf_path, double max_simulated_s,

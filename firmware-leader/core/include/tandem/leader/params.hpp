@@ -43,8 +43,8 @@ namespace leader {
   X(BatteryMinPct, battery_min_pct, "%", 0, 100, 20, "land below this charge; no start below")  \
   X(FailsafeHoverMs, failsafe_hover_ms, "ms", 0, 10000, 2000,                                   \
     "hover this long before landing (abort, reset in flight)")                                  \
-  X(PosKp, pos_kp_mm_s2_per_m, "mm/s^2 per m", 0, 10000, 1200, "position P gain")               \
-  X(PosKd, pos_kd_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 10000, 1600, "velocity (D) gain")         \
+  X(PosKp, pos_kp_mm_s2_per_m, "mm/s^2 per m", 0, 10000, 1500, "position P gain")               \
+  X(PosKd, pos_kd_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 10000, 2000, "velocity (D) gain")         \
   X(FfDrag, ff_drag_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 5000, 500,                              \
     "velocity feed-forward (drag compensation)")                                                \
   X(EulerAngleMaxMrad, euler_angle_max_mrad, "mrad", 52, 524, 209,                              \

@@ -18,6 +18,9 @@ namespace tandem::avrsim {
 
 enum class RunState { Running, Sleeping, Done, Crashed };
 
+// Why a reset happened, as the firmware sees it in MCUSR.
+enum class ResetKind { External, PowerOn, Watchdog, BrownOut };
+
 struct SimulatorOptions {
   std::string mcu;            // empty: from the ELF's .mmcu section, else atmega1284p
   uint32_t frequency_hz = 0;  // 0: from the ELF's .mmcu section, else 14745600
@@ -60,9 +63,21 @@ class Simulator {
   // SRAM, for stack high-water measurements (addresses are data-space addresses).
   const uint8_t* sram() const;
   uint16_t ramend() const;
+  // First free SRAM address after .data, .bss and .noinit (the ELF's __heap_start or _end);
+  // static RAM is static_ram_end() - 0x100 on the ATmega644P/1284P.
+  uint16_t static_ram_end() const { return heap_start_; }
+  // Stack painting: fills the free SRAM (static_ram_end() .. RAMEND) with `pattern`; the
+  // high-water mark is then the deepest byte the stack has overwritten since.
+  void paint_stack(uint8_t pattern = 0xA5);
+  uint16_t stack_high_water_bytes() const;
 
-  // External (pin) reset; EEPROM is kept, RAM contents are not cleared (as on hardware).
-  void reset();
+  // Called with the new level and the cycle whenever an I/O pin changes (e.g. 'B', 0).
+  void on_pin_change(char port, uint8_t pin, std::function<void(bool, uint64_t)> callback);
+
+  // Reset with the given cause flagged in MCUSR (external pin, power-on, watchdog,
+  // brown-out). EEPROM is kept and RAM is not cleared (as on hardware); the cycle count
+  // keeps running. reset() is an external reset.
+  void reset(ResetKind kind = ResetKind::External);
 
   avr_t* raw() { return avr_; }
 
@@ -72,8 +87,18 @@ class Simulator {
   static void on_xoff_irq(avr_irq_t* irq, uint32_t value, void* param);
   void pump_rx();
 
+  struct PinWatch {
+    Simulator* sim;
+    bool level;
+    std::function<void(bool, uint64_t)> callback;
+  };
+  static void on_pin_irq(avr_irq_t* irq, uint32_t value, void* param);
+
   avr_t* avr_ = nullptr;
   avr_irq_t* uart_in_ = nullptr;
+  uint16_t heap_start_ = 0;
+  uint8_t paint_ = 0xA5;
+  std::vector<std::unique_ptr<PinWatch>> pin_watches_;
   bool xon_ = true;
   std::deque<uint8_t> rx_queue_;
   std::function<void(uint8_t)> tx_callback_;

@@ -29,6 +29,17 @@ function(tandem_freestanding tgt)
                                         -fno-threadsafe-statics>)
 endfunction()
 
+# AVR code where flash is the budget (the leader firmware and what it links): one
+# section per function/object for --gc-sections, shared prologue/epilogue routines,
+# relaxed calls, little inlining, and the options that avr-size showed smaller
+# (-mstrict-X, no loop-invariant motion or sinking). No effect on other targets.
+function(tandem_avr_size_options tgt)
+  if(TANDEM_TARGET STREQUAL "avr")
+    target_compile_options(${tgt} PRIVATE -ffunction-sections -fdata-sections -mcall-prologues -mrelax
+                                          -finline-limit=6 -mstrict-X -fno-move-loop-invariants -fno-tree-sink)
+  endif()
+endfunction()
+
 # Host and ARM programs use C++20.
 function(tandem_hosted tgt)
   set_target_properties(${tgt} PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)

@@ -6,11 +6,9 @@ target_include_directories(tandem_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 tandem_freestanding(tandem_common)
 tandem_warnings(tandem_common)
 target_compile_options(tandem_common PRIVATE -Wconversion -Wsign-conversion)
-if(TANDEM_TARGET STREQUAL "avr")
-  # One section per function and object, so firmware links (--gc-sections) keep only
-  # what they call.
-  target_compile_options(tandem_common PRIVATE -ffunction-sections -fdata-sections -mcall-prologues)
-endif()
+# On the AVR: one section per function and object, so firmware links (--gc-sections)
+# keep only what they call, and the leader's size options.
+tandem_avr_size_options(tandem_common)
 
 # Every public header must compile on its own (self-contained), on every target.
 file(GLOB TANDEM_COMMON_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tandem/*.hpp)

@@ -10,9 +10,8 @@ uint8_t encode(uint8_t id, uint8_t seq, const uint8_t* payload, uint8_t len, uin
                uint8_t cap) {
   if (len > kMaxPayload || cap < encoded_size(len)) return 0;
   // Body = id, seq, payload, crc (little-endian); COBS-encode it on the fly.
-  uint16_t crc = crc16_update(crc16_update(kCrc16Init, id), seq);
-  for (uint8_t i = 0; i < len; ++i)
-    crc = crc16_update(crc, payload[i]);
+  const uint8_t header[kHeaderSize] = {id, seq};
+  const uint16_t crc = crc16(payload, len, crc16(header, kHeaderSize));
   const uint8_t body_len = static_cast<uint8_t>(kHeaderSize + len + kCrcSize);
 
   uint8_t n = 0;

@@ -57,8 +57,8 @@ int main() {
     wdt_reset();
     uint8_t b;
     bool handled = false;
+    uint32_t now = leader_avr::tick::now_ms();  // once per burst: a tick is 10 ms
     while (leader_avr::uart::read(b)) {
-      const uint32_t now = leader_avr::tick::now_ms();
       leader_avr::pins::decode_begin();
       const bool navstate = app.feed(b, now);
       leader_avr::pins::decode_end();
@@ -69,7 +69,7 @@ int main() {
         handled = true;
       }
     }
-    const uint32_t now = leader_avr::tick::now_ms();
+    now = leader_avr::tick::now_ms();
     if (handled || now != polled_ms) {
       app.poll(now);
       polled_ms = now;

@@ -20,11 +20,9 @@ target_include_directories(tandem_leader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(tandem_leader_core PUBLIC tandem_common)
 tandem_freestanding(tandem_leader_core)
 tandem_warnings(tandem_leader_core)
-if(TANDEM_TARGET STREQUAL "avr")
-  # Sections for --gc-sections; shared prologue/epilogue routines save ~6 % of flash.
-  target_compile_options(tandem_leader_core PRIVATE -ffunction-sections -fdata-sections
-                                                    -mcall-prologues -mrelax)
-endif()
+# Flash is the budget on the AVR (cmake/TandemTarget.cmake; measured with avr-size:
+# shared prologues -6 %, the inlining limit -2 %, the rest about -1 %).
+tandem_avr_size_options(tandem_leader_core)
 
 # Every public header compiles on its own, on every target.
 file(GLOB leader_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tandem/leader/*.hpp)

@@ -231,7 +231,7 @@ void controller(Sink& out) {
       set(p, ParamId::PosKd, r.range(0, 10000));
       set(p, ParamId::TiltLimitPct, r.range(5, 100));
     }
-    const leader::ControlOutput c = leader::control(s, e, p);
+    const leader::ControlOutput c = leader::control(s, e, leader::control_scale(p));
     d.i16(c.roll.raw());
     d.i16(c.pitch.raw());
     d.i16(c.gaz.raw());

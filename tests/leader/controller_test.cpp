@@ -32,6 +32,9 @@ Estimate at(double yaw_rad, int alt_mm = 1000) {
 double frac(CmdFraction f) {
   return f.raw() / 32768.0;
 }
+ControlOutput control(const Setpoint& s, const Estimate& e, const Params& p) {
+  return leader::control(s, e, control_scale(p));
+}
 }  // namespace
 
 TEST_CASE("controller: position error -> tilt towards the setpoint, at any yaw", "[controller]") {

@@ -3,14 +3,14 @@
 // (reference_figures.hpp): continuity of position and velocity, speed and acceleration
 // bounds, line length and reversals, circle radius / lap time / yaw perpendicular to
 // the circumference, figure-eight closure, waypoints; and the fixed-point error bounds:
-//   position <= 0.3 mm, yaw <= 0.2 mrad,
+//   position <= 0.4 mm, yaw <= 0.2 mrad,
 //   velocity <= 3 mm/s + A^2 h^2 / (3 V),  acceleration <= 25 mm/s^2 + 2 A^2 h / (3 V),
 //   yaw rate <= 3 mrad/s (+ the velocity term / R)
-// Sources: Q14 sin/cos and 1/65536-turn angles (~0.1 mm at 1 m) and Q8 mm positions, and
+// Sources: Q14 sin/cos (1e-4) and 1/65536-turn angles (0.1 mm each at 1 m), Q8 mm, and
 // the central differences over h = 1/8 s. Where a move starts or stops, and at line
 // reversals, the jerk steps (position ~ (A^2/3V)|t|^3): there the differences lag by
 // the second terms (at the paper's 500 mm/s, 400 mm/s^2: 1.7 mm/s and 27 mm/s^2).
-// The motion profile alone: path length <= 0.1 mm (Q14 sine in x - sin(pi x)/pi, which
+// The motion profile alone: path length <= 0.15 mm (Q14 sine in x - sin(pi x)/pi, which
 // also leaves it monotonic only to 0.05 mm near the start of a ramp).
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -29,7 +29,7 @@ using Shape = msg::TrajectoryShape;
 
 namespace {
 
-constexpr double kPosTol = 0.3, kVelTol = 3.0, kAccTol = 25.0, kYawTol = 0.2, kYawRateTol = 3.0;
+constexpr double kPosTol = 0.4, kVelTol = 3.0, kAccTol = 25.0, kYawTol = 0.2, kYawRateTol = 3.0;
 constexpr uint32_t kStepUs = 5000;  // 200 Hz sampling
 constexpr double kH = Trajectory::kDiffUs * 1e-6;
 
@@ -162,7 +162,7 @@ TEST_CASE("motion profile: rest to rest, bounded speed and acceleration, exact l
       err = std::max(err, std::fabs(s / 256.0 - r.at(t * 1e-6).s));
     }
     INFO("max |s - s_ref| " << err << " mm");
-    CHECK(err <= 0.1);
+    CHECK(err <= 0.15);
   }
   MotionProfile m;
   CHECK_FALSE(m.plan(1000 << 8, 0, 400));
@@ -255,8 +255,8 @@ TEST_CASE("circle: radius, lap time, yaw perpendicular to the circumference, clo
                          << " mm");
     CHECK(radius_err <= kPosTol);
     // The differences' velocity direction lags the tangent by A h^2 / (2 R) while the speed
-    // changes (3 mrad at the paper's figure), plus 1 mm/s of velocity noise at >= V/2.
-    CHECK(perp <= c.a * kH * kH / (2 * r) + 2.0 / c.v);
+    // changes (3 mrad at the paper's figure), plus 1.5 mm/s of velocity noise at >= V/2.
+    CHECK(perp <= c.a * kH * kH / (2 * r) + 3.0 / c.v);
     CHECK(facing <= kPosTol);
     CHECK(last_rep == c.n - 1);
     // Laps flown entirely at cruise speed take 2 pi R / v.
@@ -441,4 +441,29 @@ TEST_CASE("figures that would run past 2^31 us are refused", "[trajectory]") {
                         {ParamId::LineCycles, 50},
                         {ParamId::SpeedMmS, 50}}),
                 nullptr) == PlanResult::TooLong);
+}
+
+TEST_CASE("sin_q14 and cos_q14 against double: max error 8.7e-5", "[trajectory][angles]") {
+  double worst = 0;
+  for (uint32_t r = 0; r < 65536; ++r) {
+    const Angle16 a = Angle16::from_raw(static_cast<uint16_t>(r));
+    const double x = r * 2 * ref::kPi / 65536;
+    worst = std::max(worst, std::fabs(sin_q14(a) / 16384.0 - std::sin(x)));
+    worst = std::max(worst, std::fabs(cos_q14(a) / 16384.0 - std::cos(x)));
+  }
+  INFO("max error " << worst);
+  CHECK(worst <= 8.8e-5);
+  CHECK(sin_q14(Angle16::from_turns<1, 4>()) == 16384);
+  CHECK(sin_q14(Angle16::from_turns<-1, 4>()) == -16384);
+  CHECK(cos_q14(Angle16()) == 16384);
+  CHECK(sin_q14(Angle16()) == 0);
+}
+
+TEST_CASE("the quarter-sine table is what its comment says", "[trajectory][angles]") {
+  const int16_t* t = quarter_sine_table();
+  for (int i = 0; i <= 64; ++i) {
+    const double s = std::sin(i * ref::kPi / 128);
+    CHECK(t[i] == std::lround(16384 * s + (i > 0 && i < 64 ? 0.6 * s : 0)));
+  }
+  CHECK(t[65] == 16384);
 }

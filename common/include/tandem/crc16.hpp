@@ -6,6 +6,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#if defined(__AVR__)
+#include <util/crc16.h>
+// Inlined even where -finline-limit is small (it is a few instructions of assembler).
+static inline uint16_t _crc_xmodem_update(uint16_t, uint8_t) __attribute__((always_inline));
+#endif
+
 namespace tandem {
 
 constexpr uint16_t kCrc16Init = 0xFFFFu;
@@ -19,9 +25,25 @@ constexpr uint16_t crc16_update(uint16_t crc, uint8_t byte) {
   return static_cast<uint16_t>((static_cast<unsigned>(crc) << 8) ^ (x << 12) ^ (x << 5) ^ x);
 }
 
+// One byte at run time: crc16_update, or on the AVR avr-libc's hand-written
+// _crc_xmodem_update (the same CRC: polynomial 0x1021, MSB first; the initial value is
+// the caller's) in half the cycles, one copy in flash.
+#if defined(__AVR__)
+__attribute__((noinline))
+#endif
+inline uint16_t
+crc16_byte(uint16_t crc, uint8_t byte) {
+#if defined(__AVR__)
+  return _crc_xmodem_update(crc, byte);
+#else
+  return crc16_update(crc, byte);
+#endif
+}
+
+// A buffer, at run time.
 inline uint16_t crc16(const uint8_t* data, size_t len, uint16_t crc = kCrc16Init) {
   for (size_t i = 0; i < len; ++i)
-    crc = crc16_update(crc, data[i]);
+    crc = crc16_byte(crc, data[i]);
   return crc;
 }
 

@@ -2,64 +2,92 @@
 
 #include "tandem/leader/angles.hpp"
 #include "tandem/leader/arith.hpp"
+#include "tandem/leader/flash_table.hpp"
 
 namespace tandem {
 namespace leader {
 
 namespace {
 
-// Standard gravity in mm/s^2.
-constexpr int32_t kGravityMmS2 = 9807;
-// Position errors beyond this (mm) saturate the P term (keeps 32-bit products in range).
-constexpr int32_t kErrorLimitMm = 30000;
+// Errors beyond these saturate every output anyway (e.g. 3 m * 1.5/s^2 is twice the
+// drone's full tilt); the bounds keep the Q10 sums and Q14 rotations within 2^29.
+constexpr int32_t kErrorLimitMm = 3000;
+constexpr int32_t kAccelLimitMmS2 = 16000;
 
-// value / full_scale as a Q15 command, clamped to limit_pct % of full scale.
-CmdFraction command(int32_t value, int16_t full_scale, int16_t limit_pct) {
-  const int32_t q15 = clamp_abs(value, 65000) * 32768 / full_scale;
-  return CmdFraction::from_raw(
-      static_cast<int16_t>(clamp_abs(q15, static_cast<int32_t>(limit_pct) * 32767 / 100)));
+// The parameters each ControlScale entry comes from, in its order.
+const uint8_t kGainParams[ControlScale::kGains] TANDEM_FLASH = {
+    static_cast<uint8_t>(ParamId::PosKp), static_cast<uint8_t>(ParamId::PosKd),
+    static_cast<uint8_t>(ParamId::FfDrag), static_cast<uint8_t>(ParamId::YawKp),
+    static_cast<uint8_t>(ParamId::AltKp)};
+const uint8_t kFullScaleParams[ControlScale::kAxes] TANDEM_FLASH = {
+    static_cast<uint8_t>(ParamId::EulerAngleMaxMrad),
+    static_cast<uint8_t>(ParamId::YawRateMaxMradS), static_cast<uint8_t>(ParamId::VzMaxMmS)};
+const uint8_t kLimitParams[ControlScale::kAxes] TANDEM_FLASH = {
+    static_cast<uint8_t>(ParamId::TiltLimitPct), static_cast<uint8_t>(ParamId::YawLimitPct),
+    static_cast<uint8_t>(ParamId::GazLimitPct)};
+
+// A Q15 command for `axis`: value * per >> 8, clamped to its limit (|value| <= 2^15 and
+// per <= 2^16 keep the product within 32 bits).
+CmdFraction command(int32_t value, const ControlScale& k, uint8_t axis) {
+  return CmdFraction::from_raw(static_cast<int16_t>(
+      clamp_abs(rshift(clamp_abs(value, 32767) * k.per[axis], 8), k.limit_q15[axis])));
 }
 
 // World-frame acceleration command for one axis, mm/s^2.
-int32_t axis(int32_t error_q8, int16_t v_sp, int16_t v, int16_t a_sp, const Params& p) {
-  // int16 operands: 16x16 -> 32-bit products are cheap on the AVR.
+int32_t axis(int32_t error_q8, int16_t v_sp, int16_t v, int16_t a_sp, const ControlScale& k) {
   const int16_t e = static_cast<int16_t>(clamp_abs(rshift(error_q8, 8), kErrorLimitMm));  // mm
-  const int16_t ev = sat16(static_cast<int32_t>(v_sp) - v);                               // mm/s
-  // PD + drag feed-forward (gains per m and per m/s: / 1000) + accel feed-forward.
-  return clamp_abs(
-      (static_cast<int32_t>(p[ParamId::PosKp]) * e + static_cast<int32_t>(p[ParamId::PosKd]) * ev +
-       static_cast<int32_t>(p[ParamId::FfDrag]) * v_sp) /
-              1000 +
-          a_sp,
-      30000);
+  const int16_t ev = static_cast<int16_t>(clamp_abs(static_cast<int32_t>(v_sp) - v, kErrorLimitMm));
+  const int16_t vf = static_cast<int16_t>(clamp_abs(v_sp, kErrorLimitMm));
+  // PD + drag feed-forward (Q10 gains: 16 x 16-bit products) + accel feed-forward.
+  const int32_t sum = static_cast<int32_t>(k.gain_q10[ControlScale::kKp]) * e +
+                      static_cast<int32_t>(k.gain_q10[ControlScale::kKd]) * ev +
+                      static_cast<int32_t>(k.gain_q10[ControlScale::kFf]) * vf;
+  return clamp_abs(rshift(sum, 10) + a_sp, kAccelLimitMmS2);
+}
+
+uint32_t param_u32(const Params& p, const uint8_t* table, uint8_t i) {
+  return static_cast<uint32_t>(p[static_cast<ParamId>(flash_u8(&table[i]))]);
 }
 
 }  // namespace
 
-ControlOutput control(const Setpoint& sp, const Estimate& est, const Params& p) {
-  // Full tilt as acceleration: g * euler_angle_max (small angle: tan(12 deg) is 1.5 %
-  // above 12 deg in radians).
-  const int16_t a_full = static_cast<int16_t>(kGravityMmS2 * p[ParamId::EulerAngleMaxMrad] / 1000);
-  const int16_t tilt_pct = p[ParamId::TiltLimitPct];
-  const int32_t ax = axis(sp.x.raw() - est.x.raw(), sp.vx.raw(), est.vx.raw(), sp.ax.raw(), p);
-  const int32_t ay = axis(sp.y.raw() - est.y.raw(), sp.vy.raw(), est.vy.raw(), sp.ay.raw(), p);
+ControlScale control_scale(const Params& p) {
+  ControlScale k;
+  // Every parameter here is positive (params.hpp ranges): unsigned arithmetic.
+  for (uint8_t i = 0; i < ControlScale::kGains; ++i)
+    k.gain_q10[i] = static_cast<int16_t>((param_u32(p, kGainParams, i) * 1024u + 500u) / 1000u);
+  for (uint8_t i = 0; i < ControlScale::kAxes; ++i) {
+    uint32_t full = param_u32(p, kFullScaleParams, i);
+    // Full tilt as acceleration: g * euler_angle_max (small angle: tan(12 deg) is 1.5 %
+    // above 12 deg in radians); 9.807 = 20085 / 2^11.
+    if (i == ControlScale::kTilt) full = (full * 20085u + 1024u) >> 11;
+    k.per[i] = static_cast<int32_t>((1ul << 23) / full);
+    k.limit_q15[i] = static_cast<int16_t>(
+        clamp_abs(static_cast<int32_t>(param_u32(p, kLimitParams, i) * 32768u / 100u), 32767));
+  }
+  return k;
+}
 
-  // World -> body (|a| <= 30000 and Q14 trig: the sums fit 32 bits).
-  const int16_t c = cos(est.yaw).raw();
-  const int16_t s = sin(est.yaw).raw();
-  const int32_t a_fwd = rshift(ax * c + ay * s, 14);
-  const int32_t a_right = rshift(ay * c - ax * s, 14);
-
+ControlOutput control(const Setpoint& sp, const Estimate& est, const ControlScale& k) {
+  const int32_t ax = axis(sp.x.raw() - est.x.raw(), sp.vx.raw(), est.vx.raw(), sp.ax.raw(), k);
+  const int32_t ay = axis(sp.y.raw() - est.y.raw(), sp.vy.raw(), est.vy.raw(), sp.ay.raw(), k);
+  // World -> body (|a| <= 16000 and Q14 trig: the sums stay below 2^29).
+  const int16_t c = cos_q14(est.yaw);
+  const int16_t s = sin_q14(est.yaw);
   ControlOutput out;
-  out.pitch = command(-a_fwd, a_full, tilt_pct);
-  out.roll = command(a_right, a_full, tilt_pct);
-  // Yaw: the shortest turn to the setpoint.
-  const int32_t yaw_err_mrad = steps_to_mrad(shortest_turn(est.yaw, sp.yaw));
-  out.yaw_rate = command(sp.yaw_rate.raw() + p[ParamId::YawKp] * yaw_err_mrad / 1000,
-                         p[ParamId::YawRateMaxMradS], p[ParamId::YawLimitPct]);
+  out.pitch = command(-q14(ax * c + ay * s), k, ControlScale::kTilt);
+  out.roll = command(q14(ay * c - ax * s), k, ControlScale::kTilt);
+  // Yaw: the shortest turn to the setpoint (|error| <= 3142 mrad).
+  const int16_t yaw_err_mrad = steps_to_mrad(shortest_turn(est.yaw, sp.yaw));
+  out.yaw_rate =
+      command(sp.yaw_rate.raw() +
+                  rshift(static_cast<int32_t>(k.gain_q10[ControlScale::kYaw]) * yaw_err_mrad, 10),
+              k, ControlScale::kYawRate);
   // Altitude hold: a vertical-speed command.
-  out.gaz = command(static_cast<int32_t>(p[ParamId::AltKp]) * (sp.alt.raw() - est.alt.raw()) / 1000,
-                    p[ParamId::VzMaxMmS], p[ParamId::GazLimitPct]);
+  const int16_t alt_err = static_cast<int16_t>(
+      clamp_abs(static_cast<int32_t>(sp.alt.raw()) - est.alt.raw(), kErrorLimitMm));
+  out.gaz = command(rshift(static_cast<int32_t>(k.gain_q10[ControlScale::kAlt]) * alt_err, 10), k,
+                    ControlScale::kGaz);
   return out;
 }
 

@@ -15,15 +15,14 @@ using msg::MissionState;
 const char kStateNames[12][9] TANDEM_FLASH = {"boot",    "wait",   "ready",    "trim",
                                               "takeoff", "settle", "fly",      "settled",
                                               "land",    "done",   "fs-hover", "fs-land"};
-const char kCauseNames[8][10] TANDEM_FLASH = {"",         "serial",   "nav-stale", "emergency",
-                                              "low-batt", "com-lost", "reset",     "abort"};
+const char kCauseNames[8][12] TANDEM_FLASH = {
+    "", ": serial", ": nav-stale", ": emergency", ": low-batt", ": com-lost", ": reset", ": abort"};
 const char kResetNames[4][10] TANDEM_FLASH = {"power-on", "external", "watchdog", "brown-out"};
 const char kTextState[] TANDEM_FLASH = "state ";
 const char kTextBoot[] TANDEM_FLASH = "boot: reset ";
 const char kTextParams[] TANDEM_FLASH = "params: ";
 const char kTextParamsStored[] TANDEM_FLASH = "eeprom";
 const char kTextParamsDefault[] TANDEM_FLASH = "defaults";
-const char kTextSep[] TANDEM_FLASH = ": ";
 
 void append(msg::TextBuf& t, const char* flash) {
   for (;;) {
@@ -39,6 +38,10 @@ int16_t q8_to_mm16(MillimetresQ8 v) {
 
 }  // namespace
 
+void Leader::params_changed() {
+  scale_ = control_scale(params_);
+}
+
 void Leader::send_payload(uint8_t id, const uint8_t* payload, uint8_t len) {
   uint8_t frame[frame::kMaxEncoded];
   const uint8_t n = len == 0 ? 0 : frame::encode(id, tx_seq_, payload, len, frame, sizeof frame);
@@ -53,7 +56,7 @@ void Leader::boot(ResetCause cause, uint32_t now_ms, FrameSink& out, ParamStorag
   out_ = &out;
   storage_ = &storage;
   params_loaded_ = params_.load(storage);
-  if (!params_loaded_) params_.set_defaults();
+  params_changed();
   mission_.boot(cause, now_ms);
   boot_text_pending_ = true;
   last_status_ms_ = last_heartbeat_ms_ = last_command_ms_ = now_ms;
@@ -62,7 +65,12 @@ void Leader::boot(ResetCause cause, uint32_t now_ms, FrameSink& out, ParamStorag
 }
 
 bool Leader::feed(uint8_t byte, uint32_t now_ms) {
-  if (!rx_.push(byte)) return false;
+  // The per-byte path stays small (few registers to save on the AVR): only a completed
+  // frame goes on to on_frame().
+  return rx_.push(byte) && on_frame(now_ms);
+}
+
+bool Leader::on_frame(uint32_t now_ms) {
   const uint8_t seq = rx_.seq();
   switch (static_cast<msg::MsgId>(rx_.id())) {
     case msg::MsgId::NavState:
@@ -76,26 +84,24 @@ bool Leader::feed(uint8_t byte, uint32_t now_ms) {
                   m.index < kParamCount ? msg::ParamStatus::Ok : msg::ParamStatus::UnknownIndex);
       return false;
     }
-    case msg::MsgId::ParamSet: {
-      msg::ParamSet m;
-      if (!rx_.decode(m)) return false;
-      reply_param(m.index, params_.set(m.index, m.value));
+    case msg::MsgId::ParamSet:
+      if (!rx_.decode(rx_param_set_)) return false;
+      reply_param(rx_param_set_.index, params_.set(rx_param_set_.index, rx_param_set_.value));
+      params_changed();
       return false;
-    }
     case msg::MsgId::MissionControl: {
       msg::MissionControl m;
       if (!rx_.decode(m)) return false;
       handle_mission_control(m.action, seq, now_ms);
       return false;
     }
-    case msg::MsgId::Waypoint: {
-      msg::Waypoint m;
-      if (!rx_.decode(m)) return false;
+    case msg::MsgId::Waypoint:
+      // Decoded into a member: a local would be zero-filled field by field first.
+      if (!rx_.decode(rx_waypoint_)) return false;
       // The list may not change under a figure being flown: uploads on the ground only.
       send_ack(static_cast<uint8_t>(msg::MsgId::Waypoint), seq,
-               mission_.on_ground_state() ? waypoints_.accept(m) : msg::AckStatus::Busy);
+               mission_.on_ground_state() ? waypoints_.accept(rx_waypoint_) : msg::AckStatus::Busy);
       return false;
-    }
     default:  // valid, but nothing for the leader (e.g. the proxy's Heartbeat)
       return false;
   }
@@ -124,7 +130,7 @@ void Leader::control_step(uint32_t now_ms) {
     e.vy = odometry_.vy();
     e.yaw = odometry_.yaw();
     e.alt = odometry_.altitude();
-    control_ = control(setpoint_, e, params_);
+    control_ = control(setpoint_, e, scale_);
   }
   send_command(now_ms);
 }
@@ -151,17 +157,16 @@ void Leader::poll(uint32_t now_ms) {
   if (boot_text_pending_) {
     boot_text_pending_ = false;
     send_text(msg::Severity::Info, kTextBoot,
-              kResetNames[static_cast<uint8_t>(mission_.reset_cause())], nullptr);
+              kResetNames[static_cast<uint8_t>(mission_.reset_cause())], kCauseNames[0]);
     send_text(params_loaded_ ? msg::Severity::Info : msg::Severity::Warning, kTextParams,
-              params_loaded_ ? kTextParamsStored : kTextParamsDefault, nullptr);
+              params_loaded_ ? kTextParamsStored : kTextParamsDefault, kCauseNames[0]);
   }
   Transition t;
   if (mission_.pop_transition(&t)) {
     // "state fly", or with a failsafe cause "state fs-hover: nav-stale" (a warning).
-    const bool cause = t.cause != msg::FailsafeCause::None;
-    send_text(cause ? msg::Severity::Warning : msg::Severity::Info, kTextState,
-              kStateNames[static_cast<uint8_t>(t.to)],
-              cause ? kCauseNames[static_cast<uint8_t>(t.cause)] : nullptr);
+    send_text(t.cause != msg::FailsafeCause::None ? msg::Severity::Warning : msg::Severity::Info,
+              kTextState, kStateNames[static_cast<uint8_t>(t.to)],
+              kCauseNames[static_cast<uint8_t>(t.cause)]);
   }
   if (due(now_ms, &last_status_ms_, ParamId::StatusPeriodMs)) send_status();
   if (due(now_ms, &last_heartbeat_ms_, ParamId::HeartbeatPeriodMs)) send_heartbeat(now_ms);
@@ -222,10 +227,7 @@ void Leader::send_text(msg::Severity severity, const char* a, const char* b, con
   m.severity = severity;
   append(m.text, a);
   append(m.text, b);
-  if (c != nullptr) {
-    append(m.text, kTextSep);
-    append(m.text, c);
-  }
+  append(m.text, c);
   send(m);
 }
 
@@ -275,7 +277,10 @@ void Leader::handle_mission_control(msg::MissionAction action, uint8_t seq, uint
         status = msg::AckStatus::Rejected;
         break;
       }
-      if (action == msg::MissionAction::ResetParams) params_.set_defaults();
+      if (action == msg::MissionAction::ResetParams) {
+        params_.set_defaults();
+        params_changed();
+      }
       params_.save(*storage_);
       break;
   }

@@ -1,6 +1,7 @@
 #include "tandem/leader/motion_profile.hpp"
 
 #include "tandem/fixmath.hpp"
+#include "tandem/leader/angles.hpp"
 #include "tandem/leader/arith.hpp"
 
 namespace tandem {
@@ -30,31 +31,37 @@ bool MotionProfile::plan(uint32_t length_q8, uint16_t speed_mm_s, uint16_t accel
     if (v > speed_mm_s) v = speed_mm_s;
   }
   const uint32_t ramp_us = v * kHalfPiMega / accel_mm_s2 + 1u;  // ceiling: A_eff <= A
-  const uint32_t speed_q32 = v * kSpeedScale;
-  const uint32_t ramp_len = umul_shift(speed_q32, ramp_us, 33);
-  const uint32_t rest = length_q8 > 2 * ramp_len ? length_q8 - 2 * ramp_len : 0u;
+  restore(static_cast<uint16_t>(v), ramp_us, 0);
+  const uint32_t rest = length_q8 > 2 * ramp_len_q8_ ? length_q8 - 2 * ramp_len_q8_ : 0u;
   // Tc = rest / V: rest [Q8 mm] * 1e6 / (256 V) = rest * 15625 / (4 V), as a multiply by
   // 15625 * 2^14 / V (relative error below 1e-5; the distance covered is computed back
   // from Tc, so the profile stays exactly continuous).
   const uint32_t cruise_us = umul_shift(rest, (15625ul << 14) / v, 16);
   if (cruise_us > 0x7FFFFFFFu - 2u * ramp_us) return false;
+  restore(static_cast<uint16_t>(v), ramp_us, cruise_us);
+  return true;
+}
+
+uint16_t MotionProfile::peak_accel_mm_s2() const {
+  return ramp_us_ == 0 ? 0 : static_cast<uint16_t>(speed_mm_s_ * kHalfPiMega / ramp_us_);
+}
+
+void MotionProfile::restore(uint16_t speed_mm_s, uint32_t ramp_us, uint32_t cruise_us) {
+  speed_mm_s_ = speed_mm_s;
+  speed_q32_ = speed_mm_s * kSpeedScale;
   ramp_us_ = ramp_us;
   cruise_us_ = cruise_us;
-  ramp_len_q8_ = ramp_len;
-  cruise_len_q8_ = umul_shift(speed_q32, cruise_us, 32);
-  speed_q32_ = speed_q32;
-  speed_mm_s_ = static_cast<uint16_t>(v);
-  accel_mm_s2_ = static_cast<uint16_t>(v * kHalfPiMega / ramp_us);
+  ramp_len_q8_ = umul_shift(speed_q32_, ramp_us, 33);
+  cruise_len_q8_ = umul_hi(speed_q32_, cruise_us);
   duration_us_ = 2 * ramp_us + cruise_us;
-  length_q8_ = 2 * ramp_len + cruise_len_q8_;
-  return true;
+  length_q8_ = 2 * ramp_len_q8_ + cruise_len_q8_;
 }
 
 uint32_t MotionProfile::ramp(uint32_t tau_us) const {
   // x = tau / Ta in Q16; pi x as a binary angle (32768 = half a turn).
   const uint32_t x = frac16(tau_us, ramp_us_);
-  const int32_t s = sin(Angle16::from_raw(static_cast<uint16_t>(x >> 1))).raw();  // Q14
-  const int32_t f = static_cast<int32_t>(x) - mulq(s, kInvPiQ16, 14);             // Q16, [0, 65536]
+  const int32_t s = sin_q14(Angle16::from_raw(static_cast<uint16_t>(x >> 1)));  // Q14
+  const int32_t f = static_cast<int32_t>(x) - mulq(s, kInvPiQ16, 14);           // Q16, [0, 65536]
   return umul_shift(ramp_len_q8_, static_cast<uint32_t>(f < 0 ? 0 : f), 16);
 }
 
@@ -62,7 +69,7 @@ uint32_t MotionProfile::at(uint32_t t_us) const {
   if (t_us >= duration_us_) return length_q8_;
   if (t_us < ramp_us_) return ramp(t_us);
   const uint32_t tau = t_us - ramp_us_;
-  if (tau < cruise_us_) return ramp_len_q8_ + umul_shift(speed_q32_, tau, 32);
+  if (tau < cruise_us_) return ramp_len_q8_ + umul_hi(speed_q32_, tau);
   // Brake: the ramp played backwards from the end.
   return length_q8_ - ramp(ramp_us_ - (tau - cruise_us_));
 }

@@ -18,13 +18,14 @@ void Odometry::reset() {
 
 void Odometry::rotate() {
   const Angle16 yaw = last_yaw_ - yaw0_;
-  // int16 x int16 products (cheap on the AVR), summed in 32 bits.
-  const int16_t c = cos(yaw).raw();  // Q14
-  const int16_t s = sin(yaw).raw();
-  const int16_t f = v_body_[0];
-  const int16_t r = v_body_[1];
-  v_world_[0] = sat16(rshift(static_cast<int32_t>(f) * c - static_cast<int32_t>(r) * s, 14));
-  v_world_[1] = sat16(rshift(static_cast<int32_t>(f) * s + static_cast<int32_t>(r) * c, 14));
+  // int16 x int16 products (cheap on the AVR); body velocities are bounded by 16 m/s
+  // (the AR.Drone flies at most 5 m/s) so the Q14 sums stay below 2^29.
+  const int16_t c = cos_q14(yaw);  // Q14
+  const int16_t s = sin_q14(yaw);
+  const int16_t f = static_cast<int16_t>(clamp_abs(v_body_[0], 16000));
+  const int16_t r = static_cast<int16_t>(clamp_abs(v_body_[1], 16000));
+  v_world_[0] = q14(static_cast<int32_t>(f) * c - static_cast<int32_t>(r) * s);
+  v_world_[1] = q14(static_cast<int32_t>(f) * s + static_cast<int32_t>(r) * c);
 }
 
 uint32_t Odometry::update(const msg::NavState& n) {
@@ -54,9 +55,13 @@ uint32_t Odometry::update(const msg::NavState& n) {
   if (dt > kMaxGapUs) return 0;  // a gap (or the clock went back): re-base, do not move
   // dt in Q16 seconds: dt_us * 65536 / 1e6 = dt_us * 1024 / 15625, remainder carried
   // so no time is lost over many samples.
+  // The division by 15625 as a multiply by 2^32 / 15625 (rounded up), corrected to the
+  // exact floor: a division costs twice as much on the AVR.
   const uint32_t num = dt * 1024u + dt_rem_;
-  const int32_t dt_q16 = static_cast<int32_t>(num / 15625u);
-  dt_rem_ = static_cast<uint16_t>(num - static_cast<uint32_t>(dt_q16) * 15625u);
+  uint32_t whole = umul_hi(num, 274878u);
+  if (whole * 15625u > num) --whole;
+  const int32_t dt_q16 = static_cast<int32_t>(whole);
+  dt_rem_ = static_cast<uint16_t>(num - whole * 15625u);
   for (uint8_t k = 0; k < 2; ++k) {
     // (v1 + v2)/2 [mm/s] * dt [Q16 s] = Q16 mm / 2 -> Q8 mm is / 2^9; |v1 + v2| <= 65534
     // and dt_q16 <= 32768 (kMaxGapUs) keep the product within 31 bits. The low 9 bits

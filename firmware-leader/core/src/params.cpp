@@ -21,7 +21,7 @@ class ImageWriter {
  public:
   explicit ImageWriter(ParamStorage& s) : s_(s) {}
   void byte(uint8_t b) {
-    crc_ = crc16_update(crc_, b);
+    crc_ = crc16_byte(crc_, b);
     s_.write(at_++, b);
   }
   void u16(uint16_t v) {
@@ -42,7 +42,7 @@ class ImageReader {
   explicit ImageReader(ParamStorage& s) : s_(s) {}
   uint8_t byte() {
     const uint8_t b = s_.read(at_++);
-    crc_ = crc16_update(crc_, b);
+    crc_ = crc16_byte(crc_, b);
     return b;
   }
   uint16_t u16() {

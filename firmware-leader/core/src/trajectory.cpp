@@ -10,14 +10,6 @@ namespace {
 
 constexpr uint32_t kMaxDurationUs = 0x7FFFFFFFu;  // 35.8 min
 
-// The point a waypoint segment starts from: the previous waypoint, or the start point.
-WaypointEntry segment_start(const WaypointList& list, uint8_t i, int16_t altitude_mm) {
-  if (i > 0) return list[static_cast<uint8_t>(i - 1)];
-  WaypointEntry start;
-  start.alt_mm = altitude_mm;
-  return start;
-}
-
 // pi d in Q8 mm (pi * 256 = 804.247719), in 32 bits for d up to 65535 mm.
 __attribute__((noinline)) uint32_t pi_q8(uint32_t d_mm) {
   return d_mm * 804u + (d_mm * 248u + 500u) / 1000u;
@@ -25,20 +17,14 @@ __attribute__((noinline)) uint32_t pi_q8(uint32_t d_mm) {
 
 }  // namespace
 
-// Waypoint segment i. Coordinates are limited to +-16 m (WaypointList), so deltas fit
-// int16 and the squared length 32 bits.
-bool Trajectory::segment(uint8_t i, MotionProfile* m, int16_t* d) const {
-  const WaypointEntry from = segment_start(*waypoints_, i, altitude_mm_);
+// Waypoint segment i's deltas. Coordinates are limited to +-16 m (WaypointList), so
+// deltas fit int16 and the squared length 32 bits.
+void Trajectory::segment(uint8_t i, int16_t* d) const {
+  const WaypointEntry& from = segment_start(i);
   const WaypointEntry& to = (*waypoints_)[i];
   d[0] = static_cast<int16_t>(to.x_mm - from.x_mm);
   d[1] = static_cast<int16_t>(to.y_mm - from.y_mm);
   d[2] = static_cast<int16_t>(to.alt_mm - from.alt_mm);
-  uint32_t sq = 0;
-  for (uint8_t k = 0; k < 3; ++k)
-    sq += static_cast<uint32_t>(static_cast<int32_t>(d[k]) * d[k]);
-  return m->plan(static_cast<uint32_t>(isqrt32(sq))
-                     << 8,  // 32-bit shift: int is 16 bits on the AVR
-                 to.speed_mm_s != 0 ? to.speed_mm_s : speed_mm_s_, accel_mm_s2_);
 }
 
 PlanResult Trajectory::plan(const Params& p, const WaypointList* waypoints) {
@@ -48,6 +34,7 @@ PlanResult Trajectory::plan(const Params& p, const WaypointList* waypoints) {
   accel_mm_s2_ = static_cast<uint16_t>(p[ParamId::AccelMmS2]);
   waypoints_ = nullptr;
   segment_valid_ = false;
+  pass_hint_ = 0;
   duration_us_ = 0;
   uint32_t length_q8 = 0;
   uint8_t passes = 1;
@@ -80,34 +67,48 @@ PlanResult Trajectory::plan(const Params& p, const WaypointList* waypoints) {
     case msg::TrajectoryShape::Waypoints: {
       if (waypoints == nullptr || !waypoints->complete()) return PlanResult::NoWaypoints;
       waypoints_ = waypoints;
+      start_ = WaypointEntry();
+      start_.alt_mm = altitude_mm_;
       reps_ = waypoints->size();
       uint32_t duration = 0;
       for (uint8_t i = 0; i < reps_; ++i) {
-        MotionProfile m;
         int16_t d[3];
-        if (!segment(i, &m, d)) {
-          waypoints_ = nullptr;
-          return PlanResult::TooLong;
-        }
-        const uint32_t step =
-            m.duration_us() + static_cast<uint32_t>((*waypoints)[i].hold_ms) * 1000u;
-        if (step > kMaxDurationUs - duration) {
+        segment(i, d);
+        uint32_t sq = 0;
+        for (uint8_t k = 0; k < 3; ++k)
+          sq += static_cast<uint32_t>(static_cast<int32_t>(d[k]) * d[k]);
+        const WaypointEntry& w = (*waypoints)[i];
+        // 32-bit shift: int is 16 bits on the AVR.
+        const bool ok = segment_.plan(static_cast<uint32_t>(isqrt32(sq)) << 8,
+                                      w.speed_mm_s != 0 ? w.speed_mm_s : speed_mm_s_, accel_mm_s2_);
+        const uint32_t step = segment_.duration_us() + static_cast<uint32_t>(w.hold_ms) * 1000u;
+        if (!ok || step > kMaxDurationUs - duration) {
           waypoints_ = nullptr;
           return PlanResult::TooLong;
         }
         duration += step;
-        segment_end_us_[i] = duration;
+        SegmentPlan& sp = segments_[i];
+        sp.end_us = duration;
+        sp.ramp_us = segment_.ramp_us();
+        sp.cruise_us = segment_.cruise_us();
+        sp.speed_mm_s = segment_.peak_speed_mm_s();
+        // 2^40 / length: the covered fraction by one multiply (a segment under 1 mm
+        // saturates it, within 2^-8 of its 1 mm).
+        sp.gain = frac(256u, segment_.length_q8(), 32);
       }
       duration_us_ = duration;
       return PlanResult::Ok;
     }
   }
-  if (reps_ == 0 || size_a_mm_ < 2 ||
-      (shape_ == msg::TrajectoryShape::FigureEight && size_b_mm_ == 0))
-    return PlanResult::BadParams;
   if (passes == 1) {
-    if (lap_q8_ > 0x7FFFFFFFu / reps_) return PlanResult::TooLong;
+    // The parameter ranges keep a whole figure under 2^31 Q8 mm (an eight's 2r is at
+    // most sqrt(W^2 + 4 H^2) < 22361 mm).
+    static_assert(805ll * 22361 * param_max::EightRounds < 0x7FFFFFFFll &&
+                      805ll * param_max::CircleDiameterMm * param_max::CircleRounds < 0x7FFFFFFFll,
+                  "figure lengths must fit 32 bits");
     length_q8 = lap_q8_ * reps_;
+    // A lap is at least pi * 200 mm > 2^16 Q8 mm, so 2^48 / lap_q8 fits 32 bits.
+    turn_gain_ = frac(65536u, lap_q8_, 32);
   }
   // Speed and acceleration are valid (parameter ranges): a refused profile is too long.
   if (!profile_.plan(length_q8, speed_mm_s_, accel_mm_s2_)) return PlanResult::TooLong;
@@ -170,7 +171,14 @@ Setpoint Trajectory::at(uint32_t t_us) const {
 Trajectory::Pose Trajectory::line(uint32_t t_us) const {
   if (t_us >= duration_us_) return rest_pose(static_cast<uint8_t>(reps_ - 1));  // back at 0
   Pose p = rest_pose(0);
-  const uint32_t k = t_us / pass_us_;
+  // The pass: from the last one found (a hint: the result depends on t_us only), two
+  // multiplications instead of a division in the usual case.
+  uint8_t k = pass_hint_;
+  while (k > 0 && static_cast<uint32_t>(k) * pass_us_ > t_us)
+    --k;
+  while (static_cast<uint32_t>(k + 1) * pass_us_ <= t_us)
+    ++k;
+  pass_hint_ = k;
   const uint32_t s = profile_.at(t_us - k * pass_us_);
   p.xy_q8[1] = static_cast<int32_t>((k & 1u) == 0 ? s : profile_.length_q8() - s);
   p.repetition = static_cast<uint8_t>(k);
@@ -179,47 +187,68 @@ Trajectory::Pose Trajectory::line(uint32_t t_us) const {
 
 Trajectory::Pose Trajectory::round_figure(uint32_t t_us) const {
   Pose p = rest_pose(0);
-  const uint32_t s = profile_.at(t_us);
-  // Path angle: whole laps, then the fraction of the current lap as a binary angle.
-  const uint32_t lap = s / lap_q8_;
+  // Path angle as a binary angle, 65536 per lap: s / lap in Q16 by one multiply.
+  const uint32_t turns = umul_hi(profile_.at(t_us), turn_gain_);
+  const uint32_t lap = turns >> 16;
   p.repetition = static_cast<uint8_t>(lap >= reps_ ? reps_ - 1u : lap);
-  const Angle16 th =
-      Angle16::from_raw(static_cast<uint16_t>(frac16(s - lap * lap_q8_, lap_q8_) & 0xFFFFu));
-  const int32_t sn = sin(th).raw();  // Q14
+  const Angle16 th = Angle16::from_raw(static_cast<uint16_t>(turns & 0xFFFFu));
+  // Sizes are <= 10000 mm: int16 operands. (D/2)(cos - 1), (D/2) sin: D * Q14 >> 7 = Q8 mm.
+  const int16_t a = static_cast<int16_t>(size_a_mm_);
+  const int16_t sn = sin_q14(th);
   if (shape_ == msg::TrajectoryShape::Circle) {
-    // (D/2)(cos - 1) and (D/2) sin in Q8 mm: D * Q14 >> 7.
-    p.xy_q8[0] = mulq(size_a_mm_, cos(th).raw() - 16384, 7);
-    p.xy_q8[1] = mulq(size_a_mm_, sn, 7);
+    p.xy_q8[0] = mul_q7(a, cos_q14(th)) - mul_q7(a, 16384);
+    p.xy_q8[1] = mul_q7(a, sn);
     p.yaw = th;  // radial, outward: the x axis is perpendicular to the circumference
   } else {
-    p.xy_q8[1] = mulq(size_a_mm_, sn, 7);                  // (W/2) sin phi
-    p.xy_q8[0] = mulq(size_b_mm_, sin(th + th).raw(), 7);  // (H/2) sin 2 phi
+    p.xy_q8[1] = mul_q7(a, sn);                                               // (W/2) sin phi
+    p.xy_q8[0] = mul_q7(static_cast<int16_t>(size_b_mm_), sin_q14(th + th));  // (H/2) sin 2 phi
   }
   return p;
 }
 
+const WaypointEntry& Trajectory::segment_start(uint8_t i) const {
+  return i > 0 ? (*waypoints_)[static_cast<uint8_t>(i - 1)] : start_;
+}
+
 void Trajectory::load_segment(uint8_t i) const {
   if (segment_valid_ && segment_index_ == i) return;
-  segment(i, &segment_, seg_d_mm_);
+  segment(i, seg_d_mm_);
+  const SegmentPlan& sp = segments_[i];
+  segment_.restore(sp.speed_mm_s, sp.ramp_us, sp.cruise_us);
   segment_index_ = i;
   segment_valid_ = true;
 }
 
+namespace {
+// d * f in Q8 mm (rounded; GCC shifts signed values arithmetically) for a segment
+// delta d (mm, |d| <= 32000) and a fraction f in Q16, [0, 2^16]: a 16 x 16-bit multiply.
+__attribute__((noinline)) int32_t scale_q8(int16_t d, uint32_t f) {
+  if (f > 0xFFFFu) return static_cast<int32_t>(d) * 256;
+  return (static_cast<int32_t>(d) * static_cast<int32_t>(static_cast<uint16_t>(f)) + 128) >> 8;
+}
+}  // namespace
+
 Trajectory::Pose Trajectory::waypoint(uint32_t t_us) const {
   const WaypointList& list = *waypoints_;
   uint8_t i = 0;
-  while (i + 1 < list.size() && t_us >= segment_end_us_[i])
+  uint32_t start = 0;
+  const SegmentPlan* sp = segments_;
+  while (i + 1 < list.size() && t_us >= sp->end_us) {
+    start = sp->end_us;
+    ++sp;
     ++i;
-  const uint32_t start = i == 0 ? 0u : segment_end_us_[i - 1];
+  }
   load_segment(i);
-  const WaypointEntry from = segment_start(list, i, altitude_mm_);
-  // Fraction of the segment covered, Q16 (exactly 1 at the end and while holding).
-  const uint32_t f = frac16(segment_.at(t_us > start ? t_us - start : 0u), segment_.length_q8());
+  const WaypointEntry& from = segment_start(i);
+  // Fraction of the segment covered, Q16 (exactly 1 at the end and while holding):
+  // s * 2^8 < 2^32 (a segment is under 2^24 Q8 mm) times 2^40 / length, over 2^32.
+  const uint32_t s = segment_.at(t_us > start ? t_us - start : 0u);
+  const uint32_t f = s >= segment_.length_q8() ? 65536u : umul_hi(s << 8, sp->gain);
   Pose p;
   p.repetition = i;
-  p.xy_q8[0] = static_cast<int32_t>(from.x_mm) * 256 + mulq(seg_d_mm_[0], f, 8);
-  p.xy_q8[1] = static_cast<int32_t>(from.y_mm) * 256 + mulq(seg_d_mm_[1], f, 8);
-  p.alt_mm = static_cast<int16_t>(from.alt_mm + mulq(seg_d_mm_[2], f, 16));
+  p.xy_q8[0] = static_cast<int32_t>(from.x_mm) * 256 + scale_q8(seg_d_mm_[0], f);
+  p.xy_q8[1] = static_cast<int32_t>(from.y_mm) * 256 + scale_q8(seg_d_mm_[1], f);
+  p.alt_mm = static_cast<int16_t>(from.alt_mm + ((scale_q8(seg_d_mm_[2], f) + 128) >> 8));
   p.yaw = list[i].yaw;  // the yaw loop turns to it at its rate limit
   return p;
 }

@@ -30,14 +30,15 @@ void quiet_logger(avr_t*, const int level, const char* format, va_list args) {
   if (level <= LOG_ERROR) std::vfprintf(stderr, format, args);
 }
 
-// Value of a symbol in an ELF32 file's .symtab (simavr keeps only some symbols).
-bool elf32_symbol(const std::string& path, const char* name, uint32_t* value) {
+// The symbols of an ELF32 file's .symtab (simavr keeps only some of them).
+std::vector<ElfSymbol> elf32_symbols(const std::string& path) {
+  std::vector<ElfSymbol> out;
   std::ifstream in(path, std::ios::binary);
   const std::vector<char> f((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (f.size() < sizeof(Elf32_Ehdr)) return false;
+  if (f.size() < sizeof(Elf32_Ehdr)) return out;
   Elf32_Ehdr eh;
   std::memcpy(&eh, f.data(), sizeof eh);
-  if (eh.e_ident[EI_CLASS] != ELFCLASS32 || eh.e_shentsize != sizeof(Elf32_Shdr)) return false;
+  if (eh.e_ident[EI_CLASS] != ELFCLASS32 || eh.e_shentsize != sizeof(Elf32_Shdr)) return out;
   auto section = [&](size_t i, Elf32_Shdr* sh) {
     const size_t at = eh.e_shoff + i * sizeof(Elf32_Shdr);
     if (at + sizeof(Elf32_Shdr) > f.size()) return false;
@@ -54,10 +55,22 @@ bool elf32_symbol(const std::string& path, const char* name, uint32_t* value) {
       std::memcpy(&e, f.data() + at, sizeof e);
       const size_t n = str.sh_offset + e.st_name;
       if (n >= f.size()) continue;
-      if (std::strncmp(f.data() + n, name, f.size() - n) == 0) {
-        *value = e.st_value;
-        return true;
-      }
+      ElfSymbol s;
+      s.name.assign(f.data() + n, strnlen(f.data() + n, f.size() - n));
+      s.value = e.st_value;
+      s.size = e.st_size;
+      s.function = ELF32_ST_TYPE(e.st_info) == STT_FUNC;
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
+bool elf32_symbol(const std::string& path, const char* name, uint32_t* value) {
+  for (const ElfSymbol& s : elf32_symbols(path)) {
+    if (s.name == name) {
+      *value = s.value;
+      return true;
     }
   }
   return false;
@@ -77,6 +90,10 @@ RunState map_state(int s) {
 }
 
 }  // namespace
+
+std::vector<ElfSymbol> elf_symbols(const std::string& elf_path) {
+  return elf32_symbols(elf_path);
+}
 
 Simulator::Simulator(const std::string& elf_path, const SimulatorOptions& options) {
   {
@@ -175,6 +192,7 @@ RunState Simulator::run_cycles(uint64_t cycles) {
   const avr_cycle_count_t end = avr_->cycle + cycles;
   int st = avr_->state;
   while (avr_->cycle < end) {
+    if (on_instruction_) on_instruction_(avr_->pc, avr_->cycle);
     st = avr_run(avr_);
     if (st == cpu_Done || st == cpu_Crashed) break;
   }
@@ -185,6 +203,7 @@ RunState Simulator::run_until(const std::function<bool()>& done, uint64_t max_cy
   const avr_cycle_count_t end = avr_->cycle + max_cycles;
   int st = avr_->state;
   while (avr_->cycle < end && !done()) {
+    if (on_instruction_) on_instruction_(avr_->pc, avr_->cycle);
     st = avr_run(avr_);
     if (st == cpu_Done || st == cpu_Crashed) break;
   }

@@ -59,6 +59,7 @@ class Leader {
   bool params_from_storage() const { return params_loaded_; }
 
  private:
+  bool on_frame(uint32_t now_ms);  // a valid frame arrived: handle it
   template <typename M>
   void send(const M& m) {
     uint8_t payload[frame::kMaxPayload];
@@ -66,10 +67,11 @@ class Leader {
                  msg::encode_payload(m, payload, sizeof payload));
   }
   void send_payload(uint8_t id, const uint8_t* payload, uint8_t len);
+  void params_changed();  // refreshes what is derived from the parameters
   void send_command(uint32_t now_ms);
   void send_status();
   void send_heartbeat(uint32_t now_ms);
-  // A Text of flash strings: a b, or "a b: c" when c is given.
+  // A Text of three flash strings, concatenated.
   void send_text(msg::Severity severity, const char* a, const char* b, const char* c);
   // Whether the `period` parameter elapsed since *last_ms (then *last_ms = now_ms).
   bool due(uint32_t now_ms, uint32_t* last_ms, ParamId period);
@@ -79,26 +81,31 @@ class Leader {
   msg::AckStatus start_mission(uint32_t now_ms);
   void after_transitions(msg::MissionState before);
 
+  // Small, often used members first: on the AVR a member within 63 bytes of `this` is
+  // reached by displacement, one further away costs an address computation per access.
   FrameSink* out_ = nullptr;
   ParamStorage* storage_ = nullptr;
-  Receiver rx_;
-  uint8_t tx_seq_ = 0;
-  Params params_;
-  Mission mission_;
-  Odometry odometry_;
-  Trajectory trajectory_;
-  WaypointList waypoints_;
-  msg::NavState nav_;
-  Setpoint setpoint_;
-  ControlOutput control_;
   uint32_t figure_us_ = 0;  // the figure's clock (drone time, paused outside Fly)
   uint32_t last_command_ms_ = 0;
   uint32_t last_status_ms_ = 0;
   uint32_t last_heartbeat_ms_ = 0;
   uint16_t tx_dropped_ = 0;
+  uint8_t tx_seq_ = 0;
   bool nav_pending_ = false;
   bool params_loaded_ = false;
   bool boot_text_pending_ = false;
+  ControlOutput control_;
+  Mission mission_;
+  Params params_;
+  ControlScale scale_;  // from params_, refreshed on every parameter change
+  msg::NavState nav_;
+  Setpoint setpoint_;
+  Odometry odometry_;
+  Receiver rx_;
+  msg::ParamSet rx_param_set_;  // decode buffers (locals would be zero-filled each time)
+  msg::Waypoint rx_waypoint_;
+  Trajectory trajectory_;
+  WaypointList waypoints_;
 };
 
 }  // namespace leader

@@ -27,6 +27,9 @@ class MotionProfile {
   // acceleration at most `accel_mm_s2`. Returns false for a speed or acceleration out of
   // range, or a move longer than 2^31 us. A zero length gives a zero-duration move.
   bool plan(uint32_t length_q8, uint16_t speed_mm_s, uint16_t accel_mm_s2);
+  // Rebuilds a planned profile from its speed, ramp and cruise times (what plan() chose):
+  // two multiplications, no square root or division.
+  void restore(uint16_t speed_mm_s, uint32_t ramp_us, uint32_t cruise_us);
 
   // s (Q8 mm) at time t_us from the start; after the end, at rest at length_q8().
   uint32_t at(uint32_t t_us) const;
@@ -35,7 +38,8 @@ class MotionProfile {
   // Distance actually covered (Q8 mm): U up to rounding below 1 um.
   uint32_t length_q8() const { return length_q8_; }
   uint16_t peak_speed_mm_s() const { return speed_mm_s_; }
-  uint16_t peak_accel_mm_s2() const { return accel_mm_s2_; }
+  // A_eff = pi V / (2 Ta) <= the requested acceleration (0 for a zero-length move).
+  uint16_t peak_accel_mm_s2() const;
   uint32_t ramp_us() const { return ramp_us_; }
   uint32_t cruise_us() const { return cruise_us_; }
 
@@ -50,7 +54,6 @@ class MotionProfile {
   uint32_t duration_us_ = 0;    // 2 Ta + Tc
   uint32_t length_q8_ = 0;      // 2 V Ta / 2 + V Tc
   uint16_t speed_mm_s_ = 0;     // V
-  uint16_t accel_mm_s2_ = 0;    // A_eff
 };
 
 }  // namespace leader

@@ -71,6 +71,14 @@ enum class ParamId : uint8_t {
 };
 
 constexpr uint8_t kParamCount = static_cast<uint8_t>(ParamId::Count);
+
+// Each parameter's maximum as a compile-time constant (param_max::SpeedMmS ...), for
+// static range arguments in the code that uses them.
+namespace param_max {
+#define TANDEM_X_PARAM_MAX(id, name, unit, min, max, def, doc) constexpr int32_t id = max;
+TANDEM_LEADER_PARAMS(TANDEM_X_PARAM_MAX)
+#undef TANDEM_X_PARAM_MAX
+}  // namespace param_max
 // Version of the EEPROM image layout (below).
 constexpr uint8_t kParamLayoutVersion = 1;
 

@@ -86,28 +86,41 @@ class Trajectory {
   Pose line(uint32_t t_us) const;
   Pose round_figure(uint32_t t_us) const;  // circle and figure-eight
   Pose waypoint(uint32_t t_us) const;
-  // Plans waypoint segment i into `m` and its deltas into d (x, y, alt; mm).
-  bool segment(uint8_t i, MotionProfile* m, int16_t* d) const;
+  // Waypoint segment i's deltas (x, y, alt; mm) into d.
+  void segment(uint8_t i, int16_t* d) const;
   void load_segment(uint8_t i) const;
+  // Where segment i starts: the previous waypoint, or the start point.
+  const WaypointEntry& segment_start(uint8_t i) const;
 
+  // Scalars first: members within 63 bytes of `this` are cheapest to reach on the AVR.
   msg::TrajectoryShape shape_ = msg::TrajectoryShape::Hover;
-  MotionProfile profile_;  // the whole figure, or one line pass
-  uint32_t duration_us_ = 0;
-  uint32_t pass_us_ = 0;    // line: one pass
-  uint32_t lap_q8_ = 0;     // circle/eight: path length of one lap (Q8 mm)
+  uint8_t reps_ = 0;
+  mutable uint8_t pass_hint_ = 0;  // line: the pass of the last evaluation (a search hint)
+  mutable bool segment_valid_ = false;
+  mutable uint8_t segment_index_ = 0;
   uint16_t size_a_mm_ = 0;  // line L, circle D, eight W
   uint16_t size_b_mm_ = 0;  // eight H
-  uint8_t reps_ = 0;
   int16_t altitude_mm_ = 0;
   uint16_t accel_mm_s2_ = 0;
   uint16_t speed_mm_s_ = 0;
-  // Waypoints: end time of each segment's move + hold, and the current segment.
+  uint32_t duration_us_ = 0;
+  uint32_t pass_us_ = 0;    // line: one pass
+  uint32_t lap_q8_ = 0;     // circle/eight: path length of one lap (Q8 mm)
+  uint32_t turn_gain_ = 0;  // circle/eight: 2^48 / lap_q8 (binary angle of s, Q32)
   const WaypointList* waypoints_ = nullptr;
-  uint32_t segment_end_us_[WaypointList::kCapacity] = {};
-  mutable bool segment_valid_ = false;
-  mutable uint8_t segment_index_ = 0;
-  mutable MotionProfile segment_;
-  mutable int16_t seg_d_mm_[3] = {};  // dx, dy, dalt
+  mutable int16_t seg_d_mm_[3] = {};  // waypoint segment: dx, dy, dalt
+  MotionProfile profile_;             // the whole figure, or one line pass
+  mutable MotionProfile segment_;     // the current waypoint segment
+  WaypointEntry start_;               // the origin at the figure's height
+  // Waypoint segments as planned: end time (move + hold) and what restore() needs.
+  struct SegmentPlan {
+    uint32_t end_us = 0;
+    uint32_t ramp_us = 0;
+    uint32_t cruise_us = 0;
+    uint16_t speed_mm_s = 0;
+    uint32_t gain = 0;  // 2^40 / length_q8, saturated
+  };
+  SegmentPlan segments_[WaypointList::kCapacity];
 };
 
 }  // namespace leader

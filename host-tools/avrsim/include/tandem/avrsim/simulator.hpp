@@ -21,6 +21,16 @@ enum class RunState { Running, Sleeping, Done, Crashed };
 // Why a reset happened, as the firmware sees it in MCUSR.
 enum class ResetKind { External, PowerOn, Watchdog, BrownOut };
 
+// A symbol of an ELF's .symtab (for cycle profiles: function addresses are byte
+// addresses, as avr_t::pc).
+struct ElfSymbol {
+  std::string name;  // as in the ELF (mangled)
+  uint32_t value = 0;
+  uint32_t size = 0;
+  bool function = false;
+};
+std::vector<ElfSymbol> elf_symbols(const std::string& elf_path);
+
 struct SimulatorOptions {
   std::string mcu;            // empty: from the ELF's .mmcu section, else atmega1284p
   uint32_t frequency_hz = 0;  // 0: from the ELF's .mmcu section, else 14745600
@@ -79,6 +89,12 @@ class Simulator {
   // keeps running. reset() is an external reset.
   void reset(ResetKind kind = ResetKind::External);
 
+  // Called before every instruction run_cycles()/run_until() executes, with its byte
+  // address and the cycle count (for profiles; slows the simulation down). Empty: off.
+  void on_instruction(std::function<void(uint32_t, uint64_t)> callback) {
+    on_instruction_ = std::move(callback);
+  }
+
   avr_t* raw() { return avr_; }
 
  private:
@@ -95,6 +111,7 @@ class Simulator {
   static void on_pin_irq(avr_irq_t* irq, uint32_t value, void* param);
 
   avr_t* avr_ = nullptr;
+  std::function<void(uint32_t, uint64_t)> on_instruction_;
   avr_irq_t* uart_in_ = nullptr;
   uint16_t heap_start_ = 0;
   uint8_t paint_ = 0xA5;

@@ -3,12 +3,15 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help bootstrap test firmware firmware-644p arm bench format format-check clean
+.PHONY: help bootstrap test firmware firmware-644p flash arm bench format format-check clean
 
 help:
 	@echo "make test           build host + AVR + ARM and run every test (labels host, avr, arm)"
 	@echo "make firmware       build the leader firmware (build/avr, AVR_MCU=atmega1284p)"
 	@echo "make firmware-644p  build the leader firmware for the ATmega644P"
+	@echo "make flash          build and flash it with avrdude: PROGRAMMER=arduino PORT=/dev/ttyUSB0"
+	@echo "                    PART=m1284p (m644p: the 644P image) BAUD=115200; FLASH_DRY_RUN=1 prints"
+	@echo "                    the avrdude command instead (docs/hardware.md: wiring, fuses)"
 	@echo "make arm            build the static armel AR.Drone programs (build/arm)"
 	@echo "make bench          run the benchmarks and print their figures"
 	@echo "make format         clang-format every source file in place"
@@ -28,6 +31,21 @@ firmware: bootstrap
 firmware-644p: bootstrap
 	cmake --preset avr-644p
 	cmake --build --preset avr-644p
+
+# Flashing (docs/hardware.md). PORT empty: /dev/ttyUSB0, or usb for USB programmers.
+PROGRAMMER ?= arduino
+PORT ?=
+PART ?= m1284p
+BAUD ?= 115200
+FLASH_DRY_RUN ?=
+FLASH_644P := $(filter m644p atmega644p,$(PART))
+FLASH_HEX := $(if $(FLASH_644P),build/avr-644p/bin/leader.hex,build/avr/bin/leader.hex)
+
+flash: $(if $(FLASH_644P),firmware-644p,firmware)
+	@cmake --preset host-only >/dev/null
+	@cmake --build --preset host-only --target tandem >/dev/null
+	build/host-only/bin/tandem flash --programmer '$(PROGRAMMER)' $(if $(PORT),--port '$(PORT)') \
+	  --part '$(PART)' --baud '$(BAUD)' --hex '$(FLASH_HEX)' $(if $(FLASH_DRY_RUN),--dry-run)
 
 arm: bootstrap
 	cmake --preset arm

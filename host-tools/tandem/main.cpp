@@ -8,6 +8,8 @@ namespace {
 constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_protocol,
     tandem::cli::add_avr_run,
+    tandem::cli::add_flash,
+    tandem::cli::add_param,
 };
 }  // namespace
 

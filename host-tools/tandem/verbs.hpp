@@ -23,5 +23,7 @@ using AddVerb = void (*)(CLI::App& app, Context& ctx);
 
 void add_protocol(CLI::App& app, Context& ctx);
 void add_avr_run(CLI::App& app, Context& ctx);
+void add_flash(CLI::App& app, Context& ctx);
+void add_param(CLI::App& app, Context& ctx);
 
 }  // namespace tandem::cli

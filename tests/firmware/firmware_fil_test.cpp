@@ -155,7 +155,7 @@ TEST_CASE("take-off and hover mission", "[fil]") {
   CHECK(rig.heartbeats.back().msg.failsafe == msg::FailsafeLevel::None);
 }
 
-TEST_CASE("line mission: 1.5 m x 6, tracked on odometry; drift is the odometry's", "[fil]") {
+TEST_CASE("line mission: 1.5 m x 6, tracked on odometry, drift is the odometry's", "[fil]") {
   Rig rig(options());
   const Trajectory host = start(rig, {{ParamId::Shape, 1}});
   const double start_s = rig.time_s();

@@ -1,12 +1,29 @@
-# Host unit tests of the leader's pure core (firmware-leader/core, host build).
+# Host unit tests of the leader's pure core (firmware-leader/core, host build) and of
+# flashing and parameters (host-tools/flash, host-tools/leader-tools: tandem flash, tandem
+# param).
 add_executable(leader_tests
   controller_test.cpp
+  flash_test.cpp
   leader_app_test.cpp
   mission_test.cpp
   odometry_test.cpp
+  param_tool_test.cpp
   params_test.cpp
   trajectory_test.cpp
 )
-target_link_libraries(leader_tests PRIVATE tandem_leader_core Catch2::Catch2WithMain)
+target_link_libraries(leader_tests PRIVATE tandem_leader_core tandem_leader_tools tandem_flash Catch2::Catch2WithMain util)
+target_compile_definitions(leader_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tandem_hosted(leader_tests)
 catch_discover_tests(leader_tests TEST_PREFIX "host:leader:" PROPERTIES LABELS host)
+
+# The verb itself: the dry run prints the exact command; a missing port fails before
+# avrdude runs (exit 2, the reason on stderr).
+add_test(NAME host:leader:flash-verb-dry-run
+         COMMAND tandem flash --dry-run --programmer stk500v2 --port /dev/ttyACM0 --part m644p --baud 57600
+                 --hex fw.hex)
+set_tests_properties(host:leader:flash-verb-dry-run PROPERTIES LABELS host PASS_REGULAR_EXPRESSION
+  "^avrdude -p m644p -c stk500v2 -P /dev/ttyACM0 -b 57600 -U flash:w:fw\\.hex:i\n$")
+add_test(NAME host:leader:flash-verb-missing-port
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:tandem> -DHEX=${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/flash_missing_port.cmake)
+set_tests_properties(host:leader:flash-verb-missing-port PROPERTIES LABELS host)

@@ -102,7 +102,7 @@ TEST_CASE("controller: outputs clamped to the configured limits", "[controller]"
   }
 }
 
-TEST_CASE("controller: yaw takes the shortest turn; altitude hold", "[controller]") {
+TEST_CASE("controller: yaw takes the shortest turn, altitude hold", "[controller]") {
   const Params p = params({{ParamId::YawKp, 1000},
                            {ParamId::YawLimitPct, 100},
                            {ParamId::AltKp, 1000},

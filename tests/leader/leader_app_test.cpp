@@ -237,7 +237,7 @@ TEST_CASE("leader: garbage and corrupted frames are counted, never acted on", "[
   CHECK(hb.rx_frames_ok == 0);
 }
 
-TEST_CASE("leader: waypoint upload acked in order; busy while flying", "[leader][waypoints]") {
+TEST_CASE("leader: waypoint upload acked in order, busy while flying", "[leader][waypoints]") {
   Eeprom e;
   Rig r(e);
   for (uint8_t i = 0; i < 2; ++i) {

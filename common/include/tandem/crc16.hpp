@@ -10,6 +10,9 @@
 #include <util/crc16.h>
 // Inlined even where -finline-limit is small (it is a few instructions of assembler).
 static inline uint16_t _crc_xmodem_update(uint16_t, uint8_t) __attribute__((always_inline));
+#define TANDEM_CRC16_BYTE_ATTR __attribute__((noinline))  // one copy in flash
+#else
+#define TANDEM_CRC16_BYTE_ATTR
 #endif
 
 namespace tandem {
@@ -27,12 +30,8 @@ constexpr uint16_t crc16_update(uint16_t crc, uint8_t byte) {
 
 // One byte at run time: crc16_update, or on the AVR avr-libc's hand-written
 // _crc_xmodem_update (the same CRC: polynomial 0x1021, MSB first; the initial value is
-// the caller's) in half the cycles, one copy in flash.
-#if defined(__AVR__)
-__attribute__((noinline))
-#endif
-inline uint16_t
-crc16_byte(uint16_t crc, uint8_t byte) {
+// the caller's) in half the cycles.
+TANDEM_CRC16_BYTE_ATTR inline uint16_t crc16_byte(uint16_t crc, uint8_t byte) {
 #if defined(__AVR__)
   return _crc_xmodem_update(crc, byte);
 #else

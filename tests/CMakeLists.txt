@@ -21,8 +21,10 @@ add_subdirectory(drone-sim)
 add_subdirectory(navdump)
 add_subdirectory(serial-tools)
 add_subdirectory(deploy)
+add_subdirectory(leader)
 if(TANDEM_CROSS)
   add_subdirectory(cross)
+  add_subdirectory(firmware)
 endif()
 
 # One style everywhere: every C/C++ source is clang-formatted with .clang-format.

@@ -8,7 +8,10 @@ add_executable(tandem
   verb_send.cpp
   verb_monitor.cpp
   verb_deploy.cpp
+  verb_flash.cpp
+  verb_param.cpp
 )
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
-  tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core)
+  tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core
+  tandem_flash tandem_leader_tools)
 tandem_hosted(tandem)

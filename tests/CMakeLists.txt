@@ -1,14 +1,22 @@
 # Host test tree. Tests are labelled host, avr or arm; names carry the same prefix.
 
-# Registers every Catch2 case of `tgt` as a ctest test named <prefix><case>, label host
-# (extra test PROPERTIES may follow). -w NoTests makes a case whose name ctest cannot
-# pass back to Catch (e.g. one with ';') fail instead of silently running nothing.
+# Registers every Catch2 case of `tgt` as a ctest test named <prefix><case>, labelled by
+# the prefix (host:, avr: or arm:); further arguments are test properties
+# (e.g. TIMEOUT 120), except DISCOVERY_MODE <mode>. -w NoTests makes a case whose name ctest cannot pass back to
+# Catch (e.g. one with ';') fail instead of silently running nothing.
 function(tandem_catch_tests tgt prefix)
-  set(props LABELS host)
-  if(ARGN)
-    list(APPEND props ${ARGN})
+  string(REGEX MATCH "^(host|avr|arm):" label "${prefix}")
+  if(NOT label)
+    message(FATAL_ERROR "tandem_catch_tests: prefix '${prefix}' must start with host:, avr: or arm:")
   endif()
-  catch_discover_tests(${tgt} EXTRA_ARGS -w NoTests TEST_PREFIX "${prefix}" PROPERTIES ${props})
+  string(REPLACE ":" "" label "${label}")
+  cmake_parse_arguments(arg "" "DISCOVERY_MODE" "" ${ARGN})
+  set(mode)
+  if(arg_DISCOVERY_MODE)
+    set(mode DISCOVERY_MODE ${arg_DISCOVERY_MODE})
+  endif()
+  catch_discover_tests(${tgt} EXTRA_ARGS -w NoTests TEST_PREFIX "${prefix}" ${mode}
+                       PROPERTIES LABELS ${label} ${arg_UNPARSED_ARGUMENTS})
 endfunction()
 add_subdirectory(common)
 add_subdirectory(camera)

@@ -8,5 +8,4 @@ target_compile_definitions(firmware_fil_tests PRIVATE
   TANDEM_LEADER_ELF_644P="${TANDEM_SUB_AVR644}/leader.elf")
 tandem_hosted(firmware_fil_tests)
 add_dependencies(firmware_fil_tests sub-avr sub-avr644)
-catch_discover_tests(firmware_fil_tests TEST_PREFIX "avr:firmware:" PROPERTIES LABELS avr
-                     DISCOVERY_MODE PRE_TEST)
+tandem_catch_tests(firmware_fil_tests "avr:firmware:" DISCOVERY_MODE PRE_TEST)

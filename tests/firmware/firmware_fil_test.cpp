@@ -309,14 +309,16 @@ TEST_CASE("navdata loss: hover within 200 ms, land after 1 s, never fly on", "[f
   }
   std::printf("navdata loss: hover %.1f ms and land %.1f ms after the last NavState\n",
               (first_hover - last_nav) * 1000, (first_land - last_nav) * 1000);
-  // Staleness > 200 ms / > 1 s, on the firmware's 10 ms tick, plus one Command frame on the
-  // wire (1.4 ms). Counted from the first NavState that did not arrive (66.7 ms after the
-  // last), the hover comes within 150 ms.
+  // Staleness > 200 ms / > 1 s, seen on the firmware's 10 ms tick; the Command frame may
+  // wait behind frames already in the UART queue (Heartbeat + TrajectoryStatus + Text,
+  // 99 bytes = 8.6 ms) and takes 1.4 ms itself. Counted from the first NavState that did
+  // not arrive (66.7 ms after the last), the hover comes within 160 ms.
+  const double kTickS = 0.010, kQueueS = 0.0086 + 0.0014;
   CHECK(first_hover - last_nav > 0.200);
-  CHECK(first_hover - last_nav <= 0.2115 + 0.0015);
-  CHECK(first_hover - (last_nav + 1 / 15.0) <= 0.150);
+  CHECK(first_hover - last_nav <= 0.200 + kTickS + kQueueS);
+  CHECK(first_hover - (last_nav + 1 / 15.0) <= 0.160);
   CHECK(first_land - last_nav > 1.000);
-  CHECK(first_land - last_nav <= 1.0115 + 0.0015);
+  CHECK(first_land - last_nav <= 1.000 + kTickS + kQueueS);
   CHECK_FALSE(move_after_hover);
   // Commands keep coming while the link is dead (the proxy must not time out).
   CHECK(rig.commands.back().t_s > rig.time_s() - 0.1);

@@ -14,7 +14,7 @@ add_executable(leader_tests
 target_link_libraries(leader_tests PRIVATE tandem_leader_core tandem_leader_tools tandem_flash Catch2::Catch2WithMain util)
 target_compile_definitions(leader_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tandem_hosted(leader_tests)
-catch_discover_tests(leader_tests TEST_PREFIX "host:leader:" PROPERTIES LABELS host)
+tandem_catch_tests(leader_tests "host:leader:")
 
 # The verb itself: the dry run prints the exact command; a missing port fails before
 # avrdude runs (exit 2, the reason on stderr).

@@ -1,3 +1,4 @@
 # Follower: pure libraries (camera model, vision, pose, control) and its runtime.
 add_subdirectory(camera)
 add_subdirectory(geometry)
+add_subdirectory(vision)

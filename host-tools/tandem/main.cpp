@@ -6,8 +6,8 @@
 namespace {
 // In the order `tandem --help` lists them.
 constexpr tandem::cli::AddVerb kVerbs[] = {
-    tandem::cli::add_protocol,
-    tandem::cli::add_avr_run,
+    tandem::cli::add_protocol, tandem::cli::add_avr_run,         tandem::cli::add_render,
+    tandem::cli::add_detect,   tandem::cli::add_calibrate_color,
 };
 }  // namespace
 

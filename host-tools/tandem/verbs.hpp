@@ -23,5 +23,8 @@ using AddVerb = void (*)(CLI::App& app, Context& ctx);
 
 void add_protocol(CLI::App& app, Context& ctx);
 void add_avr_run(CLI::App& app, Context& ctx);
+void add_render(CLI::App& app, Context& ctx);
+void add_detect(CLI::App& app, Context& ctx);
+void add_calibrate_color(CLI::App& app, Context& ctx);
 
 }  // namespace tandem::cli

@@ -1,0 +1,119 @@
+// The ball-marker detector (docs/vision.md). Works on the 2x2-pixel cell lattice: a cell
+// is one Bayer quad (R, (G1+G2)/2, B) or two YUYV pixel pairs (Y, U, V), classified by
+// the colour LUT. A sparse grid of probes (every grid_step_px) seeds 4-connected flood
+// fills; regions are filtered by border contact, bbox size, aspect and fill ratio (holes
+// filled), then measured: the colour is projected onto the line from the background to
+// the region colour, and each row and column gives two sub-pixel edges at its local
+// half level. Their chord midpoints give the centre; the edge points, with their second
+// moments made isotropic, go through the RHT circle test. The largest three round
+// regions that are consistent with one rigid pattern (size and spread) are reported. All buffers
+// are allocated by the constructor: detect() and track() do not touch the heap.
+#pragma once
+
+#include <stdint.h>
+
+#include <vector>
+
+#include "tandem/vision/color_lut.hpp"
+#include "tandem/vision/detection.hpp"
+#include "tandem/vision/pixel_format.hpp"
+#include "tandem/vision/rht.hpp"
+
+namespace tandem::vision {
+
+enum class SubpixelMethod : uint8_t {
+  chords,    // midpoints of rows/columns between local half-level edge crossings
+  centroid,  // centroid of the colour-projection weights clamped to [0, 1]
+};
+
+struct DetectorConfig {
+  int grid_step_px = 4;        // probe spacing, even; 4 px = every second cell
+  int min_bbox_px = 4;         // smallest bbox side (a 40 mm ball is 6 px at 4 m)
+  int min_area_px = 16;        // smallest region (holes filled): 4 cells
+  double min_radius_px = 2.5;  // smallest measured radius: a ball at 4.8 m (f = 600 px)
+  int max_bbox_px = 100;       // largest bbox side (a ball is 80 px at 0.3 m)
+  double max_aspect = 1.6;     // long / short bbox side
+  double min_fill = 0.5;       // region cells / bbox cells (a disc: pi/4)
+  double max_fill = 0.95;      // only checked when both sides >= fill_check_min_px
+  int fill_check_min_px = 16;  // smaller blobs are too coarse on the cell lattice
+  bool reject_border = true;   // a ball cut by the image edge has a biased centre
+  RhtConfig rht;
+  // The three balls are one rigid pattern: about the same size (the middle one is 10 cm
+  // nearer) and, whatever the distance, no farther apart than the pattern's largest ball
+  // separation over the ball radius (0.22 m / 0.02 m = 11 for the paper's triangle) times
+  // the mean image radius. The largest triple of round regions (by area, among the eight
+  // largest) that is consistent in both is chosen; if none is, the three largest are
+  // reported with status too_few. 0 disables a test.
+  double max_radius_ratio = 1.6;
+  double max_spread_radii = 14.0;     // 11 plus margin for lens distortion and noise
+  double ambiguity_area_ratio = 0.5;  // another round region >= ratio * the smallest chosen
+                                      // one that could stand in for one of them -> ambiguous
+  SubpixelMethod subpixel = SubpixelMethod::chords;
+  // Tracking: search a window of +-(track_radius_scale * radius + track_margin_px)
+  // around each previous marker, then fall back to the full scan.
+  double track_radius_scale = 2.0;
+  int track_margin_px = 12;
+  int max_regions = 256;  // round candidates kept per frame
+};
+
+class Detector {
+ public:
+  // Frames must be width x height (even). Allocates every buffer.
+  Detector(int width, int height, const ColorLut& lut, const DetectorConfig& config = {});
+
+  // Full-frame scan.
+  const Detection& detect(const ImageView& frame);
+  // Search near `previous` first; full scan if that finds fewer than three round regions.
+  // `previous` may be the result of the last call (it is copied first).
+  const Detection& track(const ImageView& frame, const Detection& previous);
+
+  const DetectorConfig& config() const { return cfg_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  struct Region {
+    int16_t x0, y0, x1, y1;  // cells, inclusive
+    int32_t cells;           // member cells
+    int32_t solid;           // cells between each row's extremes (holes filled)
+    uint32_t sum[3];         // colour sums over the member cells (native space of the format)
+    bool border;
+    float cx_px, cy_px, radius_px;  // sub-pixel measurement
+    float roundness, votes;         // RHT
+  };
+
+  bool begin_frame(const ImageView& frame);
+  template <class Cells>
+  void run(const Cells& cells, const uint8_t* lut, const Marker* prev, int n_prev);
+  template <class Cells>
+  void scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1);
+  template <class Cells>
+  void fill(const Cells& cells, const uint8_t* lut, int sx, int sy);
+  template <class Cells>
+  void evaluate(const Cells& cells, const uint8_t* lut, Region& r);
+  template <class Cells>
+  bool measure(const Cells& cells, const uint8_t* lut, Region& r, int* n_points);
+  void finish();
+
+  DetectorConfig cfg_;
+  int width_, height_, cw_, ch_, step_;
+  ColorLut lut_rgb_, lut_yuv_;
+  std::vector<uint16_t> marks_;  // per cell: frame tag << 2 | state
+  uint16_t tag_ = 0;             // this frame's tag << 2
+  std::vector<uint32_t> stack_;
+  // Per row / column of the region being grown: extreme cells, valid where *_seen_ ==
+  // serial_. They give the outer contour (holes left out) in a canonical order.
+  std::vector<int16_t> row_lo_, row_hi_, col_lo_, col_hi_;
+  std::vector<uint32_t> row_seen_, col_seen_;
+  uint32_t serial_ = 0;
+  std::vector<float> scratch_;     // colour projection around one region
+  std::vector<float> line_;        // one column of it
+  std::vector<float> lo_, hi_;     // edge positions per row / column (cells)
+  std::vector<EdgePoint> points_;  // sub-pixel edge points (px)
+  std::vector<Region> regions_;    // round candidates
+  int n_regions_ = 0;
+  std::vector<int> order_;
+  Detection result_;
+};
+
+}  // namespace tandem::vision

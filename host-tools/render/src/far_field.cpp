@@ -1,0 +1,292 @@
+// Far field: the room (a textured box) and the clutter objects, one ray per pixel
+// (2x2 on clutter), at the mid-exposure camera pose.
+#include <algorithm>
+#include <cmath>
+
+#include "render_internal.hpp"
+
+namespace tandem::render::detail {
+
+namespace {
+
+// The room, world NED: floor at z = 0, ceiling 3 m up, walls 6 m and 5 m from the origin.
+constexpr float kX0 = -6, kX1 = 6, kY0 = -5, kY1 = 5, kZ0 = -3, kZ1 = 0;
+
+float hash01(int a, int b, int c) {
+  uint32_t h = uint32_t(a) * 73856093u ^ uint32_t(b) * 19349663u ^ uint32_t(c) * 83492791u;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  h ^= h >> 15;
+  return float(h & 0xFFFFFF) / float(0x1000000);
+}
+
+// Albedo and inward normal of the room surface hit at p on face `face`
+// (0/1: x walls, 2/3: y walls, 4: ceiling, 5: floor).
+void room_surface(int face, const Vec3f& p, Vec3f* albedo, Vec3f* normal) {
+  switch (face) {
+    case 5: {  // floor: 0.5 m tiles with grout
+      *normal = Vec3f(0, 0, -1);
+      const float u = p.x() / 0.5f, v = p.y() / 0.5f;
+      const int iu = int(std::floor(u)), iv = int(std::floor(v));
+      const float fu = u - float(iu), fv = v - float(iv);
+      if (fu < 0.03f || fv < 0.03f) {
+        *albedo = Vec3f(0.12f, 0.12f, 0.12f);
+      } else {
+        const float k = 0.8f + 0.4f * hash01(iu, iv, 5);
+        *albedo = Vec3f(0.30f, 0.29f, 0.27f) * k;
+      }
+      return;
+    }
+    case 4:
+      *normal = Vec3f(0, 0, 1);
+      *albedo = Vec3f(0.75f, 0.75f, 0.74f);
+      return;
+    default: {  // walls: painted 1 m panels, a dark skirting board
+      const bool xwall = face < 2;
+      *normal =
+          xwall ? Vec3f(face == 0 ? 1.0f : -1.0f, 0, 0) : Vec3f(0, face == 2 ? 1.0f : -1.0f, 0);
+      if (p.z() > -0.12f) {
+        *albedo = Vec3f(0.22f, 0.22f, 0.23f);
+        return;
+      }
+      const float along = xwall ? p.y() : p.x();
+      const int panel = int(std::floor(along));
+      const float k = 0.9f + 0.2f * hash01(panel, face, 1);
+      *albedo = Vec3f(0.62f, 0.62f, 0.58f) * k;
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+bool sphere_rect(const camera::CameraModel& cam, const Eigen::Vector3d& c, double r, int* x0,
+                 int* y0, int* x1, int* y1) {
+  const int w = cam.intrinsics().width, h = cam.intrinsics().height;
+  if (c.z() < -r) return false;
+  if (c.z() < r + 0.02) {
+    *x0 = 0;
+    *y0 = 0;
+    *x1 = w - 1;
+    *y1 = h - 1;
+    return true;
+  }
+  Eigen::Vector2d p;
+  cam.project(c, &p);
+  const double rad =
+      1.25 * std::max(cam.intrinsics().fx, cam.intrinsics().fy) * r / (c.z() - r) + 3.0;
+  const double lim = 4.0 * (w + h);  // far outside: nothing to draw
+  if (!(std::fabs(p.x()) < lim && std::fabs(p.y()) < lim)) return false;
+  *x0 = std::max(0, int(std::floor(p.x() - rad)));
+  *y0 = std::max(0, int(std::floor(p.y() - rad)));
+  *x1 = std::min(w - 1, int(std::ceil(p.x() + rad)));
+  *y1 = std::min(h - 1, int(std::ceil(p.y() + rad)));
+  return *x0 <= *x1 && *y0 <= *y1;
+}
+
+void render_room(const Scene& s, const Eigen::Isometry3d& wc, Buffers* b) {
+  const int w = b->w, h = b->h;
+  if (!s.show_room) {
+    for (auto& p : b->plane)
+      std::fill(p.begin(), p.end(), 0.0f);
+    return;
+  }
+  const Eigen::Matrix3f r = wc.linear().cast<float>();
+  const Vec3f o = wc.translation().cast<float>();
+  const Vec3f l = s.lighting.to_light_world.normalized().cast<float>();
+  const Vec3f k = radiance_scale(s);
+  const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const float* bp = b->bearing_px(x, y);
+      const Vec3f d = r * Vec3f(bp[0], bp[1], bp[2]);
+      const float tx = ((d.x() > 0 ? kX1 : kX0) - o.x()) / d.x();
+      const float ty = ((d.y() > 0 ? kY1 : kY0) - o.y()) / d.y();
+      const float tz = ((d.z() > 0 ? kZ1 : kZ0) - o.z()) / d.z();
+      int face;
+      float t;
+      if (tx <= ty && tx <= tz) {
+        t = tx;
+        face = d.x() > 0 ? 1 : 0;
+      } else if (ty <= tz) {
+        t = ty;
+        face = d.y() > 0 ? 3 : 2;
+      } else {
+        t = tz;
+        face = d.z() > 0 ? 5 : 4;
+      }
+      Vec3f albedo, n;
+      room_surface(face, o + t * d, &albedo, &n);
+      const float shade = amb + dif * std::max(0.0f, n.dot(l));
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      for (int c = 0; c < 3; ++c)
+        b->plane[size_t(c)][i] = k[c] * albedo[c] * shade;
+    }
+  }
+}
+
+void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
+                    const std::vector<ClutterObject>& objects, Buffers* b) {
+  const Eigen::Isometry3d cw = wc.inverse();
+  const Eigen::Matrix3d rcw = cw.linear();
+  const Vec3f l = (rcw * s.lighting.to_light_world.normalized()).cast<float>();
+  const Vec3f k = radiance_scale(s);
+  const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
+  // Painter's order: farthest first.
+  std::vector<std::pair<double, const ClutterObject*>> order;
+  for (const auto& o : objects)
+    order.emplace_back((cw * o.centre_world).norm(), &o);
+  std::sort(order.begin(), order.end(),
+            [](const auto& a, const auto& b2) { return a.first > b2.first; });
+  const int w = b->w;
+  for (const auto& [dist, obj] : order) {
+    const Eigen::Vector3d cd = cw * obj->centre_world;
+    const Vec3f c = cd.cast<float>();
+    const Vec3f n = (rcw * obj->normal_world).normalized().cast<float>();
+    const Vec3f u = (rcw * obj->u_world).normalized().cast<float>();
+    const Vec3f v = n.cross(u);
+    const float su = float(obj->size_u_m), sv = float(obj->size_v_m);
+    const double bound = obj->shape == ClutterShape::sphere
+                             ? obj->size_u_m
+                             : std::hypot(obj->size_u_m, obj->size_v_m);
+    int x0, y0, x1, y1;
+    if (!sphere_rect(s.camera, cd, bound, &x0, &y0, &x1, &y1)) continue;
+    const Vec3f col = k.cwiseProduct(obj->albedo.cast<float>());
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        Vec3f acc = Vec3f::Zero();
+        int hits = 0;
+        for (int q = 0; q < 4; ++q) {
+          const Vec3f bd = b->bearing_at(x, y, (q & 1) ? 0.25f : -0.25f, (q & 2) ? 0.25f : -0.25f);
+          Vec3f normal;
+          if (obj->shape == ClutterShape::sphere) {
+            const float tb = bd.dot(c);
+            const float disc = tb * tb - c.squaredNorm() + su * su;
+            if (disc < 0) continue;
+            const float t = tb - std::sqrt(disc);
+            if (t <= 0) continue;
+            normal = (t * bd - c) / su;
+          } else {
+            const float den = n.dot(bd);
+            if (std::fabs(den) < 1e-6f) continue;
+            const float t = n.dot(c) / den;
+            if (t <= 0) continue;
+            const Vec3f qv = t * bd - c;
+            const float a = qv.dot(u), bb = qv.dot(v);
+            bool inside;
+            if (obj->shape == ClutterShape::disc) {
+              inside = a * a + bb * bb <= su * su;
+            } else if (obj->shape == ClutterShape::rectangle) {
+              inside = std::fabs(a) <= su && std::fabs(bb) <= sv;
+            } else {  // isosceles triangle, apex at +v
+              inside = bb >= -sv && bb <= sv && std::fabs(a) <= su * (sv - bb) / (2 * sv);
+            }
+            if (!inside) continue;
+            normal = den > 0 ? Vec3f(-n) : n;
+          }
+          const float shade = amb + dif * std::max(0.0f, normal.dot(l));
+          acc += col * shade;
+          ++hits;
+        }
+        if (hits == 0) continue;
+        const size_t i = size_t(y) * size_t(w) + size_t(x);
+        for (int ch = 0; ch < 3; ++ch) {
+          float& p = b->plane[size_t(ch)][i];
+          p = (acc[ch] + float(4 - hits) * p) * 0.25f;
+        }
+      }
+    }
+  }
+}
+
+std::vector<ClutterObject> place_clutter(const Scene& s, Rng* rng, const Eigen::Vector4i& keep,
+                                         double min_distance_m) {
+  // Orange-ish colours that are not the balls' (hue in raw camera RGB 3-15 deg for the
+  // reds and pinks, 50-70 deg for yellows, browns and skin; the balls are at 32 deg),
+  // the balls' own orange (only on shapes that are not round), and neutral colours.
+  static const Albedo kOrangeish[] = {{0.70, 0.06, 0.05}, {0.85, 0.18, 0.04}, {0.90, 0.60, 0.05},
+                                      {0.85, 0.75, 0.08}, {0.45, 0.30, 0.12}, {0.45, 0.30, 0.16},
+                                      {0.62, 0.45, 0.35}, {0.85, 0.35, 0.40}};
+  static const Albedo kNeutral[] = {{0.80, 0.80, 0.78}, {0.40, 0.40, 0.40}, {0.05, 0.05, 0.05},
+                                    {0.10, 0.20, 0.60}, {0.15, 0.50, 0.15}, {0.10, 0.45, 0.50}};
+  std::vector<ClutterObject> out;
+  const Eigen::Isometry3d& wc = s.world_from_camera;
+  const int w = s.camera.intrinsics().width, h = s.camera.intrinsics().height;
+  const int m = s.clutter.keep_out_margin_px;
+  const bool keep_out = s.clutter.keep_out_leader && keep[0] <= keep[2];
+  for (int i = 0; i < s.clutter.count; ++i) {
+    for (int attempt = 0; attempt < 30; ++attempt) {
+      ClutterObject o;
+      const double pu = rng->uniform(0, w), pv = rng->uniform(0, h);
+      const Eigen::Vector3d bearing = s.camera.pixel_to_bearing({pu, pv});
+      const double dist =
+          rng->uniform(min_distance_m, std::max(min_distance_m + 0.1, s.clutter.max_distance_m));
+      const double shape_draw = rng->uniform();
+      o.shape = shape_draw < 0.25   ? ClutterShape::sphere
+                : shape_draw < 0.45 ? ClutterShape::disc
+                : shape_draw < 0.80 ? ClutterShape::rectangle
+                                    : ClutterShape::triangle;
+      const bool round = o.shape == ClutterShape::sphere || o.shape == ClutterShape::disc;
+      switch (o.shape) {
+        case ClutterShape::sphere:
+          o.size_u_m = o.size_v_m = rng->uniform(0.02, 0.15);
+          break;
+        case ClutterShape::disc:
+          o.size_u_m = o.size_v_m = rng->uniform(0.02, 0.20);
+          break;
+        case ClutterShape::rectangle:
+          o.size_u_m = rng->uniform(0.02, 0.30);
+          o.size_v_m = o.size_u_m * rng->uniform(0.1, 1.0);
+          break;
+        case ClutterShape::triangle:
+          o.size_u_m = rng->uniform(0.04, 0.20);
+          o.size_v_m = rng->uniform(0.04, 0.25);
+          break;
+      }
+      const double colour_draw = rng->uniform();
+      const double bright = rng->uniform(0.7, 1.05);
+      if (colour_draw < s.clutter.orange_fraction) {
+        const bool own_orange = !round && rng->uniform() < 0.3;
+        if (own_orange) {
+          o.albedo = s.ball_albedo;
+          // Elongated: strips of tape, cables, the side of a box.
+          if (o.shape == ClutterShape::rectangle) o.size_v_m = o.size_u_m * rng->uniform(0.1, 0.4);
+        } else {
+          o.albedo = kOrangeish[rng->below(8)];
+        }
+      } else {
+        o.albedo = kNeutral[rng->below(6)];
+      }
+      o.albedo = (o.albedo * bright).cwiseMin(0.95);
+      const Eigen::Vector3d c_cam = bearing * dist;
+      o.centre_world = wc * c_cam;
+      const Eigen::Vector3d& p = o.centre_world;
+      const double r_in = o.shape == ClutterShape::sphere ? o.size_u_m : 0.02;
+      if (p.x() < -6 + r_in || p.x() > 6 - r_in || p.y() < -5 + r_in || p.y() > 5 - r_in ||
+          p.z() < -3 + r_in || p.z() > -r_in) {
+        continue;  // outside the room
+      }
+      // Flat shapes face the camera within 60 degrees, at a random in-plane angle.
+      const Eigen::Vector3d to_cam = -(wc.linear() * bearing);
+      Eigen::Vector3d axis = to_cam.unitOrthogonal();
+      axis = Eigen::AngleAxisd(rng->uniform(0, 2 * M_PI), to_cam) * axis;
+      o.normal_world = Eigen::AngleAxisd(rng->uniform(0, M_PI / 3), axis) * to_cam;
+      o.u_world = Eigen::AngleAxisd(rng->uniform(0, 2 * M_PI), o.normal_world) *
+                  o.normal_world.unitOrthogonal();
+      if (keep_out) {
+        int x0, y0, x1, y1;
+        const double bound =
+            o.shape == ClutterShape::sphere ? o.size_u_m : std::hypot(o.size_u_m, o.size_v_m);
+        if (sphere_rect(s.camera, c_cam, bound, &x0, &y0, &x1, &y1) && x1 >= keep[0] - m &&
+            x0 <= keep[2] + m && y1 >= keep[1] - m && y0 <= keep[3] + m) {
+          continue;
+        }
+      }
+      out.push_back(o);
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace tandem::render::detail

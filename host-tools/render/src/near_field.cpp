@@ -1,0 +1,366 @@
+// Near field: the leader (AR.Drone 1.0 indoor hull from ellipsoids and tubes, the
+// marker's three balls and their mast rods), ray-cast at every sub-frame time.
+#include <algorithm>
+#include <cmath>
+
+#include "render_internal.hpp"
+
+namespace tandem::render::detail {
+
+namespace {
+
+enum class Kind : uint8_t { ball, ellipsoid, tube };
+
+// A primitive in the leader body frame (FRD). Ellipsoid: semi-axes; tube (open
+// cylinder wall along the local z axis): (radius, radius, half height).
+struct Prim {
+  Kind kind;
+  Eigen::Vector3d centre;
+  Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();  // body_from_local
+  Eigen::Vector3d semi;
+  Albedo albedo;
+  int ball = -1;
+  double bound() const {
+    return kind == Kind::tube ? std::hypot(semi.x(), semi.z()) : semi.maxCoeff();
+  }
+};
+
+std::vector<Prim> leader_prims(const Scene& s) {
+  std::vector<Prim> p;
+  const Albedo foam(0.78, 0.78, 0.75), dark(0.10, 0.10, 0.11), grey(0.20, 0.20, 0.20),
+      black(0.05, 0.05, 0.05);
+  if (s.show_pattern) {
+    const Eigen::Vector3d balls[3] = {s.pattern.left, s.pattern.middle, s.pattern.right};
+    for (int i = 0; i < 3; ++i) {
+      Prim b{Kind::ball,
+             s.pattern.leader_from_pattern * balls[i],
+             Eigen::Matrix3d::Identity(),
+             Eigen::Vector3d::Constant(s.pattern.ball_radius_m),
+             s.ball_albedo,
+             i};
+      p.push_back(b);
+    }
+    if (s.show_hull) {
+      // Thin black rods from the canopy up to each ball.
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Vector3d c = p[size_t(i)].centre;
+        const double top = c.z() + 0.5 * s.pattern.ball_radius_m, bottom = -0.045;
+        if (top >= bottom) continue;
+        p.push_back({Kind::tube, Eigen::Vector3d(c.x(), c.y(), 0.5 * (top + bottom)),
+                     Eigen::Matrix3d::Identity(),
+                     Eigen::Vector3d(0.004, 0.004, 0.5 * (bottom - top)), black});
+      }
+    }
+  }
+  if (s.show_hull) {
+    p.push_back(
+        {Kind::ellipsoid, {0, 0, -0.01}, Eigen::Matrix3d::Identity(), {0.20, 0.075, 0.05}, foam});
+    p.push_back(
+        {Kind::ellipsoid, {0, 0, 0.03}, Eigen::Matrix3d::Identity(), {0.16, 0.06, 0.035}, dark});
+    for (int sx = -1; sx <= 1; sx += 2) {
+      for (int sy = -1; sy <= 1; sy += 2) {
+        p.push_back({Kind::tube,
+                     {0.135 * sx, 0.135 * sy, 0.0},
+                     Eigen::Matrix3d::Identity(),
+                     {0.10, 0.10, 0.02},
+                     foam});
+        const Eigen::Matrix3d arm =
+            Eigen::AngleAxisd(std::atan2(double(sy), double(sx)), Eigen::Vector3d::UnitZ())
+                .toRotationMatrix();
+        p.push_back(
+            {Kind::ellipsoid, {0.0675 * sx, 0.0675 * sy, 0.0}, arm, {0.10, 0.012, 0.008}, grey});
+      }
+    }
+  }
+  return p;
+}
+
+// One primitive at one sub-frame, in the camera frame (balls) or as a ray transform.
+struct Posed {
+  // ball
+  Vec3f c;
+  float c2mr2 = 0, r = 0, cos_in = 0, cos_lo = 0, cos_hi = 0;
+  Vec3f chat;
+  // ellipsoid / tube: local ray = o + t * (m * bearing)
+  Eigen::Matrix3f m, n_to_cam;
+  Vec3f o;
+  float oo1 = 0;
+};
+
+constexpr int kMaxSub = 16;
+
+inline Vec3f mul(const Eigen::Matrix3f& m, const Vec3f& v) {
+  return Vec3f(m(0, 0) * v[0] + m(0, 1) * v[1] + m(0, 2) * v[2],
+               m(1, 0) * v[0] + m(1, 1) * v[1] + m(1, 2) * v[2],
+               m(2, 0) * v[0] + m(2, 1) * v[1] + m(2, 2) * v[2]);
+}
+
+// Pixel rectangle of a primitive (camera_from_leader `cl`): balls by their bounding
+// sphere; hull parts by the corners, edge midpoints and face centres of their local box
+// (the flat rotor guards seen edge-on cover far fewer pixels than their bounding spheres).
+bool prim_rect(const camera::CameraModel& cam, const Eigen::Isometry3d& cl, const Prim& p,
+               Eigen::Vector4i* r) {
+  int x0, y0, x1, y1;
+  if (p.kind == Kind::ball) {
+    if (!sphere_rect(cam, cl * p.centre, p.bound(), &x0, &y0, &x1, &y1)) return false;
+    *r = Eigen::Vector4i(x0, y0, x1, y1);
+    return true;
+  }
+  const Eigen::Vector3d half =
+      p.kind == Kind::tube ? Eigen::Vector3d(p.semi.x(), p.semi.x(), p.semi.z()) : p.semi;
+  const int w = cam.intrinsics().width, h = cam.intrinsics().height;
+  double bx0 = 1e30, by0 = 1e30, bx1 = -1e30, by1 = -1e30;
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      for (int k = -1; k <= 1; ++k) {
+        const Eigen::Vector3d c =
+            cl * (p.centre + p.rot * Eigen::Vector3d(i * half.x(), j * half.y(), k * half.z()));
+        if (c.z() < 0.05) {  // reaches behind the camera: anywhere
+          *r = Eigen::Vector4i(0, 0, w - 1, h - 1);
+          return true;
+        }
+        Eigen::Vector2d px;
+        cam.project(c, &px);
+        bx0 = std::min(bx0, px.x());
+        by0 = std::min(by0, px.y());
+        bx1 = std::max(bx1, px.x());
+        by1 = std::max(by1, px.y());
+      }
+    }
+  }
+  const double lim = 4.0 * (w + h);
+  if (!(bx1 > -lim && bx0 < lim && by1 > -lim && by0 < lim)) return false;
+  x0 = std::max(0, int(std::floor(bx0)) - 3);
+  y0 = std::max(0, int(std::floor(by0)) - 3);
+  x1 = std::min(w - 1, int(std::ceil(bx1)) + 3);
+  y1 = std::min(h - 1, int(std::ceil(by1)) + 3);
+  if (x0 > x1 || y0 > y1) return false;
+  *r = Eigen::Vector4i(x0, y0, x1, y1);
+  return true;
+}
+
+}  // namespace
+
+Eigen::Vector4i leader_rect(const Scene& s) {
+  Eigen::Vector4i r(s.camera.intrinsics().width, s.camera.intrinsics().height, -1, -1);
+  const Eigen::Isometry3d cl = s.world_from_camera.inverse() * s.world_from_leader;
+  for (const Prim& p : leader_prims(s)) {
+    Eigen::Vector4i q;
+    if (!prim_rect(s.camera, cl, p, &q)) continue;
+    r = Eigen::Vector4i(std::min(r[0], q[0]), std::min(r[1], q[1]), std::max(r[2], q[2]),
+                        std::max(r[3], q[3]));
+  }
+  return r;
+}
+
+NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers* b) {
+  NearResult res;
+  const std::vector<Prim> prims = leader_prims(s);
+  if (prims.empty()) return res;
+  const int n_sub = std::clamp(int(tau.size()), 1, kMaxSub);
+  const int np = int(prims.size());
+  std::vector<std::array<Posed, kMaxSub>> posed{size_t(np)};
+  std::vector<Eigen::Vector4i> rects(size_t(np), Eigen::Vector4i(b->w, b->h, -1, -1));
+  Vec3f light[kMaxSub];
+  const double f = std::max(s.camera.intrinsics().fx, s.camera.intrinsics().fy);
+  const double band = 2.5 / f;  // rad: supersample within ~2.5 px of a ball's silhouette
+  for (int k = 0; k < n_sub; ++k) {
+    const Eigen::Isometry3d wc = pose_at(s.world_from_camera, s.camera_twist, tau[size_t(k)]);
+    const Eigen::Isometry3d wl = pose_at(s.world_from_leader, s.leader_twist, tau[size_t(k)]);
+    const Eigen::Isometry3d cl = wc.inverse() * wl;  // camera_from_leader
+    light[k] = (wc.linear().transpose() * s.lighting.to_light_world.normalized()).cast<float>();
+    const Eigen::Matrix3d lc = cl.linear().transpose();  // leader_from_camera rotation
+    const Eigen::Vector3d cam_in_leader = -(lc * cl.translation());
+    for (int i = 0; i < np; ++i) {
+      const Prim& p = prims[size_t(i)];
+      Posed& q = posed[size_t(i)][size_t(k)];
+      const Eigen::Vector3d cc = cl * p.centre;
+      if (k == 0 || k == n_sub - 1 || k == n_sub / 2) {
+        Eigen::Vector4i q2;
+        if (prim_rect(s.camera, cl, p, &q2)) {
+          Eigen::Vector4i& r = rects[size_t(i)];
+          r = Eigen::Vector4i(std::min(r[0], q2[0]), std::min(r[1], q2[1]), std::max(r[2], q2[2]),
+                              std::max(r[3], q2[3]));
+        }
+      }
+      if (p.kind == Kind::ball) {
+        const double r = p.semi.x(), d = cc.norm();
+        q.c = cc.cast<float>();
+        q.r = float(r);
+        q.c2mr2 = float(cc.squaredNorm() - r * r);
+        q.chat = (cc / d).cast<float>();
+        const double alpha = std::asin(std::min(1.0, r / d));
+        q.cos_in = float(std::cos(alpha));
+        q.cos_lo = float(std::cos(std::min(M_PI, alpha + band)));
+        q.cos_hi = float(std::cos(std::max(0.0, alpha - band)));
+      } else {
+        const Eigen::Vector3d inv_semi = p.kind == Kind::ellipsoid
+                                             ? Eigen::Vector3d(p.semi.cwiseInverse())
+                                             : Eigen::Vector3d::Ones();
+        const Eigen::Matrix3d to_local = inv_semi.asDiagonal() * p.rot.transpose();
+        q.m = (to_local * lc).cast<float>();
+        q.o = (to_local * (cam_in_leader - p.centre)).cast<float>();
+        q.oo1 = q.o.squaredNorm() - 1.0f;
+        // Local normal -> camera: a gradient transforms with the inverse transpose.
+        q.n_to_cam = (cl.linear() * p.rot * inv_semi.asDiagonal()).cast<float>();
+      }
+    }
+  }
+  Eigen::Vector4i all(b->w, b->h, -1, -1);
+  for (const auto& r : rects) {
+    if (r[0] > r[2]) continue;
+    all = Eigen::Vector4i(std::min(all[0], r[0]), std::min(all[1], r[1]), std::max(all[2], r[2]),
+                          std::max(all[3], r[3]));
+  }
+  if (all[0] > all[2]) return res;
+  res.rect = all;
+  const Vec3f kk = radiance_scale(s);
+  const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
+  const float spec = float(s.lighting.ball_specular), shin = float(s.lighting.ball_shininess);
+  // Sample layouts: offsets of a 4x4 and a 2x2 grid; the 4x4 samples' sub-frames follow
+  // a Latin square so every sub-frame sees the whole pixel.
+  float off16[16][2];
+  int time16[16];
+  for (int j = 0; j < 16; ++j) {
+    const int i = j & 3, jj = j >> 2;
+    off16[j][0] = (float(i) + 0.5f) / 4.0f - 0.5f;
+    off16[j][1] = (float(jj) + 0.5f) / 4.0f - 0.5f;
+    const int perm = 4 * ((i + jj) & 3) + ((2 * i + jj) & 3);
+    time16[j] = perm * n_sub / 16;
+  }
+  const float off4[4][2] = {{-0.25f, -0.25f}, {0.25f, -0.25f}, {-0.25f, 0.25f}, {0.25f, 0.25f}};
+
+  std::vector<int> row_cands;
+  int cands[64];
+  for (int y = all[1]; y <= all[3]; ++y) {
+    row_cands.clear();
+    for (int i = 0; i < np; ++i) {
+      const auto& r = rects[size_t(i)];
+      if (r[0] <= r[2] && y >= r[1] && y <= r[3]) row_cands.push_back(i);
+    }
+    if (row_cands.empty()) continue;
+    for (int x = all[0]; x <= all[2]; ++x) {
+      int nc = 0;
+      bool hull = false, edge = false;
+      const float* bp = b->bearing_px(x, y);
+      const Vec3f b0(bp[0], bp[1], bp[2]);
+      for (int i : row_cands) {
+        const auto& r = rects[size_t(i)];
+        if (x < r[0] || x > r[2] || nc >= 64) continue;
+        cands[nc++] = i;
+        if (prims[size_t(i)].kind != Kind::ball) {
+          hull = true;
+          continue;
+        }
+        const Posed& q0 = posed[size_t(i)][0];
+        const Posed& q1 = posed[size_t(i)][size_t(n_sub - 1)];
+        const float d0 = b0.dot(q0.chat), d1 = b0.dot(q1.chat);
+        if ((d0 > q0.cos_lo && d0 < q0.cos_hi) || (d1 > q1.cos_lo && d1 < q1.cos_hi) ||
+            ((d0 > q0.cos_in) != (d1 > q1.cos_in))) {
+          edge = true;
+        }
+      }
+      if (nc == 0) continue;
+      // Supersampling only where it matters: 16 samples near a ball's silhouette; the hull
+      // gets one sample per sub-frame (spread over the pixel when there are several).
+      const int n = edge ? 16 : n_sub;
+      const size_t pix = size_t(y) * size_t(b->w) + size_t(x);
+      const Vec3f far(b->plane[0][pix], b->plane[1][pix], b->plane[2][pix]);
+      Vec3f acc = Vec3f::Zero();
+      const float wgt = 1.0f / float(n);
+      for (int k = 0; k < n; ++k) {
+        int t;
+        Vec3f bd;
+        if (edge) {
+          t = time16[k];
+          bd = b->bearing_at(x, y, off16[k][0], off16[k][1]);
+        } else if (hull && n_sub > 1) {
+          t = k;
+          bd = b->bearing_at(x, y, off4[k & 3][0], off4[k & 3][1]);
+        } else {
+          t = k;
+          bd = b0;
+        }
+        float best = 1e30f;
+        int win = -1;
+        float win_aux = 0;
+        for (int ci = 0; ci < nc; ++ci) {
+          const int i = cands[ci];
+          const Prim& p = prims[size_t(i)];
+          const Posed& q = posed[size_t(i)][size_t(t)];
+          float tt;
+          if (p.kind == Kind::ball) {
+            const float tb = bd.dot(q.c);
+            const float disc = tb * tb - q.c2mr2;
+            if (disc < 0) continue;
+            tt = tb - std::sqrt(disc);
+            if (tt <= 0) continue;
+            res.hit[size_t(p.ball)] += wgt;
+          } else if (p.kind == Kind::ellipsoid) {
+            const Vec3f d = mul(q.m, bd);
+            const float a = d.squaredNorm(), hb = q.o.dot(d);
+            const float disc = hb * hb - a * q.oo1;
+            if (disc < 0) continue;
+            tt = (-hb - std::sqrt(disc)) / a;
+            if (tt <= 0) continue;
+          } else {
+            const Vec3f d = mul(q.m, bd);
+            const float a = d.x() * d.x() + d.y() * d.y();
+            if (a < 1e-12f) continue;
+            const float hb = q.o.x() * d.x() + q.o.y() * d.y();
+            const float cc = q.o.x() * q.o.x() + q.o.y() * q.o.y() - p.semi.x() * p.semi.x();
+            const float disc = hb * hb - a * cc;
+            if (disc < 0) continue;
+            const float sq = std::sqrt(disc);
+            const float half = float(p.semi.z());
+            float t1 = (-hb - sq) / a;
+            if (!(t1 > 0 && std::fabs(q.o.z() + t1 * d.z()) <= half)) {
+              t1 = (-hb + sq) / a;
+              if (!(t1 > 0 && std::fabs(q.o.z() + t1 * d.z()) <= half)) continue;
+            }
+            tt = t1;
+          }
+          if (tt < best) {
+            best = tt;
+            win = i;
+            win_aux = tt;
+          }
+        }
+        if (win < 0) {
+          acc += far;
+          continue;
+        }
+        const Prim& p = prims[size_t(win)];
+        const Posed& q = posed[size_t(win)][size_t(t)];
+        Vec3f nrm;
+        if (p.kind == Kind::ball) {
+          res.front[size_t(p.ball)] += wgt;
+          nrm = (win_aux * bd - q.c) / q.r;
+        } else {
+          const Vec3f d = mul(q.m, bd);
+          Vec3f lp = q.o + win_aux * d;
+          if (p.kind == Kind::tube) {
+            lp.z() = 0;
+            if (lp.dot(d) > 0) lp = -lp;  // the inner wall faces the other way
+          }
+          nrm = mul(q.n_to_cam, lp).normalized();
+        }
+        const float nl = nrm.dot(light[t]);
+        float shade = amb + dif * std::max(0.0f, nl);
+        Vec3f col = kk.cwiseProduct(p.albedo.cast<float>()) * shade;
+        if (p.kind == Kind::ball && spec > 0 && nl > 0) {
+          const Vec3f refl = 2.0f * nl * nrm - light[t];
+          const float rv = -refl.dot(bd);
+          if (rv > 0) col += kk * (spec * std::pow(rv, shin));
+        }
+        acc += col;
+      }
+      acc *= wgt;
+      for (int c = 0; c < 3; ++c)
+        b->plane[size_t(c)][pix] = acc[c];
+    }
+  }
+  return res;
+}
+
+}  // namespace tandem::render::detail

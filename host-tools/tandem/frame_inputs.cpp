@@ -1,0 +1,73 @@
+#include "frame_inputs.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "tandem/imageio/frame_file.hpp"
+#include "verbs.hpp"
+
+namespace tandem::cli {
+
+std::vector<FrameInput> expand_frame_inputs(const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  std::vector<FrameInput> out;
+  for (const auto& a : args) {
+    std::error_code ec;
+    if (fs::is_directory(a, ec)) {
+      std::vector<std::string> files;
+      for (const auto& e : fs::directory_iterator(a, ec)) {
+        if (e.is_regular_file() && imageio::is_frame_file(e.path().string())) {
+          files.push_back(e.path().string());
+        }
+      }
+      if (ec) {
+        out.push_back({a, a + ": cannot list directory (" + ec.message() + ")"});
+        continue;
+      }
+      std::sort(files.begin(), files.end());
+      if (files.empty()) out.push_back({a, a + ": no frame files (.pgm, .png, .yuyv, .yuv)"});
+      for (auto& f : files)
+        out.push_back({f, ""});
+    } else if (fs::exists(a, ec)) {
+      out.push_back({a, ""});
+    } else {
+      out.push_back({a, a + ": no such file or directory"});
+    }
+  }
+  return out;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Failure(path + ": cannot open for reading");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<uint8_t> read_binary_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Failure(path + ": cannot open for reading");
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+}
+
+void parse_size(const std::string& text, const std::string& option, int* w, int* h) {
+  const size_t x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    size_t n1 = 0, n2 = 0;
+    *w = std::stoi(text.substr(0, x), &n1);
+    *h = std::stoi(text.substr(x + 1), &n2);
+    if (n1 != x || n2 != text.size() - x - 1 || *w <= 0 || *h <= 0)
+      throw std::invalid_argument("bad");
+  } catch (const std::exception&) {
+    throw Failure(option + " expects WIDTHxHEIGHT, e.g. 640x480 (got '" + text + "')");
+  }
+  if ((*w & 1) || (*h & 1)) throw Failure(option + ": width and height must be even");
+}
+
+}  // namespace tandem::cli

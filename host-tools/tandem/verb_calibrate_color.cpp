@@ -88,8 +88,8 @@ void add_calibrate_color(CLI::App& app, Context& ctx) {
   v->add_option("--outer", a.outer, "Negative samples beyond this multiple of every radius (+3 px)")
       ->capture_default_str();
   v->add_option("--min-positive", a.opt.min_positive, "Samples a bin needs")->capture_default_str();
-  v->add_option("--max-negative-ratio", a.opt.max_negative_ratio,
-                "Reject a bin with more negatives than this times its positives")
+  v->add_option("--min-likelihood-ratio", a.opt.min_likelihood_ratio,
+                "Accept a bin whose share of positives is this many times its share of negatives")
       ->capture_default_str();
   v->add_option("--grow", a.opt.grow_steps, "Grow into negative-free neighbour bins, steps")
       ->capture_default_str();

@@ -1,19 +1,24 @@
 #include "tandem/vision/color_calibration.hpp"
 
+#include <algorithm>
+
 namespace tandem::vision {
 
 ColorLut lut_from_histogram(const ColorHistogram& h, const CalibrationOptions& o,
                             CalibrationReport* report) {
   CalibrationReport rep;
   ColorLut lut;
+  const double np = double(std::max<uint64_t>(1, h.positives));
+  const double nn = double(std::max<uint64_t>(1, h.negatives));
   for (int i = 0; i < ColorLut::kSize; ++i) {
     const uint32_t p = h.positive[static_cast<size_t>(i)];
     const uint32_t n = h.negative[static_cast<size_t>(i)];
     if (p == 0) continue;
-    if (p >= o.min_positive && n <= o.max_negative_ratio * p) {
+    const bool typical = double(p) / np >= o.min_likelihood_ratio * double(n) / nn;
+    if (p >= o.min_positive && typical) {
       lut.set(i, true);
       ++rep.accepted_bins;
-    } else if (n > o.max_negative_ratio * p) {
+    } else if (!typical) {
       ++rep.rejected_bins;
     }
   }

@@ -217,16 +217,17 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
   const Vec3f kk = radiance_scale(s);
   const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
   const float spec = float(s.lighting.ball_specular), shin = float(s.lighting.ball_shininess);
-  // Sample layouts: offsets of a 4x4 and a 2x2 grid; the 4x4 samples' sub-frames follow
-  // a Latin square so every sub-frame sees the whole pixel.
-  float off16[16][2];
-  int time16[16];
-  for (int j = 0; j < 16; ++j) {
-    const int i = j & 3, jj = j >> 2;
-    off16[j][0] = (float(i) + 0.5f) / 4.0f - 0.5f;
-    off16[j][1] = (float(jj) + 0.5f) / 4.0f - 0.5f;
-    const int perm = 4 * ((i + jj) & 3) + ((2 * i + jj) & 3);
-    time16[j] = perm * n_sub / 16;
+  // Sample layouts. Near a ball's edge: a centred g x g grid at every sub-frame (g = 4 for
+  // one sub-frame, 3 for two, 2 beyond), so that no sub-frame favours a side of the pixel
+  // (a spatial offset correlated with time would shorten the blur). Elsewhere one sample
+  // per sub-frame, on a 2x2 pattern when there are several.
+  const int grid = n_sub == 1 ? 4 : n_sub == 2 ? 3 : 2;
+  const int per_sub = grid * grid;
+  const int n_edge = n_sub * per_sub;
+  std::vector<std::array<float, 2>> off_edge(static_cast<size_t>(per_sub));
+  for (int j = 0; j < per_sub; ++j) {
+    off_edge[size_t(j)][0] = (float(j % grid) + 0.5f) / float(grid) - 0.5f;
+    off_edge[size_t(j)][1] = (float(j / grid) + 0.5f) / float(grid) - 0.5f;
   }
   const float off4[4][2] = {{-0.25f, -0.25f}, {0.25f, -0.25f}, {-0.25f, 0.25f}, {0.25f, 0.25f}};
 
@@ -263,7 +264,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
       if (nc == 0) continue;
       // Supersampling only where it matters: 16 samples near a ball's silhouette; the hull
       // gets one sample per sub-frame (spread over the pixel when there are several).
-      const int n = edge ? 16 : n_sub;
+      const int n = edge ? n_edge : n_sub;
       const size_t pix = size_t(y) * size_t(b->w) + size_t(x);
       const Vec3f far(b->plane[0][pix], b->plane[1][pix], b->plane[2][pix]);
       Vec3f acc = Vec3f::Zero();
@@ -272,8 +273,9 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         int t;
         Vec3f bd;
         if (edge) {
-          t = time16[k];
-          bd = b->bearing_at(x, y, off16[k][0], off16[k][1]);
+          t = k / per_sub;
+          const auto& o = off_edge[size_t(k % per_sub)];
+          bd = b->bearing_at(x, y, o[0], o[1]);
         } else if (hull && n_sub > 1) {
           t = k;
           bd = b->bearing_at(x, y, off4[k & 3][0], off4[k & 3][1]);

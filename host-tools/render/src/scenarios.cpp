@@ -87,7 +87,7 @@ HoverSequence::HoverSequence(uint64_t seed, const HoverOptions& o, double rate_h
   base_.seed = seed;
   draw_conditions(&rng, o, &base_);
   const double scale = o.distance_m / 1.6;
-  // Hover wobble: a few centimetres at 0.2-1.5 Hz, a few degrees of yaw and tilt.
+  // Hover wobble: a few centimetres and a few degrees of yaw and tilt at 0.2-0.8 Hz.
   const double amps[6] = {0.03 * scale,
                           0.5 * o.offset_m * scale,
                           0.5 * o.offset_m * scale,
@@ -96,7 +96,7 @@ HoverSequence::HoverSequence(uint64_t seed, const HoverOptions& o, double rate_h
                           o.tilt_sd_deg * kDeg};
   for (int i = 0; i < 6; ++i) {
     amp_[i] = amps[i];
-    freq_[i] = rng.uniform(0.2, 1.5);
+    freq_[i] = rng.uniform(0.2, 0.8);
     phase_[i] = rng.uniform(0, 2 * M_PI);
   }
   // Clutter fixed in the room for the whole sequence.

@@ -1,7 +1,8 @@
 // Building a colour LUT from labelled samples: colours inside the balls are positives,
 // colours well away from them negatives. A bin is the marker's if it holds enough
-// positives and few negatives; the accepted set then grows into neighbouring bins that
-// no negative sample ever fell into (shades the samples did not happen to cover).
+// positives and is far more typical of the balls than of the background (likelihood
+// ratio of the two sample densities); the accepted set then grows into neighbouring bins
+// that no negative sample ever fell into (shades the samples did not happen to cover).
 #pragma once
 
 #include <stdint.h>
@@ -31,9 +32,9 @@ struct ColorHistogram {
 };
 
 struct CalibrationOptions {
-  uint32_t min_positive = 3;        // samples a bin needs to be accepted
-  double max_negative_ratio = 0.1;  // rejected if negatives > ratio * positives
-  int grow_steps = 1;               // dilation rounds (6-neighbourhood) into negative-free bins
+  uint32_t min_positive = 2;         // samples a bin needs to be accepted
+  double min_likelihood_ratio = 10;  // accepted if pos / all pos >= ratio * neg / all neg
+  int grow_steps = 2;                // dilation rounds (6-neighbourhood) into negative-free bins
 };
 
 struct CalibrationReport {

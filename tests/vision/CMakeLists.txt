@@ -1,0 +1,18 @@
+add_executable(vision_tests color_lut_test.cpp rht_test.cpp detector_test.cpp accuracy_test.cpp)
+target_link_libraries(vision_tests PRIVATE tandem_vision tandem_render Catch2::Catch2WithMain)
+tandem_hosted(vision_tests)
+catch_discover_tests(vision_tests TEST_PREFIX "host:vision:" PROPERTIES LABELS host)
+
+# Replaces the global operator new to prove detect() and track() never allocate.
+add_executable(vision_alloc_tests alloc_test.cpp)
+target_link_libraries(vision_alloc_tests PRIVATE tandem_vision tandem_render Catch2::Catch2WithMain)
+tandem_hosted(vision_alloc_tests)
+catch_discover_tests(vision_alloc_tests TEST_PREFIX "host:vision:" PROPERTIES LABELS host)
+
+# The verbs end to end: render, detect, calibrate-color, and their error handling.
+add_executable(vision_cli_tests cli_test.cpp)
+target_link_libraries(vision_cli_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+target_compile_definitions(vision_cli_tests PRIVATE TANDEM_BIN="$<TARGET_FILE:tandem>")
+add_dependencies(vision_cli_tests tandem)
+tandem_hosted(vision_cli_tests)
+catch_discover_tests(vision_cli_tests TEST_PREFIX "host:vision:" PROPERTIES LABELS host)

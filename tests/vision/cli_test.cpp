@@ -1,0 +1,189 @@
+// tandem render / detect / calibrate-color end to end, including bad inputs: each bad
+// file is named, the others are still processed, and the exit status says so.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out, err;
+};
+
+Run run(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / "tandem_cli_test_stderr.txt";
+  const std::string cmd = std::string(TANDEM_BIN) + " " + args + " 2>" + err_file.string();
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0)
+    r.out.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err_file);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+std::vector<nlohmann::json> json_lines(const std::string& out) {
+  std::vector<nlohmann::json> v;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) v.push_back(nlohmann::json::parse(line));
+  return v;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tandem_cli_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("render writes a raw Bayer PGM, a PNG and ground truth; detect finds the balls",
+          "[vision]") {
+  const fs::path d = fresh_dir("render");
+  const std::string f = (d / "f.pgm").string();
+  Run r = run("render --pose 1.6,0.03,0 --yaw 3 --seed 3 --out " + f + " --png " +
+              (d / "f.png").string());
+  REQUIRE(r.status == 0);
+  CHECK(fs::file_size(f) > 640u * 480u);
+  CHECK(fs::exists(d / "f.png"));
+  std::ifstream tj(d / "f.json");
+  const nlohmann::json truth = nlohmann::json::parse(tj);
+  CHECK(truth["balls"].size() == 3);
+  CHECK(truth["format"] == "RGGB");
+  CHECK(truth["pose"]["follower_in_pattern_m"][1].get<double>() == Approx(0.03));
+
+  r = run("detect " + f + " --json");
+  REQUIRE(r.status == 0);
+  const auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 1);
+  const auto& j = lines[0];
+  CHECK(j["status"] == "ok");
+  CHECK(j["file"] == f);
+  CHECK(j["time_ms"].get<double>() > 0);
+  REQUIRE(j["markers"].size() == 3);
+  for (const auto& m : j["markers"]) {
+    double best = 1e9;
+    for (const auto& b : truth["balls"]) {
+      best = std::min(
+          best, std::hypot(m["x_px"].get<double>() - b["exposure_centroid_px"][0].get<double>(),
+                           m["y_px"].get<double>() - b["exposure_centroid_px"][1].get<double>()));
+    }
+    CHECK(best < 1.0);
+  }
+  // The PNG (a colour image) goes through the same detector after re-mosaicking.
+  r = run("detect " + (d / "f.png").string() + " --json");
+  CHECK(r.status == 0);
+  CHECK(json_lines(r.out)[0]["status"] == "ok");
+}
+
+TEST_CASE("detect over a directory: bad frames are named, the rest is processed", "[vision]") {
+  const fs::path d = fresh_dir("dir");
+  for (int i = 0; i < 3; ++i) {
+    REQUIRE(run("render --seed " + std::to_string(10 + i) + " --out " +
+                (d / ("f" + std::to_string(i) + ".pgm")).string())
+                .status == 0);
+  }
+  std::ofstream(d / "garbage.pgm") << "this is not a PGM";
+  {
+    std::ofstream small(d / "small.pgm", std::ios::binary);
+    small << "P5\n320 240\n255\n" << std::string(320 * 240, '\x40');
+  }
+  Run r = run("detect " + d.string() + " --json --track");
+  CHECK(r.status == 1);
+  const auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 5);  // one line per frame, errors included, in name order
+  int ok = 0, errors = 0;
+  for (const auto& j : lines) {
+    if (j.contains("error")) {
+      ++errors;
+    } else if (j["status"] == "ok") {
+      ++ok;
+    }
+  }
+  CHECK(ok == 3);
+  CHECK(errors == 2);
+  CHECK(r.err.find((d / "garbage.pgm").string() + ": not a pgm file (bad signature)") !=
+        std::string::npos);
+  CHECK(r.err.find((d / "small.pgm").string() + ": frame is 320x240, expected 640x480") !=
+        std::string::npos);
+  CHECK(r.err.find("2 of 5 inputs could not be processed") != std::string::npos);
+  // A missing input and a bad LUT.
+  r = run("detect " + (d / "nope.pgm").string());
+  CHECK(r.status == 1);
+  CHECK(r.err.find((d / "nope.pgm").string() + ": no such file or directory") != std::string::npos);
+  std::ofstream(d / "bad.lut") << "nonsense";
+  r = run("detect " + (d / "f0.pgm").string() + " --lut " + (d / "bad.lut").string());
+  CHECK(r.status != 0);
+  CHECK(r.err.find((d / "bad.lut").string() + ": not a lut.bin file") != std::string::npos);
+}
+
+TEST_CASE("YUYV frames render and detect", "[vision]") {
+  const fs::path d = fresh_dir("yuyv");
+  REQUIRE(run("render --format YUYV --seed 4 --out " + (d / "f.yuyv").string()).status == 0);
+  CHECK(fs::file_size(d / "f.yuyv") == 640u * 480u * 2u);
+  const Run r = run("detect " + (d / "f.yuyv").string() + " --json");
+  CHECK(r.status == 0);
+  CHECK(json_lines(r.out)[0]["status"] == "ok");
+  CHECK(json_lines(r.out)[0]["format"] == "YUYV");
+}
+
+TEST_CASE("calibrate-color from labelled frames gives a LUT that detects", "[vision]") {
+  const fs::path d = fresh_dir("calib");
+  std::string frames;
+  for (int i = 0; i < 6; ++i) {
+    const std::string f = (d / ("c" + std::to_string(i) + ".pgm")).string();
+    REQUIRE(run("render --seed " + std::to_string(30 + i) + " --pose " +
+                std::to_string(1.0 + 0.3 * i) + ",0,0 --out " + f)
+                .status == 0);
+    frames += " " + f;
+  }
+  const std::string lut = (d / "lut.bin").string();
+  Run r = run("calibrate-color" + frames + " " + (d / "missing.pgm").string() + " --out " + lut);
+  CHECK(r.status == 1);  // one input was missing ...
+  CHECK(r.err.find((d / "missing.pgm").string() + ": no such file or directory") !=
+        std::string::npos);
+  CHECK(fs::file_size(lut) == 32800u);  // ... the LUT was still built from the others
+  CHECK(r.out.find("from 6 frames") != std::string::npos);
+  REQUIRE(run("render --seed 99 --pose 1.4,0,0 --out " + (d / "test.pgm").string()).status == 0);
+  r = run("detect " + (d / "test.pgm").string() + " --json --lut " + lut);
+  CHECK(r.status == 0);
+  CHECK(json_lines(r.out)[0]["status"] == "ok");
+  // Automatic labels (no JSON beside the frame) work too.
+  fs::remove(d / "test.json");
+  r = run("calibrate-color " + (d / "test.pgm").string() + " --labels auto --out " +
+          (d / "auto.bin").string());
+  CHECK(r.status == 0);
+  CHECK(fs::exists(d / "auto.bin"));
+}
+
+TEST_CASE("render: malformed YAML and bad options are reported", "[vision]") {
+  const fs::path d = fresh_dir("yaml");
+  std::ofstream(d / "bad.yaml") << "image_width: [";
+  Run r = run("render --camera " + (d / "bad.yaml").string() + " --out " + (d / "x.pgm").string());
+  CHECK(r.status != 0);
+  CHECK(r.err.find((d / "bad.yaml").string() + ": malformed YAML") != std::string::npos);
+  r = run("render --format XYZW --out " + (d / "x.pgm").string());
+  CHECK(r.status != 0);
+  CHECK(r.err.find("unknown format 'XYZW'") != std::string::npos);
+  r = run("detect " + (d / "x.pgm").string() + " --size 640by480");
+  CHECK(r.status != 0);
+  CHECK(r.err.find("--size expects WIDTHxHEIGHT") != std::string::npos);
+}

@@ -16,3 +16,16 @@ target_compile_definitions(vision_cli_tests PRIVATE TANDEM_BIN="$<TARGET_FILE:ta
 add_dependencies(vision_cli_tests tandem)
 tandem_hosted(vision_cli_tests)
 catch_discover_tests(vision_cli_tests TEST_PREFIX "host:vision:" PROPERTIES LABELS host)
+
+# bench_vision (make bench): 10 000-frame accuracy, timings against an OpenCV reference
+# pipeline (only when OpenCV is installed: scripts/bootstrap bench), callgrind counts.
+add_executable(bench_vision bench_vision.cpp)
+target_link_libraries(bench_vision PRIVATE tandem_vision tandem_render)
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+if(OpenCV_FOUND)
+  target_include_directories(bench_vision SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(bench_vision PRIVATE ${OpenCV_LIBS})
+  target_compile_definitions(bench_vision PRIVATE TANDEM_HAVE_OPENCV=1)
+endif()
+tandem_hosted(bench_vision)
+tandem_add_bench(bench_vision)

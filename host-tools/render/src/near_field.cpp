@@ -20,6 +20,7 @@ struct Prim {
   Eigen::Vector3d semi;
   Albedo albedo;
   int ball = -1;
+  bool mast = false;  // a rod holding a ball: part of the marker, not an occluder
   double bound() const {
     return kind == Kind::tube ? std::hypot(semi.x(), semi.z()) : semi.maxCoeff();
   }
@@ -48,7 +49,7 @@ std::vector<Prim> leader_prims(const Scene& s) {
         if (top >= bottom) continue;
         p.push_back({Kind::tube, Eigen::Vector3d(c.x(), c.y(), 0.5 * (top + bottom)),
                      Eigen::Matrix3d::Identity(),
-                     Eigen::Vector3d(0.004, 0.004, 0.5 * (bottom - top)), black});
+                     Eigen::Vector3d(0.004, 0.004, 0.5 * (bottom - top)), black, -1, true});
       }
     }
   }
@@ -283,8 +284,8 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
           t = k;
           bd = b0;
         }
-        float best = 1e30f;
-        int win = -1;
+        float best = 1e30f, best_solid = 1e30f;  // nearest of all; of all but the mast rods
+        int win = -1, win_solid = -1;
         float win_aux = 0;
         for (int ci = 0; ci < nc; ++ci) {
           const int i = cands[ci];
@@ -327,6 +328,15 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
             win = i;
             win_aux = tt;
           }
+          if (!p.mast && tt < best_solid) {
+            best_solid = tt;
+            win_solid = i;
+          }
+        }
+        // Visibility: a ball behind its own mast rod counts as seen (the rod is part of
+        // the marker); behind another ball or the hull it does not.
+        if (win_solid >= 0 && prims[size_t(win_solid)].kind == Kind::ball) {
+          res.front[size_t(prims[size_t(win_solid)].ball)] += wgt;
         }
         if (win < 0) {
           acc += far;
@@ -336,7 +346,6 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         const Posed& q = posed[size_t(win)][size_t(t)];
         Vec3f nrm;
         if (p.kind == Kind::ball) {
-          res.front[size_t(p.ball)] += wgt;
           nrm = (win_aux * bd - q.c) / q.r;
         } else {
           const Vec3f d = mul(q.m, bd);

@@ -1,0 +1,445 @@
+// bench_vision: the detector's accuracy over 10 000 rendered frames, its speed (full scan,
+// tracking, and an OpenCV reference pipeline on the same frames) and its instruction
+// count under callgrind.
+//
+//   bench_vision [--frames N] [--timing-frames M] [--no-callgrind]
+//   bench_vision --callgrind-child MODE FILE   (run by the bench itself under valgrind)
+//
+// Frames are rendered by tandem_render with fixed seeds; every figure is measured in this
+// run. Timings per frame: "cold" is one call with the frame evicted from the caches (as
+// fresh from the camera's DMA; the methods' own tables and buffers warm, as in a running
+// loop); "warm" the fastest of three calls in a row (the machine is shared). Median and
+// p99 over frames.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "scoring.hpp"
+#include "tandem/render/renderer.hpp"
+#include "tandem/render/scenarios.hpp"
+#include "tandem/vision/detector.hpp"
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define TANDEM_HAVE_CALLGRIND 1
+#endif
+
+#ifdef TANDEM_HAVE_OPENCV
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#endif
+
+using namespace tandem;
+using Clock = std::chrono::steady_clock;
+using vision_scoring::ErrorStats;
+
+namespace {
+
+constexpr int kW = 640, kH = 480;
+
+vision::ImageView bayer_view(const std::vector<uint8_t>& f) {
+  return {f.data(), kW, kH, kW, vision::PixelFormat::bayer_rggb};
+}
+
+struct Quantiles {
+  double median = 0, p99 = 0, mean = 0;
+};
+Quantiles quantiles(std::vector<double> v) {
+  Quantiles q;
+  if (v.empty()) return q;
+  std::sort(v.begin(), v.end());
+  q.median = v[v.size() / 2];
+  q.p99 = v[std::min(v.size() - 1, size_t(0.99 * double(v.size())))];
+  for (double x : v)
+    q.mean += x / double(v.size());
+  return q;
+}
+
+// Evicts the frame from every cache level, as when a camera's DMA has just written it;
+// the detector's own tables stay warm, as in a running loop.
+void evict(const std::vector<uint8_t>& frame) {
+#if defined(__x86_64__) || defined(__i386__)
+  for (size_t i = 0; i < frame.size(); i += 64)
+    _mm_clflush(frame.data() + i);
+  _mm_mfence();
+#else
+  (void)frame;
+#endif
+}
+
+template <class F>
+double cold_us(const std::vector<uint8_t>& frame, F f) {
+  evict(frame);
+  const auto t0 = Clock::now();
+  f();
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+template <class F>
+double best_of_3_us(F f) {
+  double best = 1e30;
+  for (int r = 0; r < 3; ++r) {
+    const auto t0 = Clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  return best;
+}
+
+#ifdef TANDEM_HAVE_OPENCV
+// The reference pipeline doing the same job with OpenCV: demosaic, HSV, the same colour
+// box (vision::ColorModel), external contours, minimum enclosing circles; keep the three
+// largest blobs that are round enough (area / circle area >= 0.6) and within the size
+// limits. Returns the number of markers found (centres in *cx, *cy).
+struct OpenCvPipeline {
+  cv::Mat bgr, hsv, mask;
+  std::vector<std::vector<cv::Point>> contours;
+  vision::ColorModel model;
+  int run(const std::vector<uint8_t>& frame, float* cx, float* cy) {
+    const cv::Mat raw(kH, kW, CV_8UC1, const_cast<uint8_t*>(frame.data()));
+    cv::cvtColor(raw, bgr, cv::COLOR_BayerBG2BGR);  // OpenCV names RGGB "BayerBG"
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);      // H in [0, 180)
+    cv::inRange(hsv, cv::Scalar(model.hue_min_deg / 2, model.min_saturation * 255, model.min_value),
+                cv::Scalar(model.hue_max_deg / 2, 255, model.max_value), mask);
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    struct Blob {
+      double area;
+      cv::Point2f c;
+    };
+    Blob best[4];
+    int n = 0;
+    for (const auto& c : contours) {
+      const double area = cv::contourArea(c);
+      if (area < 8) continue;
+      const cv::Rect bb = cv::boundingRect(c);
+      if (std::max(bb.width, bb.height) > 100 || bb.x == 0 || bb.y == 0 || bb.br().x >= kW ||
+          bb.br().y >= kH)
+        continue;
+      cv::Point2f centre;
+      float r;
+      cv::minEnclosingCircle(c, centre, r);
+      if (area < 0.6 * M_PI * r * r * 0.8) continue;  // lattice contours: a little slack
+      Blob b{area, centre};
+      int i = std::min(n, 3);
+      while (i > 0 && best[i - 1].area < b.area) {
+        if (i < 4) best[i] = best[i - 1];
+        --i;
+      }
+      if (i < 4) best[i] = b;
+      n = std::min(n + 1, 4);
+    }
+    const int k = std::min(n, 3);
+    for (int i = 0; i < k; ++i) {
+      cx[i] = best[i].c.x;
+      cy[i] = best[i].c.y;
+    }
+    return k;
+  }
+};
+#endif
+
+// ---- callgrind --------------------------------------------------------------------------
+
+// Child: read frames from FILE, run the detector on each with collection on only inside
+// the call, dump the counters after every frame.
+int callgrind_child(const std::string& mode, const std::string& file) {
+#ifdef TANDEM_HAVE_CALLGRIND
+  std::ifstream in(file, std::ios::binary);
+  std::vector<std::vector<uint8_t>> frames;
+  std::vector<uint8_t> f(size_t(kW) * kH);
+  while (in.read(reinterpret_cast<char*>(f.data()), std::streamsize(f.size())))
+    frames.push_back(f);
+  vision::Detector det(kW, kH, vision::ColorLut::from_model(vision::ColorModel{}));
+  vision::Detection prev = det.detect(bayer_view(frames[0]));
+  int found = 0;
+  for (size_t i = 1; i < frames.size(); ++i) {
+    CALLGRIND_ZERO_STATS;
+    CALLGRIND_TOGGLE_COLLECT;
+    const vision::Detection& d = mode == "track" ? det.track(bayer_view(frames[i]), prev)
+                                                 : det.detect(bayer_view(frames[i]));
+    CALLGRIND_TOGGLE_COLLECT;
+    CALLGRIND_DUMP_STATS;
+    found += d.count;
+    prev = d;
+  }
+  std::printf("%d\n", found);
+  return 0;
+#else
+  (void)mode;
+  (void)file;
+  return 2;
+#endif
+}
+
+struct InstrStats {
+  bool ok = false;
+  double mean = 0, max = 0;
+  int frames = 0;
+};
+
+InstrStats callgrind_run(const std::string& mode, const std::string& frames_file) {
+  InstrStats s;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("tandem_bench_callgrind_" + mode);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd =
+      "valgrind --tool=callgrind --collect-atstart=no --dump-instr=no "
+      "--callgrind-out-file=" +
+      (dir / "cg.out").string() + " " + fs::read_symlink("/proc/self/exe").string() +
+      " --callgrind-child " + mode + " " + frames_file + " > /dev/null 2> " +
+      (dir / "log").string();
+  if (std::system(cmd.c_str()) != 0) return s;
+  std::vector<double> per_frame;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("cg.out.", 0) != 0) continue;  // one file per CALLGRIND_DUMP_STATS
+    std::ifstream in(e.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("summary:", 0) == 0 || line.rfind("totals:", 0) == 0) {
+        per_frame.push_back(std::atof(line.c_str() + line.find(':') + 1));
+        break;
+      }
+    }
+  }
+  fs::remove_all(dir);
+  if (per_frame.empty()) return s;
+  s.ok = true;
+  s.frames = int(per_frame.size());
+  for (double v : per_frame) {
+    s.mean += v / double(per_frame.size());
+    s.max = std::max(s.max, v);
+  }
+  return s;
+}
+
+bool have_valgrind() {
+  return std::system("valgrind --version > /dev/null 2>&1") == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n_frames = 10000, n_timing = 1000;
+  bool callgrind = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--callgrind-child" && i + 2 < argc) return callgrind_child(argv[i + 1], argv[i + 2]);
+    if (a == "--frames" && i + 1 < argc) {
+      n_frames = std::max(10, std::atoi(argv[++i]));
+    } else if (a == "--timing-frames" && i + 1 < argc) {
+      n_timing = std::max(10, std::atoi(argv[++i]));
+    } else if (a == "--no-callgrind") {
+      callgrind = false;
+    } else {
+      std::fprintf(stderr,
+                   "usage: bench_vision [--frames N] [--timing-frames M] [--no-callgrind]\n");
+      return 2;
+    }
+  }
+  render::Renderer renderer;
+  const vision::ColorLut lut = vision::ColorLut::from_model(vision::ColorModel{});
+  vision::Detector full(kW, kH, lut), trk(kW, kH, lut);
+  std::vector<uint8_t> frame(size_t(kW) * kH);
+  std::printf(
+      "bench_vision: reference camera (f = 600 px, k1 = -0.36), 640x480 RGGB, read noise 0.5 DN,\n"
+      "optical blur sigma 1-2 px, exposure 3-8 ms, small relative motion, 8 clutter objects\n\n");
+
+  // ---- 1. Accuracy: independent frames, 0.5-3.0 m ---------------------------------------
+  constexpr int kBins = 5;
+  struct Bin {
+    int frames = 0, detected = 0, ambiguous = 0;
+    ErrorStats sub, bbox, sub_x, sub_y, bbox_x, bbox_y, centre;
+  } bins[kBins], all;
+  std::vector<double> t_full_acc;
+  const auto t_start = Clock::now();
+  for (int i = 0; i < n_frames; ++i) {
+    const int b = i % kBins;
+    render::HoverOptions o;
+    o.distance_m = 0.5 + 0.5 * b + 0.5 * ((i / kBins) + 0.5) / ((n_frames + kBins - 1) / kBins);
+    const render::Scene s = render::hover_scene(1000000 + uint64_t(i), o);
+    const render::GroundTruth t = renderer.render(s, frame.data(), frame.size());
+    const auto t0 = Clock::now();
+    const vision::Detection& d = full.detect(bayer_view(frame));
+    t_full_acc.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    const auto sc = vision_scoring::score(d, t);
+    for (Bin* bn : {&bins[b], &all}) {
+      ++bn->frames;
+      if (!sc.detected) continue;
+      ++bn->detected;
+      bn->ambiguous += d.status == vision::DetectionStatus::ambiguous;
+      for (int k = 0; k < 3; ++k) {
+        const auto& m = d.markers[size_t(k)];
+        bn->sub.add(sc.sub_px[k]);
+        bn->bbox.add(sc.bbox_px[k]);
+        bn->sub_x.add(std::fabs(sc.sub_dx[k]));
+        bn->sub_y.add(std::fabs(sc.sub_dy[k]));
+        // bbox error per axis, from the same truth
+        const double ex = m.bbox_x_px - (m.x_px - sc.sub_dx[k]),
+                     ey = m.bbox_y_px - (m.y_px - sc.sub_dy[k]);
+        bn->bbox_x.add(std::fabs(ex));
+        bn->bbox_y.add(std::fabs(ey));
+        bn->centre.add(sc.sub_vs_centre_px[k]);
+      }
+    }
+  }
+  std::printf("1. Detection on %d frames with the pattern (%.0f s)\n", n_frames,
+              std::chrono::duration<double>(Clock::now() - t_start).count());
+  std::printf(
+      "| distance | frames | detected | rate | ambiguous | sub-px RMS (x / y) | sub-px max | bbox "
+      "RMS (x / y) | bbox max | sub-px vs sphere centre RMS |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  auto row = [](const char* name, const Bin& b) {
+    std::printf(
+        "| %s | %d | %d | %.2f %% | %d | %.3f (%.3f / %.3f) | %.2f | %.3f (%.3f / %.3f) | %.2f | "
+        "%.3f |\n",
+        name, b.frames, b.detected, 100.0 * b.detected / std::max(1, b.frames), b.ambiguous,
+        b.sub.rms(), b.sub_x.rms(), b.sub_y.rms(), b.sub.max, b.bbox.rms(), b.bbox_x.rms(),
+        b.bbox_y.rms(), b.bbox.max, b.centre.rms());
+  };
+  for (int b = 0; b < kBins; ++b) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%.1f-%.1f m", 0.5 + 0.5 * b, 1.0 + 0.5 * b);
+    row(name, bins[b]);
+  }
+  row("all", all);
+
+  int claimed = 0, any_region = 0;
+  for (int i = 0; i < n_frames; ++i) {
+    render::HoverOptions o;
+    o.pattern = false;
+    o.distance_m = 0.5 + 2.5 * (i + 0.5) / n_frames;
+    const render::Scene s = render::hover_scene(2000000 + uint64_t(i), o);
+    const render::GroundTruth t = renderer.render(s, frame.data(), frame.size());
+    const vision::Detection& d = full.detect(bayer_view(frame));
+    claimed += vision_scoring::score(d, t).claimed;
+    any_region += d.count > 0;
+  }
+  std::printf(
+      "\n2. False positives on %d frames with clutter and the leader but no pattern:\n"
+      "   %d frames claim the marker (status ok or ambiguous): %.3f %%; %d frames have a round "
+      "region\n",
+      n_frames, claimed, 100.0 * claimed / n_frames, any_region);
+
+  // ---- 3. Timing: 60 Hz hover sequences, the same frames for every method ---------------
+  std::vector<double> t_full, t_track, t_cv, c_full, c_track, c_cv;
+  int n_tracked = 0, cv_found = 0, our_found = 0;
+  const int per_seq = std::max(2, n_timing / 5);
+  std::vector<std::vector<uint8_t>> callgrind_frames;
+#ifdef TANDEM_HAVE_OPENCV
+  cv::setNumThreads(1);
+  OpenCvPipeline ocv;
+#endif
+  for (int q = 0; q < 5; ++q) {
+    render::HoverOptions o;
+    o.distance_m = 0.8 + 0.5 * q;
+    const render::HoverSequence seq(300 + uint64_t(q), o);
+    vision::Detection prev;
+    for (int k = 0; k < per_seq; ++k) {
+      renderer.render(seq.frame(k), frame.data(), frame.size());
+      if (q == 2 && k < 101) callgrind_frames.push_back(frame);
+      const vision::Detection* d = nullptr;
+      c_full.push_back(cold_us(frame, [&] { d = &full.detect(bayer_view(frame)); }));
+      t_full.push_back(best_of_3_us([&] { d = &full.detect(bayer_view(frame)); }));
+      our_found += d->status == vision::DetectionStatus::ok;
+      const vision::Detection* tr = nullptr;
+      // Tracking: every call starts from the same previous result.
+      const vision::Detection start = prev;
+      c_track.push_back(cold_us(frame, [&] { tr = &trk.track(bayer_view(frame), start); }));
+      t_track.push_back(best_of_3_us([&] { tr = &trk.track(bayer_view(frame), start); }));
+      n_tracked += tr->tracked;
+      prev = *tr;
+#ifdef TANDEM_HAVE_OPENCV
+      float cx[3], cy[3];
+      int found = 0;
+      c_cv.push_back(cold_us(frame, [&] { found = ocv.run(frame, cx, cy); }));
+      t_cv.push_back(best_of_3_us([&] { found = ocv.run(frame, cx, cy); }));
+      cv_found += found == 3;
+#endif
+    }
+  }
+  const Quantiles qf = quantiles(t_full), qt = quantiles(t_track), qa = quantiles(t_full_acc);
+  const Quantiles cf = quantiles(c_full), ct = quantiles(c_track);
+  std::printf(
+      "\n3. Time per frame, %zu frames of five 60 Hz hover sequences (0.8-2.8 m), single thread\n",
+      t_full.size());
+  std::printf(
+      "| method | cold frame median (ms) | cold p99 (ms) | warm median (ms) | warm p99 (ms) | "
+      "frames with 3 markers |\n"
+      "|---|---|---|---|---|---|\n");
+  std::printf("| full-frame detection | %.4f | %.4f | %.4f | %.4f | %d |\n", cf.median / 1e3,
+              cf.p99 / 1e3, qf.median / 1e3, qf.p99 / 1e3, our_found);
+  std::printf("| tracking mode (%d of %zu frames tracked) | %.4f | %.4f | %.4f | %.4f | |\n",
+              n_tracked, t_track.size(), ct.median / 1e3, ct.p99 / 1e3, qt.median / 1e3,
+              qt.p99 / 1e3);
+#ifdef TANDEM_HAVE_OPENCV
+  const Quantiles qc = quantiles(t_cv), cc = quantiles(c_cv);
+  std::printf(
+      "| OpenCV %s: demosaic, HSV, inRange, findContours, minEnclosingCircle | %.4f | %.4f | %.4f "
+      "| %.4f | %d |\n",
+      CV_VERSION, cc.median / 1e3, cc.p99 / 1e3, qc.median / 1e3, qc.p99 / 1e3, cv_found);
+  std::printf(
+      "speed ratio OpenCV / full-frame detection: cold median %.1fx, p99 %.1fx; warm median %.1fx, "
+      "p99 %.1fx\n",
+      cc.median / cf.median, cc.p99 / cf.p99, qc.median / qf.median, qc.p99 / qf.p99);
+  std::printf("speed ratio OpenCV / tracking: cold median %.1fx, warm median %.1fx\n",
+              cc.median / ct.median, qc.median / qt.median);
+#else
+  std::printf(
+      "| OpenCV reference pipeline | not built (libopencv-dev missing: scripts/bootstrap bench) | "
+      "| | | |\n");
+#endif
+  std::printf(
+      "full-frame detection on the %zu accuracy frames: median %.4f ms, p99 %.4f ms (one call "
+      "each)\n",
+      t_full_acc.size(), qa.median / 1e3, qa.p99 / 1e3);
+
+  // ---- 4. Instructions per frame under callgrind ----------------------------------------
+  std::printf("\n4. Instructions per frame (callgrind, %zu frames of the 1.8 m sequence)\n",
+              callgrind_frames.size() - 1);
+#ifdef TANDEM_HAVE_CALLGRIND
+  if (callgrind && have_valgrind()) {
+    const std::string file =
+        (std::filesystem::temp_directory_path() / "tandem_bench_frames.raw").string();
+    {
+      std::ofstream out(file, std::ios::binary);
+      for (const auto& f : callgrind_frames)
+        out.write(reinterpret_cast<const char*>(f.data()), std::streamsize(f.size()));
+    }
+    for (const char* mode : {"full", "track"}) {
+      const InstrStats s = callgrind_run(mode, file);
+      if (s.ok) {
+        std::printf("   %-5s: mean %.0f, max %.0f instructions per frame (%d frames)\n", mode,
+                    s.mean, s.max, s.frames);
+      } else {
+        std::printf("   %-5s: callgrind run failed\n", mode);
+      }
+    }
+    std::filesystem::remove(file);
+    std::printf(
+        "   reproduce: bench_vision writes the frames, then runs itself as\n"
+        "   valgrind --tool=callgrind --collect-atstart=no bench_vision --callgrind-child "
+        "full|track FRAMES\n"
+        "   (collection is switched on only inside detect()/track(); one dump per frame)\n");
+  } else {
+    std::printf("   skipped (%s)\n",
+                callgrind ? "valgrind not installed: scripts/bootstrap bench" : "--no-callgrind");
+  }
+#else
+  std::printf(
+      "   skipped (valgrind/callgrind.h not found at build time: scripts/bootstrap bench)\n");
+#endif
+  return 0;
+}

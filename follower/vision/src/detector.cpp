@@ -29,13 +29,14 @@ constexpr uint16_t kMaxTag = 16383;  // tags 1..16383 in the top 14 bits of a ma
 // One Bayer quad per cell: key from (R, (G1+G2)/2, B); colour (2R, G1+G2, 2B).
 struct BayerCells {
   static constexpr int kCellBytes = 2;
+  static constexpr bool kHasPre = true;
   const uint8_t* data;
   int stride;
   int o_r, o_g1, o_g2, o_b;  // byte offsets inside the quad
   const uint8_t* cell(int qx, int qy) const { return data + 2 * qy * stride + 2 * qx; }
   int row_step() const { return 2 * stride; }
   int key(const uint8_t* c) const {
-    return (ColorLut::kBin[c[o_r]] << 10) | (ColorLut::kBinSum[c[o_g1] + c[o_g2]] << 5) |
+    return ColorLut::kIndexR[c[o_r]] | ColorLut::kIndexGSum[c[o_g1] + c[o_g2]] |
            ColorLut::kBin[c[o_b]];
   }
   void colour(const uint8_t* c, int out[3]) const {
@@ -43,12 +44,19 @@ struct BayerCells {
     out[1] = c[o_g1] + c[o_g2];
     out[2] = 2 * c[o_b];
   }
+  // Index into the (R, B) pre-test table: if that says no, no green makes the quad the
+  // marker's colour (most backgrounds: the marker needs B well below R).
+  int pre_key(const uint8_t* c) const {
+    return (ColorLut::kBin[c[o_r]] << 5) | ColorLut::kBin[c[o_b]];
+  }
 };
 
 // Two YUYV pixel pairs (a 2x2 block) per cell: key from the block means of (Y, U, V);
 // colour (sum Y, 2 sum U, 2 sum V) on the same 0..1020 scale.
 struct YuyvCells {
   static constexpr int kCellBytes = 4;
+  static constexpr bool kHasPre = false;
+  int pre_key(const uint8_t*) const { return 0; }
   const uint8_t* data;
   int stride;
   const uint8_t* cell(int qx, int qy) const { return data + 2 * qy * stride + 4 * qx; }
@@ -149,6 +157,10 @@ Detector::Detector(int width, int height, const ColorLut& lut, const DetectorCon
   step_ = cfg_.grid_step_px / 2;
   lut_rgb_ = lut;
   lut_yuv_ = lut.to_yuv();
+  pre_rb_.assign(32 * 32, 0);
+  for (int i = 0; i < ColorLut::kSize; ++i) {
+    if (lut[i]) pre_rb_[size_t(((i >> 10) << 5) | (i & 31))] = 1;
+  }
   const size_t cells = size_t(cw_) * size_t(ch_);
   marks_.assign(cells, 0);
   stack_.assign(cells, 0);
@@ -240,11 +252,34 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   const uint16_t fg = static_cast<uint16_t>(tag_ | kFg);
   const int step = step_;
   uint32_t probes = 0;
+  // A local copy the compiler can keep in registers across the (rare) fill() calls.
+  const Cells local = cells;
+  const uint16_t* marks = marks_.data();
+  const size_t cw = size_t(cw_);
+  // A frame fresh from the camera's DMA is in no cache. The probe loop's look-ups depend
+  // on each other, so it would wait for the cache lines of a row one at a time; one pass
+  // of independent loads first (a byte per 64-byte line) lets the core fetch dozens at once.
+  // Measured: 70 -> 41 us per full frame with the frame evicted, +1 us when it is cached.
+  {
+    const int b0 = qx0 * Cells::kCellBytes, b1 = (qx1 + 1) * Cells::kCellBytes;
+    const int half = local.row_step() / 2;
+    uint32_t sum = 0;
+    for (int qy = qy0; qy <= qy1; qy += step) {
+      const uint8_t* r0 = local.cell(0, qy);
+      for (int b = b0; b < b1; b += 64)
+        sum += uint32_t(r0[b]) + r0[b + half];
+    }
+    touched_ = touched_ + sum;  // volatile: the loads must happen
+  }
   for (int qy = qy0; qy <= qy1; qy += step) {
-    const uint8_t* row = cells.cell(0, qy);
-    const uint16_t* mrow = &marks_[size_t(qy) * size_t(cw_)];
+    const uint8_t* row = local.cell(0, qy);
+    const uint16_t* mrow = marks + size_t(qy) * cw;
     for (int qx = qx0; qx <= qx1; qx += step) {
-      if (!lut[cells.key(row + qx * Cells::kCellBytes)]) continue;
+      const uint8_t* c = row + qx * Cells::kCellBytes;
+      if constexpr (Cells::kHasPre) {
+        if (!pre_rb_[size_t(local.pre_key(c))]) continue;
+      }
+      if (!lut[local.key(c)]) continue;
       if (mrow[qx] == fg) continue;  // already in a region
       fill(cells, lut, qx, qy);
     }

@@ -59,6 +59,21 @@ class ColorLut {
     return t;
   }();
 
+  // The same bins pre-shifted into their place in an index (R << 10, G << 5), so that a
+  // Bayer quad's index is three look-ups and two ORs.
+  static constexpr std::array<uint16_t, 256> kIndexR = [] {
+    std::array<uint16_t, 256> t{};
+    for (size_t v = 0; v < 256; ++v)
+      t[v] = uint16_t(kBin[v] << 10);
+    return t;
+  }();
+  static constexpr std::array<uint16_t, 511> kIndexGSum = [] {
+    std::array<uint16_t, 511> t{};
+    for (size_t v = 0; v < 511; ++v)
+      t[v] = uint16_t(kBinSum[v] << 5);
+    return t;
+  }();
+
   // Bin of an 8-bit camera RGB triple (R in the top bits).
   static constexpr int index(int r, int g, int b) {
     return (kBin[size_t(r)] << 10) | (kBin[size_t(g)] << 5) | kBin[size_t(b)];

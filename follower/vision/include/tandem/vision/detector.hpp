@@ -98,6 +98,7 @@ class Detector {
   DetectorConfig cfg_;
   int width_, height_, cw_, ch_, step_;
   ColorLut lut_rgb_, lut_yuv_;
+  std::vector<uint8_t> pre_rb_;  // (R bin, B bin) -> some G bin is in the LUT
   std::vector<uint16_t> marks_;  // per cell: frame tag << 2 | state
   uint16_t tag_ = 0;             // this frame's tag << 2
   std::vector<uint32_t> stack_;
@@ -114,6 +115,7 @@ class Detector {
   int n_regions_ = 0;
   std::vector<int> order_;
   Detection result_;
+  volatile uint32_t touched_ = 0;  // sink of the cache-warming pass in scan()
 };
 
 }  // namespace tandem::vision

@@ -64,7 +64,7 @@ TEST_CASE("PGM: malformed files are reported with their name", "[imageio]") {
         tmp("missing.pgm") + ": cannot open for reading");
 }
 
-TEST_CASE("PNG: grey and colour round trips; garbage is rejected", "[imageio]") {
+TEST_CASE("PNG: grey and colour round trips, garbage is rejected", "[imageio]") {
   const auto grey = ramp(32 * 16), rgb = ramp(32 * 16 * 3);
   write_png(tmp("g.png"), grey.data(), 32, 16, 1);
   write_png(tmp("c.png"), rgb.data(), 32, 16, 3);

@@ -263,7 +263,7 @@ TEST_CASE("sensor: the column fixed-pattern noise is fixed per sensor, not per f
   CHECK(diff < 0.2);  // the same columns in a frame with other temporal noise
 }
 
-TEST_CASE("Bayer phases: each mosaic samples the right channel; YUYV is 2 bytes a pixel",
+TEST_CASE("Bayer phases: each mosaic samples the right channel, YUYV is 2 bytes a pixel",
           "[render]") {
   Scene s = bare_scene({0, 0, -1}, {0, 0, -1}, {0, 0, -1});
   s.show_pattern = false;

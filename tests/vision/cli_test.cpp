@@ -55,7 +55,7 @@ fs::path fresh_dir(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("render writes a raw Bayer PGM, a PNG and ground truth; detect finds the balls",
+TEST_CASE("render writes a raw Bayer PGM, a PNG and ground truth, detect finds the balls",
           "[vision]") {
   const fs::path d = fresh_dir("render");
   const std::string f = (d / "f.pgm").string();

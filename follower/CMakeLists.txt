@@ -2,3 +2,4 @@
 add_subdirectory(camera)
 add_subdirectory(geometry)
 add_subdirectory(pose)
+add_subdirectory(vision)

@@ -16,6 +16,9 @@ constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_deploy,
     tandem::cli::add_flash,
     tandem::cli::add_param,
+    tandem::cli::add_render,
+    tandem::cli::add_detect,
+    tandem::cli::add_calibrate_color,
 };
 // clang-format on
 }  // namespace

@@ -30,5 +30,8 @@ void add_monitor(CLI::App& app, Context& ctx);
 void add_deploy(CLI::App& app, Context& ctx);
 void add_flash(CLI::App& app, Context& ctx);
 void add_param(CLI::App& app, Context& ctx);
+void add_render(CLI::App& app, Context& ctx);
+void add_detect(CLI::App& app, Context& ctx);
+void add_calibrate_color(CLI::App& app, Context& ctx);
 
 }  // namespace tandem::cli

@@ -7,15 +7,16 @@
 #include "tandem/imageio/convert.hpp"
 #include "tandem/imageio/frame_file.hpp"
 #include "tandem/imageio/image_files.hpp"
+#include "../support/process.hpp"
 
 using namespace tandem;
 using namespace tandem::imageio;
 
 namespace {
 std::string tmp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "tandem_imageio_test";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  // One directory per process: ctest runs the test cases concurrently.
+  static const test::TempDir dir("imageio");
+  return dir.path + "/" + name;
 }
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/process.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -18,8 +20,15 @@ struct Run {
   std::string out, err;
 };
 
+// ctest runs the test cases of this file as concurrent processes: each process works in a
+// directory of its own, so no two share a stderr capture or a frame directory.
+fs::path process_dir() {
+  static const tandem::test::TempDir dir("vision-cli");
+  return dir.path;
+}
+
 Run run(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / "tandem_cli_test_stderr.txt";
+  const fs::path err_file = process_dir() / "stderr.txt";
   const std::string cmd = std::string(TANDEM_BIN) + " " + args + " 2>" + err_file.string();
   Run r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -47,7 +56,7 @@ std::vector<nlohmann::json> json_lines(const std::string& out) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tandem_cli_test_" + name);
+  const fs::path d = process_dir() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/process.hpp"
 #include "tandem/imageio/convert.hpp"
 #include "tandem/imageio/frame_file.hpp"
 #include "tandem/imageio/image_files.hpp"
-#include "../support/process.hpp"
 
 using namespace tandem;
 using namespace tandem::imageio;

@@ -1,0 +1,158 @@
+// The follower's position estimate end to end on rendered frames: renderer -> detector
+// (tracking the previous frame's markers) -> PoseEstimator (fed the previous pose), scored
+// against the renderer's ground truth. The paper's Table I experiment: the follower
+// hovering 1.6 m behind the leader with small relative motion, 60 Hz. Shared by the
+// accuracy test (a fixed-seed sample) and bench_pose_accuracy (10 000 frames).
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "tandem/pose/pose_estimator.hpp"
+#include "tandem/render/renderer.hpp"
+#include "tandem/render/scenarios.hpp"
+#include "tandem/vision/detector.hpp"
+
+namespace tandem::pose_accuracy {
+
+// Error of one quantity: mean (bias), standard deviation, RMSE and largest magnitude.
+struct AxisStats {
+  double sum = 0, sum2 = 0, max_abs = 0;
+  long n = 0;
+  void add(double e) {
+    sum += e;
+    sum2 += e * e;
+    max_abs = std::max(max_abs, std::fabs(e));
+    ++n;
+  }
+  double mean() const { return n ? sum / double(n) : 0.0; }
+  double rmse() const { return n ? std::sqrt(sum2 / double(n)) : 0.0; }
+  double std_dev() const {
+    const double m = mean();
+    return n ? std::sqrt(std::max(0.0, sum2 / double(n) - m * m)) : 0.0;
+  }
+};
+
+// One centre estimate's results: the follower's position in the paper's frame (x back,
+// y right, z down; the pattern frame's z negated, so the errors differ in z's sign only).
+struct CentreResult {
+  AxisStats paper_m[3];
+  AxisStats yaw_rad;
+  long ok = 0, ambiguous = 0, no_solution = 0;
+  long gross = 0;               // ok frames more than 10 cm off: a wrong pose, not noise
+  std::vector<double> pose_us;  // PoseEstimator::estimate per frame
+};
+
+struct HoverAccuracy {
+  long frames = 0;
+  long detected = 0;  // the detector found three markers
+  CentreResult subpixel, bbox;
+  std::vector<double> detect_us;
+};
+
+inline void score_pose(const pose::PoseEstimator& estimator, const vision::Detection& d, bool bbox,
+                       const render::GroundTruth& truth, std::optional<Eigen::Isometry3d>* previous,
+                       double frame_dt_s, CentreResult* out) {
+  pose::PoseInput in;
+  for (size_t k = 0; k < 3; ++k) {
+    const auto& m = d.markers[k];
+    in.markers[k].centre_px =
+        bbox ? Eigen::Vector2d(m.bbox_x_px, m.bbox_y_px) : Eigen::Vector2d(m.x_px, m.y_px);
+    in.markers[k].radius_px = m.radius_px;
+  }
+  in.previous_camera_from_pattern = *previous;
+  in.previous_age_s = frame_dt_s;
+  const auto t0 = std::chrono::steady_clock::now();
+  const pose::PoseEstimate est = estimator.estimate(in);
+  out->pose_us.push_back(
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  switch (est.status) {
+    case pose::PoseStatus::kOk:
+      ++out->ok;
+      break;
+    case pose::PoseStatus::kAmbiguous:
+      ++out->ambiguous;
+      break;
+    case pose::PoseStatus::kNoSolution:
+      ++out->no_solution;
+      break;
+  }
+  if (est.status != pose::PoseStatus::kOk) {
+    previous->reset();
+    return;
+  }
+  *previous = est.pose.camera_from_pattern;
+  const Eigen::Vector3d err =
+      est.pose.follower_in_paper_m - geometry::pattern_to_paper(truth.follower_in_pattern_m);
+  for (int a = 0; a < 3; ++a)
+    out->paper_m[a].add(err[a]);
+  out->yaw_rad.add(std::remainder(est.pose.relative_yaw_rad - truth.relative_yaw_rad, 2 * M_PI));
+  if (err.norm() > 0.10) ++out->gross;
+}
+
+// `sequences` smooth 60 Hz hover sequences of `frames_each` frames, seeds seed, seed+1, ...
+inline HoverAccuracy run_hover_accuracy(uint64_t seed, int sequences, int frames_each,
+                                        const render::HoverOptions& options) {
+  HoverAccuracy acc;
+  render::Renderer renderer;
+  vision::Detector detector(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
+  const auto pattern = geometry::MarkerPattern::paper();
+  // The detector's sub-pixel centre estimates the silhouette's area centroid.
+  pose::PoseEstimatorConfig sub_cfg, bbox_cfg;
+  sub_cfg.blob_centre = pose::BlobCentre::kCentroid;
+  bbox_cfg.blob_centre = pose::BlobCentre::kBoundingBox;
+  const pose::PoseEstimator sub_est(options.camera, pattern, options.mount, sub_cfg);
+  const pose::PoseEstimator bbox_est(options.camera, pattern, options.mount, bbox_cfg);
+  constexpr double kRateHz = 60.0;
+  std::vector<uint8_t> frame(640 * 480);
+  for (int s = 0; s < sequences; ++s) {
+    const render::HoverSequence seq(seed + uint64_t(s), options, kRateHz);
+    vision::Detection previous_detection;
+    bool tracking = false;
+    std::optional<Eigen::Isometry3d> sub_prev, bbox_prev;
+    for (int i = 0; i < frames_each; ++i) {
+      const render::Scene scene = seq.frame(i);
+      const render::GroundTruth truth = renderer.render(scene, frame.data(), frame.size());
+      const vision::ImageView view{frame.data(), 640, 480, 640, scene.sensor.format};
+      const auto t0 = std::chrono::steady_clock::now();
+      const vision::Detection& d =
+          tracking ? detector.track(view, previous_detection) : detector.detect(view);
+      acc.detect_us.push_back(
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      ++acc.frames;
+      tracking = d.count == 3;
+      previous_detection = d;
+      if (d.count != 3 || d.status == vision::DetectionStatus::invalid_frame) {
+        sub_prev.reset();
+        bbox_prev.reset();
+        continue;
+      }
+      ++acc.detected;
+      score_pose(sub_est, d, false, truth, &sub_prev, 1.0 / kRateHz, &acc.subpixel);
+      score_pose(bbox_est, d, true, truth, &bbox_prev, 1.0 / kRateHz, &acc.bbox);
+    }
+  }
+  return acc;
+}
+
+// The paper's Table I layout (cm): RMSE, standard deviation and maximum error per axis.
+inline void print_table(const char* title, const CentreResult& r) {
+  std::printf("%s: %ld ok, %ld ambiguous, %ld no solution, %ld gross (> 10 cm)\n", title, r.ok,
+              r.ambiguous, r.no_solution, r.gross);
+  std::printf("             x [cm]   y [cm]   z [cm]   yaw [deg]\n");
+  const char* rows[] = {"RMSE", "std dev", "max error", "mean"};
+  for (int row = 0; row < 4; ++row) {
+    std::printf("  %-9s", rows[row]);
+    auto v = [&](const AxisStats& a) {
+      return row == 0 ? a.rmse() : row == 1 ? a.std_dev() : row == 2 ? a.max_abs : a.mean();
+    };
+    for (int a = 0; a < 3; ++a)
+      std::printf("  %7.3f", 100 * v(r.paper_m[a]));
+    std::printf("  %8.3f\n", v(r.yaw_rad) * 180 / M_PI);
+  }
+}
+
+}  // namespace tandem::pose_accuracy

@@ -2,6 +2,7 @@
 add_executable(tandem
   main.cpp
   verb_protocol.cpp
+  doc_subcommand.cpp
   verb_avr_run.cpp
   verb_drone_sim.cpp
   verb_navdump.cpp

@@ -1,12 +1,12 @@
 // tandem param: the leader's parameters. `doc` prints (or writes into docs/firmware.md)
 // the generated table; list/get/set/save/reset talk to the firmware over a serial port
 // (the AVR's UART0 on a USB-serial adapter, 115200 8N1).
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "doc_subcommand.hpp"
 #include "tandem/leader/param_info.hpp"
 #include "tandem/leader_tools/param_client.hpp"
 #include "tandem/leader_tools/param_doc.hpp"
@@ -91,31 +91,8 @@ void add_param(CLI::App& app, Context& ctx) {
       app.add_subcommand("param", "The leader's parameters: table, and get/set over a serial port");
   verb->require_subcommand(1);
 
-  auto* doc =
-      verb->add_subcommand("doc", "Print the generated parameter table of docs/firmware.md");
-  static std::string write_path;
-  doc->add_option("--write", write_path,
-                  "Rewrite the generated section of this Markdown file in place");
-  doc->callback([&ctx] {
-    const std::string table = leader_tools::render_param_table();
-    if (write_path.empty()) {
-      std::cout << table;
-      return;
-    }
-    std::ifstream in(write_path);
-    if (!in) throw Failure(write_path + ": cannot read");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string updated;
-    try {
-      updated = leader_tools::replace_param_section(ss.str(), table);
-    } catch (const std::exception& e) {
-      throw Failure(write_path + ": " + e.what());
-    }
-    std::ofstream out(write_path);
-    if (!(out << updated)) throw Failure(write_path + ": cannot write");
-    ctx.exit_code = 0;
-  });
+  add_doc_subcommand(verb, ctx, "Print the generated parameter table of docs/firmware.md",
+                     leader_tools::render_param_table, leader_tools::replace_param_section);
 
   static LinkOptions link;
 

@@ -1,8 +1,7 @@
 // tandem protocol: the message schema as documentation, and the serial-link budget.
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
+#include "doc_subcommand.hpp"
 #include "tandem/protocol/protocol_doc.hpp"
 #include "verbs.hpp"
 
@@ -12,31 +11,8 @@ void add_protocol(CLI::App& app, Context& ctx) {
   auto* verb = app.add_subcommand("protocol", "Show the serial protocol schema and link budget");
   verb->require_subcommand(1);
 
-  auto* doc =
-      verb->add_subcommand("doc", "Print the generated Markdown tables of docs/protocol.md");
-  static std::string write_path;
-  doc->add_option("--write", write_path,
-                  "Rewrite the generated section of this Markdown file in place");
-  doc->callback([&ctx] {
-    const std::string tables = protocol::render_protocol_tables();
-    if (write_path.empty()) {
-      std::cout << tables;
-      return;
-    }
-    std::ifstream in(write_path);
-    if (!in) throw Failure(write_path + ": cannot read");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string updated;
-    try {
-      updated = protocol::replace_generated_section(ss.str(), tables);
-    } catch (const std::exception& e) {
-      throw Failure(write_path + ": " + e.what());
-    }
-    std::ofstream out(write_path);
-    if (!(out << updated)) throw Failure(write_path + ": cannot write");
-    ctx.exit_code = 0;
-  });
+  add_doc_subcommand(verb, ctx, "Print the generated Markdown tables of docs/protocol.md",
+                     protocol::render_protocol_tables, protocol::replace_generated_section);
 
   auto* budget = verb->add_subcommand(
       "budget", "Print the 115200-baud link budget from the real encoded sizes");

@@ -14,6 +14,8 @@ TEST_CASE("hovering 1.6 m behind: position RMSE at most half the paper's", "[pos
   render::HoverOptions options;
   options.distance_m = 1.6;
   const HoverAccuracy acc = run_hover_accuracy(5000, 3, 200, options);
+  std::printf("sub-pixel centre error RMS %.3f px: common %.3f px, differential %.3f px\n",
+              acc.centre_px.rms(), acc.common_px.rms(), acc.differential_px.rms());
   print_table("sub-pixel centres", acc.subpixel);
   print_table("bounding-box centres (the paper's)", acc.bbox);
   REQUIRE(acc.frames == 600);

@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
   const HoverAccuracy acc = run_hover_accuracy(70000, sequences, frames, options);
   std::printf("frames %ld, detected %ld (%.3f %%)\n\n", acc.frames, acc.detected,
               100.0 * double(acc.detected) / double(acc.frames));
+  std::printf(
+      "sub-pixel centre error RMS %.3f px (max %.2f): common to the three balls %.3f px, "
+      "differential %.3f px\n\n",
+      acc.centre_px.rms(), acc.centre_px.max, acc.common_px.rms(), acc.differential_px.rms());
   print_table("sub-pixel centres", acc.subpixel);
   std::printf("\n");
   print_table("bounding-box centres (the paper's)", acc.bbox);

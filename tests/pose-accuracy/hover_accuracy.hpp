@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "../vision/scoring.hpp"
 #include "tandem/pose/pose_estimator.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
@@ -51,6 +52,11 @@ struct HoverAccuracy {
   long detected = 0;  // the detector found three markers
   CentreResult subpixel, bbox;
   std::vector<double> detect_us;
+  // The sub-pixel centres' errors against the silhouette centroids (px), split per frame
+  // into the part common to the three balls (a shift of the whole pattern: mostly a camera
+  // rotation, which barely moves the follower's position) and the rest, which is what
+  // P3P turns into position error.
+  vision_scoring::ErrorStats centre_px, common_px, differential_px;
 };
 
 inline void score_pose(const pose::PoseEstimator& estimator, const vision::Detection& d, bool bbox,
@@ -131,6 +137,16 @@ inline HoverAccuracy run_hover_accuracy(uint64_t seed, int sequences, int frames
         continue;
       }
       ++acc.detected;
+      const vision_scoring::FrameScore sc = vision_scoring::score(d, truth);
+      if (sc.detected) {
+        const double mx = (sc.sub_dx[0] + sc.sub_dx[1] + sc.sub_dx[2]) / 3;
+        const double my = (sc.sub_dy[0] + sc.sub_dy[1] + sc.sub_dy[2]) / 3;
+        acc.common_px.add(std::hypot(mx, my));
+        for (int k = 0; k < 3; ++k) {
+          acc.centre_px.add(sc.sub_px[k]);
+          acc.differential_px.add(std::hypot(sc.sub_dx[k] - mx, sc.sub_dy[k] - my));
+        }
+      }
       score_pose(sub_est, d, false, truth, &sub_prev, 1.0 / kRateHz, &acc.subpixel);
       score_pose(bbox_est, d, true, truth, &bbox_prev, 1.0 / kRateHz, &acc.bbox);
     }

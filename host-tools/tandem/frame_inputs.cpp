@@ -1,9 +1,14 @@
 #include "frame_inputs.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tandem/imageio/frame_file.hpp"
@@ -38,6 +43,52 @@ std::vector<FrameInput> expand_frame_inputs(const std::vector<std::string>& args
     }
   }
   return out;
+}
+
+FrameLoopCounts for_each_frame(
+    const std::vector<std::string>& args, const imageio::FrameOptions& options,
+    const std::string& verb, bool json,
+    const std::function<void(const std::string& path, const imageio::Frame& frame, double load_ms)>&
+        on_frame,
+    const std::function<void(const std::string& path, const std::string& error)>& on_error) {
+  // Every frame allocates and frees buffers of ~300 KB (640x480 Bayer). By default glibc
+  // hands such blocks back to the kernel when they are freed, and the next frame faults the
+  // pages in again: measured 1.8 ms of a 1.9 ms frame. Keep them in the process instead.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  FrameLoopCounts counts;
+  for (const auto& in : expand_frame_inputs(args)) {
+    std::string error = in.error;
+    imageio::Frame frame;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (error.empty()) {
+      try {
+        frame = imageio::load_frame(in.path, options);
+      } catch (const imageio::ImageError& e) {
+        error = e.what();
+      }
+    }
+    if (!error.empty()) {
+      ++counts.failed;
+      std::cerr << "tandem " << verb << ": " << error << "\n";
+      if (json) std::cout << nlohmann::json{{"file", in.path}, {"error", error}}.dump() << "\n";
+      std::cout.flush();
+      if (on_error) on_error(in.path, error);
+      continue;
+    }
+    ++counts.frames;
+    const auto t1 = std::chrono::steady_clock::now();
+    on_frame(in.path, frame, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    std::cout.flush();
+  }
+  return counts;
+}
+
+void report_failed_inputs(const FrameLoopCounts& counts, const std::string& verb, Context& ctx) {
+  if (counts.failed == 0) return;
+  std::cerr << "tandem " << verb << ": " << counts.failed << " of "
+            << (counts.failed + counts.frames) << " inputs could not be processed\n";
+  ctx.exit_code = 1;
 }
 
 std::string read_text_file(const std::string& path) {

@@ -6,10 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "detection_json.hpp"
 #include "frame_inputs.hpp"
-#include "tandem/imageio/frame_file.hpp"
 #include "tandem/vision/detector.hpp"
 #include "verbs.hpp"
+#include "vision_options.hpp"
 
 namespace tandem::cli {
 
@@ -19,40 +20,6 @@ struct DetectArgs {
   std::string bayer, size = "640x480", lut, subpixel = "chords";
   bool json = false, track = false;
 };
-
-nlohmann::json detection_json(const vision::Detection& d) {
-  nlohmann::json markers = nlohmann::json::array();
-  for (int i = 0; i < d.count; ++i) {
-    const auto& m = d.markers[size_t(i)];
-    markers.push_back({{"x_px", m.x_px},
-                       {"y_px", m.y_px},
-                       {"bbox_x_px", m.bbox_x_px},
-                       {"bbox_y_px", m.bbox_y_px},
-                       {"radius_px", m.radius_px},
-                       {"roundness", m.roundness},
-                       {"votes", m.votes},
-                       {"area_px", m.area_px},
-                       {"bbox_px", {m.x0_px, m.y0_px, m.x1_px, m.y1_px}}});
-  }
-  const auto& c = d.counters;
-  return {{"status", vision::to_string(d.status)},
-          {"count", d.count},
-          {"markers", markers},
-          {"tracked", d.tracked},
-          {"full_scan", d.full_scan},
-          {"counters",
-           {{"probes", c.probes},
-            {"cells_classified", c.cells_classified},
-            {"regions", c.regions},
-            {"rejected_border", c.rejected_border},
-            {"rejected_size", c.rejected_size},
-            {"rejected_aspect", c.rejected_aspect},
-            {"rejected_fill", c.rejected_fill},
-            {"rejected_contrast", c.rejected_contrast},
-            {"rejected_roundness", c.rejected_roundness},
-            {"round_regions", c.round_regions},
-            {"region_overflow", c.region_overflow}}}};
-}
 }  // namespace
 
 void add_detect(CLI::App& app, Context& ctx) {
@@ -71,77 +38,39 @@ void add_detect(CLI::App& app, Context& ctx) {
   v->callback([&ctx] {
     imageio::FrameOptions fo;
     parse_size(a.size, "--size", &fo.width, &fo.height);
-    if (!a.bayer.empty()) {
-      vision::PixelFormat f;
-      if (!vision::parse_pixel_format(a.bayer, &f) || !vision::is_bayer(f)) {
-        throw Failure("--bayer: unknown Bayer phase '" + a.bayer + "' (RGGB, GRBG, GBRG, BGGR)");
-      }
-      fo.bayer = f;
-    }
-    vision::ColorLut lut = vision::ColorLut::from_model(vision::ColorModel{});
-    if (!a.lut.empty()) {
-      const std::vector<uint8_t> bytes = read_binary_file(a.lut);
-      try {
-        lut = vision::decode_lut(bytes.data(), bytes.size(), a.lut);
-      } catch (const std::runtime_error& e) {
-        throw Failure(e.what());
-      }
-    }
+    fo.bayer = parse_bayer_option(a.bayer);
+    const vision::ColorLut lut = load_color_lut(a.lut);
     vision::DetectorConfig cfg;
-    if (a.subpixel == "centroid") {
-      cfg.subpixel = vision::SubpixelMethod::centroid;
-    } else if (a.subpixel != "chords") {
-      throw Failure("--subpixel: expected chords or centroid, got '" + a.subpixel + "'");
-    }
+    cfg.subpixel = parse_subpixel_option(a.subpixel);
     vision::Detector det(fo.width, fo.height, lut, cfg);
     vision::Detection prev;
-    int failed = 0, frames = 0;
-    for (const auto& in : expand_frame_inputs(a.inputs)) {
-      std::string error = in.error;
-      imageio::Frame frame;
-      if (error.empty()) {
-        try {
-          frame = imageio::load_frame(in.path, fo);
-        } catch (const imageio::ImageError& e) {
-          error = e.what();
-        }
-      }
-      if (!error.empty()) {
-        ++failed;
-        std::cerr << "tandem detect: " << error << "\n";
-        if (a.json) std::cout << nlohmann::json{{"file", in.path}, {"error", error}}.dump() << "\n";
-        continue;
-      }
-      ++frames;
-      const auto t0 = std::chrono::steady_clock::now();
-      const vision::Detection& d =
-          a.track ? det.track(frame.view(), prev) : det.detect(frame.view());
-      const auto t1 = std::chrono::steady_clock::now();
-      const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-      prev = d;
-      if (a.json) {
-        nlohmann::json j = detection_json(d);
-        j["file"] = in.path;
-        j["format"] = vision::to_string(frame.format);
-        j["time_ms"] = ms;
-        std::cout << j.dump() << "\n";
-      } else {
-        std::cout << in.path << ": " << vision::to_string(d.status) << ", " << d.count
-                  << " markers";
-        for (int i = 0; i < d.count; ++i) {
-          const auto& m = d.markers[size_t(i)];
-          std::cout << std::fixed << std::setprecision(2) << " (" << m.x_px << ", " << m.y_px
-                    << " r " << m.radius_px << ")";
-        }
-        std::cout << std::setprecision(3) << ", " << ms << " ms\n";
-      }
-      std::cout.flush();
-    }
-    if (failed > 0) {
-      std::cerr << "tandem detect: " << failed << " of " << (failed + frames)
-                << " inputs could not be processed\n";
-      ctx.exit_code = 1;
-    }
+    const FrameLoopCounts counts = for_each_frame(
+        a.inputs, fo, "detect", a.json,
+        [&](const std::string& path, const imageio::Frame& frame, double) {
+          const auto t0 = std::chrono::steady_clock::now();
+          const vision::Detection& d =
+              a.track ? det.track(frame.view(), prev) : det.detect(frame.view());
+          const auto t1 = std::chrono::steady_clock::now();
+          const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+          prev = d;
+          if (a.json) {
+            nlohmann::json j = detection_json(d);
+            j["file"] = path;
+            j["format"] = vision::to_string(frame.format);
+            j["time_ms"] = ms;
+            std::cout << j.dump() << "\n";
+          } else {
+            std::cout << path << ": " << vision::to_string(d.status) << ", " << d.count
+                      << " markers";
+            for (int i = 0; i < d.count; ++i) {
+              const auto& m = d.markers[size_t(i)];
+              std::cout << std::fixed << std::setprecision(2) << " (" << m.x_px << ", " << m.y_px
+                        << " r " << m.radius_px << ")";
+            }
+            std::cout << std::setprecision(3) << ", " << ms << " ms\n";
+          }
+        });
+    report_failed_inputs(counts, "detect", ctx);
   });
 }
 

@@ -8,6 +8,7 @@
 #include "tandem/imageio/image_files.hpp"
 #include "tandem/render/renderer.hpp"
 #include "verbs.hpp"
+#include "vision_options.hpp"
 
 namespace tandem::cli {
 
@@ -33,15 +34,6 @@ std::string replace_extension(const std::string& path, const std::string& ext) {
   return path.substr(0, dot) + ext;
 }
 
-template <class F>
-auto load_yaml(const std::string& path, F parse) {
-  const std::string text = read_text_file(path);
-  try {
-    return parse(text, path);
-  } catch (const std::runtime_error& e) {
-    throw Failure(e.what());
-  }
-}
 }  // namespace
 
 void add_render(CLI::App& app, Context& ctx) {
@@ -115,10 +107,10 @@ void add_render(CLI::App& app, Context& ctx) {
     s.show_hull = !a.no_hull;
     s.show_room = !a.no_room;
     s.seed = a.seed;
-    if (!a.camera.empty()) s.camera = load_yaml(a.camera, camera::parse_camera_info_yaml);
-    if (!a.pattern.empty()) s.pattern = load_yaml(a.pattern, geometry::parse_pattern_yaml);
+    if (!a.camera.empty()) s.camera = load_yaml_file(a.camera, camera::parse_camera_info_yaml);
+    if (!a.pattern.empty()) s.pattern = load_yaml_file(a.pattern, geometry::parse_pattern_yaml);
     geometry::CameraMount mount = geometry::CameraMount::paper_vertical();
-    if (!a.mount.empty()) mount = load_yaml(a.mount, geometry::parse_mount_yaml);
+    if (!a.mount.empty()) mount = load_yaml_file(a.mount, geometry::parse_mount_yaml);
     const double deg = M_PI / 180.0;
     render::RelativePose p;
     p.follower_in_pattern_m = Eigen::Vector3d(a.pose[0], a.pose[1], a.pose[2]);

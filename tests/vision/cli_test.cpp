@@ -1,24 +1,20 @@
 // tandem render / detect / calibrate-color end to end, including bad inputs: each bad
 // file is named, the others are still processed, and the exit status says so.
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/cli_run.hpp"
 #include "../support/process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out, err;
-};
+using Run = tandem::test::CliRun;
+using tandem::test::json_lines;
 
 // ctest runs the test cases of this file as concurrent processes: each process works in a
 // directory of its own, so no two share a stderr capture or a frame directory.
@@ -28,31 +24,7 @@ fs::path process_dir() {
 }
 
 Run run(const std::string& args) {
-  const fs::path err_file = process_dir() / "stderr.txt";
-  const std::string cmd = std::string(TANDEM_BIN) + " " + args + " 2>" + err_file.string();
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0)
-    r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  return r;
-}
-
-std::vector<nlohmann::json> json_lines(const std::string& out) {
-  std::vector<nlohmann::json> v;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) v.push_back(nlohmann::json::parse(line));
-  return v;
+  return tandem::test::run_cli(TANDEM_BIN, args, process_dir().string());
 }
 
 fs::path fresh_dir(const std::string& name) {

@@ -13,12 +13,13 @@ add_executable(tandem
   verb_render.cpp
   verb_detect.cpp
   verb_calibrate_color.cpp
+  verb_pose.cpp
   frame_inputs.cpp
   vision_options.cpp
   detection_json.cpp
 )
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
   tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core
-  tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision
+  tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision tandem_pose
   nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)

@@ -19,6 +19,7 @@ constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_render,
     tandem::cli::add_detect,
     tandem::cli::add_calibrate_color,
+    tandem::cli::add_pose,
 };
 // clang-format on
 }  // namespace

@@ -4,3 +4,12 @@ add_executable(pose_tests
 target_link_libraries(pose_tests PRIVATE tandem_pose tandem_pose_synthetic Catch2::Catch2WithMain)
 tandem_hosted(pose_tests)
 tandem_catch_tests(pose_tests "host:pose:")
+
+# tandem pose end to end on frames from tandem render, and its error handling.
+add_executable(pose_cli_tests pose_cli_test.cpp)
+target_link_libraries(pose_cli_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+target_compile_definitions(pose_cli_tests PRIVATE TANDEM_BIN="$<TARGET_FILE:tandem>"
+                                                  TANDEM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/follower/config")
+add_dependencies(pose_cli_tests tandem)
+tandem_hosted(pose_cli_tests)
+tandem_catch_tests(pose_cli_tests "host:pose:")

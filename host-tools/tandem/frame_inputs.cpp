@@ -116,9 +116,9 @@ void parse_size(const std::string& text, const std::string& option, int* w, int*
     if (n1 != x || n2 != text.size() - x - 1 || *w <= 0 || *h <= 0)
       throw std::invalid_argument("bad");
   } catch (const std::exception&) {
-    throw Failure(option + " expects WIDTHxHEIGHT, e.g. 640x480 (got '" + text + "')");
+    throw Failure(option + " expects WIDTHxHEIGHT, e.g. 640x480 (got '" + text + "')", 2);
   }
-  if ((*w & 1) || (*h & 1)) throw Failure(option + ": width and height must be even");
+  if ((*w & 1) || (*h & 1)) throw Failure(option + ": width and height must be even", 2);
 }
 
 }  // namespace tandem::cli

@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" that exit 0; every real usage error exits 2, as
+    // the verbs' own usage failures do (CLI11's own codes are 100+).
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const tandem::cli::Failure& e) {
     const auto* verb = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
     std::cerr << "tandem" << (verb ? " " + verb->get_name() : std::string()) << ": " << e.what()

@@ -89,11 +89,13 @@ void add_render(CLI::App& app, Context& ctx) {
     render::Scene s;
     vision::PixelFormat fmt;
     if (!vision::parse_pixel_format(a.format, &fmt)) {
-      throw Failure("--format: unknown format '" + a.format + "' (RGGB, GRBG, GBRG, BGGR, YUYV)");
+      throw Failure("--format: unknown format '" + a.format + "' (RGGB, GRBG, GBRG, BGGR, YUYV)",
+                    2);
     }
     if (!(a.exposure_ms >= 0) || !(a.psf_px >= 0) || !(a.read_noise_dn >= 0) ||
         !(a.brightness > 0)) {
-      throw Failure("--exposure-ms, --psf-px and --read-noise-dn must be >= 0, --brightness > 0");
+      throw Failure("--exposure-ms, --psf-px and --read-noise-dn must be >= 0, --brightness > 0",
+                    2);
     }
     s.sensor.format = fmt;
     s.sensor.exposure_s = a.exposure_ms * 1e-3;

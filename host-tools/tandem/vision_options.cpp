@@ -8,25 +8,31 @@ std::optional<vision::PixelFormat> parse_bayer_option(const std::string& text) {
   if (text.empty()) return std::nullopt;
   vision::PixelFormat f;
   if (!vision::parse_pixel_format(text, &f) || !vision::is_bayer(f)) {
-    throw Failure("--bayer: unknown Bayer phase '" + text + "' (RGGB, GRBG, GBRG, BGGR)");
+    throw Failure("--bayer: unknown Bayer phase '" + text + "' (RGGB, GRBG, GBRG, BGGR)", 2);
   }
   return f;
 }
 
 vision::ColorLut load_color_lut(const std::string& path) {
   if (path.empty()) return vision::ColorLut::from_model(vision::ColorModel{});
-  const std::vector<uint8_t> bytes = read_binary_file(path);
+  // A bad --lut is a usage error (exit 2), reported before any frame is read.
+  std::vector<uint8_t> bytes;
+  try {
+    bytes = read_binary_file(path);
+  } catch (const Failure& e) {
+    throw Failure(e.what(), 2);
+  }
   try {
     return vision::decode_lut(bytes.data(), bytes.size(), path);
   } catch (const std::runtime_error& e) {
-    throw Failure(e.what());
+    throw Failure(e.what(), 2);
   }
 }
 
 vision::SubpixelMethod parse_subpixel_option(const std::string& text) {
   if (text == "chords") return vision::SubpixelMethod::chords;
   if (text == "centroid") return vision::SubpixelMethod::centroid;
-  throw Failure("--subpixel: expected chords or centroid, got '" + text + "'");
+  throw Failure("--subpixel: expected chords or centroid, got '" + text + "'", 2);
 }
 
 }  // namespace tandem::cli

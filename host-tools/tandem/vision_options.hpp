@@ -23,9 +23,9 @@ vision::ColorLut load_color_lut(const std::string& path);
 vision::SubpixelMethod parse_subpixel_option(const std::string& text);
 
 // A YAML file through one of the follower's parsers (parse(text, source), which throw
-// std::runtime_error starting with the file name); failures exit with `exit_code`.
+// std::runtime_error starting with the file name); failures are usage errors (exit 2).
 template <class Parse>
-auto load_yaml_file(const std::string& path, Parse parse, int exit_code = 1) {
+auto load_yaml_file(const std::string& path, Parse parse, int exit_code = 2) {
   std::string text;
   try {
     text = read_text_file(path);

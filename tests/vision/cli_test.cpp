@@ -159,12 +159,12 @@ TEST_CASE("render: malformed YAML and bad options are reported", "[vision]") {
   const fs::path d = fresh_dir("yaml");
   std::ofstream(d / "bad.yaml") << "image_width: [";
   Run r = run("render --camera " + (d / "bad.yaml").string() + " --out " + (d / "x.pgm").string());
-  CHECK(r.status != 0);
+  CHECK(r.status == 2);  // a usage error
   CHECK(r.err.find((d / "bad.yaml").string() + ": malformed YAML") != std::string::npos);
   r = run("render --format XYZW --out " + (d / "x.pgm").string());
-  CHECK(r.status != 0);
+  CHECK(r.status == 2);  // a usage error
   CHECK(r.err.find("unknown format 'XYZW'") != std::string::npos);
   r = run("detect " + (d / "x.pgm").string() + " --size 640by480");
-  CHECK(r.status != 0);
+  CHECK(r.status == 2);  // a usage error
   CHECK(r.err.find("--size expects WIDTHxHEIGHT") != std::string::npos);
 }

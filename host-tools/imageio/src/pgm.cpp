@@ -1,6 +1,7 @@
 #include <cctype>
 #include <fstream>
-#include <iterator>
+
+#include "file_bytes.hpp"
 
 #include "tandem/imageio/image_files.hpp"
 
@@ -11,18 +12,10 @@ namespace {
   throw ImageError(path + ": " + why);
 }
 
-std::vector<uint8_t> slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open for reading");
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
-  if (in.bad()) fail(path, "read error");
-  return bytes;
-}
 }  // namespace
 
 Image read_pgm(const std::string& path) {
-  const std::vector<uint8_t> b = slurp(path);
+  const std::vector<uint8_t> b = read_file_bytes(path);
   if (b.size() < 2 || b[0] != 'P' || b[1] != '5') fail(path, "not a binary PGM (P5) file");
   Image img;
   size_t i = 2;

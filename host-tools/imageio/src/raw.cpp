@@ -1,15 +1,13 @@
 #include <fstream>
-#include <iterator>
+
+#include "file_bytes.hpp"
 
 #include "tandem/imageio/image_files.hpp"
 
 namespace tandem::imageio {
 
 std::vector<uint8_t> read_raw(const std::string& path, size_t expected_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ImageError(path + ": cannot open for reading");
-  std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw ImageError(path + ": read error");
+  const std::vector<uint8_t> b = read_file_bytes(path);
   if (b.size() != expected_bytes) {
     throw ImageError(path + ": " + std::to_string(b.size()) + " bytes, expected " +
                      std::to_string(expected_bytes));

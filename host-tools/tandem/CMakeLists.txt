@@ -15,6 +15,7 @@ add_executable(tandem
   verb_detect.cpp
   verb_calibrate_color.cpp
   verb_pose.cpp
+  verb_bench.cpp
   frame_inputs.cpp
   vision_options.cpp
   detection_json.cpp

@@ -82,6 +82,7 @@ int udp_socket(uint16_t* port) {
 
 struct Stats {
   std::vector<double> v;
+  double cpu_s = 0, wall_s = 0;  // the baseline relay thread's CPU time over the run
   double pct(double q) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
@@ -239,24 +240,34 @@ Stats baseline(size_t packets, double hz) {
   dst.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   dst.sin_port = htons(port);
   std::atomic<bool> stop{false};
+  // Like the proxy at its default --rate 100 with 200 Hz input: poll + recv per packet, a
+  // pty write for every other one. Its CPU time is the floor for any relay on this kernel.
+  double relay_cpu_s = 0;
   std::thread relay([&] {
     uint8_t b[4096], frame[32] = {};
+    timespec c0{}, c1{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+    unsigned n = 0;
     while (!stop) {
       pollfd p{rx, POLLIN, 0};
       if (::poll(&p, 1, 50) > 0 && ::recv(rx, b, sizeof b, 0) > 0) {
         frame[0] = b[8];
         frame[1] = b[9];
-        (void)!::write(slave, frame, sizeof frame);
+        if (n++ % 2 == 0) (void)!::write(slave, frame, sizeof frame);
       }
     }
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    relay_cpu_s = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
   });
   Stats s;
   std::vector<double> sent(packets + 1, 0);
   uint8_t buf[4096];
   const double period = 1e6 / hz;
   double next = now_us();
+  const double start_us = next;
   size_t seq = 0, got = 0;
-  while (got < packets) {
+  // Every other packet comes back (the relay decimates like the proxy).
+  while (got < packets / 2) {
     if (seq < packets && now_us() >= next) {
       ++seq;
       auto p = packet(static_cast<uint32_t>(seq), false);
@@ -282,6 +293,8 @@ Stats baseline(size_t packets, double hz) {
   }
   stop = true;
   relay.join();
+  s.cpu_s = relay_cpu_s;
+  s.wall_s = 1e-6 * (now_us() - start_us);
   ::close(master);
   ::close(slave);
   ::close(rx);
@@ -348,8 +361,10 @@ int main(int argc, char** argv) {
   Stats base = baseline(4000, 200);
   const double base_p50 = base.pct(0.5), base_p99 = base.pct(0.99);
   std::printf(
-      "baseline (UDP -> thread -> pty, no proxy), 4000 @ 200 Hz: p50 %.1f us, p99 %.1f us\n",
-      base_p50, base_p99);
+      "baseline (UDP -> thread -> pty, no proxy, every other packet written), 4000 @ 200 Hz: "
+      "p50 %.1f us, p99 %.1f us\n"
+      "   baseline CPU %.3f %% of one core, %.1f us per packet (the kernel path alone)\n",
+      base_p50, base_p99, 100 * base.cpu_s / base.wall_s, 1e6 * base.cpu_s / 4000.0);
 
   RunResult a = run_proxy(binary, 4000, 200, "100");
   const double a50 = a.latency_us.pct(0.5), a99 = a.latency_us.pct(0.99);
@@ -360,8 +375,10 @@ int main(int argc, char** argv) {
   std::printf("   in the proxy (datagram received -> frame written): p50 %.0f us, p99 %.0f us\n",
               a.proxy_p50_us, a.proxy_p99_us);
   std::printf("   proxy: %s\n", a.proxy_stats.c_str());
-  std::printf("   CPU %.3f s in %.1f s: %.3f %% of one core, %.1f us per packet\n", a.cpu_s,
-              a.wall_s, 100 * a.cpu_s / a.wall_s, 1e6 * a.cpu_s / static_cast<double>(a.sent));
+  std::printf("   CPU %.3f s in %.1f s: %.3f %% of one core, %.1f us per packet (%.2fx baseline)\n",
+              a.cpu_s, a.wall_s, 100 * a.cpu_s / a.wall_s,
+              1e6 * a.cpu_s / static_cast<double>(a.sent),
+              (a.cpu_s / a.wall_s) / (base.cpu_s / base.wall_s));
   std::printf("   peak RSS %ld KiB (%.2f MiB)\n", a.max_rss_kb,
               static_cast<double>(a.max_rss_kb) / 1024);
 

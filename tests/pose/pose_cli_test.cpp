@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/cli_run.hpp"
-#include "../support/process.hpp"
 
 namespace fs = std::filesystem;
 
@@ -20,21 +19,15 @@ using tandem::test::json_lines;
 const std::string kConfig = TANDEM_CONFIG_DIR;
 const std::string kCamera = " --camera " + kConfig + "/camera_info.yaml";
 
-// ctest runs the test cases as concurrent processes: each works in its own directory.
-fs::path process_dir() {
-  static const tandem::test::TempDir dir("pose-cli");
-  return dir.path;
+const tandem::test::CliSandbox& sandbox() {
+  static const tandem::test::CliSandbox box(TANDEM_BIN, "pose-cli");
+  return box;
 }
-
 Run run(const std::string& args) {
-  return tandem::test::run_cli(TANDEM_BIN, args, process_dir().string());
+  return sandbox().run(args);
 }
-
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = process_dir() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return sandbox().fresh_dir(name);
 }
 
 struct Shot {

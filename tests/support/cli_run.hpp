@@ -6,12 +6,15 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "process.hpp"
 
 namespace tandem::test {
 
@@ -49,5 +52,25 @@ inline std::vector<nlohmann::json> json_lines(const std::string& out) {
     if (!line.empty()) v.push_back(nlohmann::json::parse(line));
   return v;
 }
+
+// The `tandem` binary run from a test process's own temporary directory (ctest runs the
+// test cases as concurrent processes, so none may share a stderr capture or a frame
+// directory); removed when the sandbox goes away.
+class CliSandbox {
+ public:
+  CliSandbox(std::string bin, const std::string& tag) : bin_(std::move(bin)), dir_(tag) {}
+  CliRun run(const std::string& args) const { return run_cli(bin_, args, dir_.path); }
+  // An empty directory `name` inside the sandbox.
+  std::filesystem::path fresh_dir(const std::string& name) const {
+    const std::filesystem::path d = std::filesystem::path(dir_.path) / name;
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+  }
+
+ private:
+  std::string bin_;
+  TempDir dir_;
+};
 
 }  // namespace tandem::test

@@ -3,12 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include "../support/cli_run.hpp"
-#include "../support/process.hpp"
 
 namespace {
 tandem::test::CliRun tandem_cli(const std::string& args) {
-  static const tandem::test::TempDir dir("tandem-cli");
-  return tandem::test::run_cli(TANDEM_BIN, args, dir.path);
+  static const tandem::test::CliSandbox box(TANDEM_BIN, "tandem-cli");
+  return box.run(args);
 }
 }  // namespace
 

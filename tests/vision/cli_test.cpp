@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "../support/cli_run.hpp"
-#include "../support/process.hpp"
 
 namespace fs = std::filesystem;
 
@@ -16,22 +15,15 @@ namespace {
 using Run = tandem::test::CliRun;
 using tandem::test::json_lines;
 
-// ctest runs the test cases of this file as concurrent processes: each process works in a
-// directory of its own, so no two share a stderr capture or a frame directory.
-fs::path process_dir() {
-  static const tandem::test::TempDir dir("vision-cli");
-  return dir.path;
+const tandem::test::CliSandbox& sandbox() {
+  static const tandem::test::CliSandbox box(TANDEM_BIN, "vision-cli");
+  return box;
 }
-
 Run run(const std::string& args) {
-  return tandem::test::run_cli(TANDEM_BIN, args, process_dir().string());
+  return sandbox().run(args);
 }
-
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = process_dir() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return sandbox().fresh_dir(name);
 }
 
 }  // namespace

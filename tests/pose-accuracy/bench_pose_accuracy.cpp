@@ -14,7 +14,7 @@ using namespace tandem;
 using namespace tandem::pose_accuracy;
 
 namespace {
-double median_of(std::vector<double> v, double q) {
+double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
   std::printf("target %s\n\n", met ? "met" : "NOT met");
   std::printf("time per frame (us, this machine, shared)  median    p99\n");
   std::printf("  detect (tracking)                        %7.1f  %7.1f\n",
-              median_of(acc.detect_us, 0.5), median_of(acc.detect_us, 0.99));
+              quantile(acc.detect_us, 0.5), quantile(acc.detect_us, 0.99));
   std::printf("  pose (sub-pixel)                         %7.1f  %7.1f\n",
-              median_of(acc.subpixel.pose_us, 0.5), median_of(acc.subpixel.pose_us, 0.99));
+              quantile(acc.subpixel.pose_us, 0.5), quantile(acc.subpixel.pose_us, 0.99));
   return met ? 0 : 1;
 }

@@ -131,7 +131,7 @@ inline HoverAccuracy run_hover_accuracy(uint64_t seed, int sequences, int frames
       ++acc.frames;
       tracking = d.count == 3;
       previous_detection = d;
-      if (d.count != 3 || d.status == vision::DetectionStatus::invalid_frame) {
+      if (d.count != 3) {  // an invalid frame has no markers either
         sub_prev.reset();
         bbox_prev.reset();
         continue;

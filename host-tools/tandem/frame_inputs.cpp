@@ -7,11 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tandem/imageio/file_bytes.hpp"
 #include "tandem/imageio/frame_file.hpp"
+#include "tandem/imageio/image_files.hpp"
 #include "verbs.hpp"
 
 namespace tandem::cli {
@@ -100,10 +101,11 @@ std::string read_text_file(const std::string& path) {
 }
 
 std::vector<uint8_t> read_binary_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Failure(path + ": cannot open for reading");
-  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)),
-                              std::istreambuf_iterator<char>());
+  try {
+    return imageio::read_file_bytes(path);
+  } catch (const imageio::ImageError& e) {
+    throw Failure(e.what());
+  }
 }
 
 void parse_size(const std::string& text, const std::string& option, int* w, int* h) {

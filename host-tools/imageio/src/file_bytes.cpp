@@ -1,4 +1,4 @@
-#include "file_bytes.hpp"
+#include "tandem/imageio/file_bytes.hpp"
 
 #include <fstream>
 

@@ -1,7 +1,7 @@
 #include <cctype>
 #include <fstream>
 
-#include "file_bytes.hpp"
+#include "tandem/imageio/file_bytes.hpp"
 
 #include "tandem/imageio/image_files.hpp"
 

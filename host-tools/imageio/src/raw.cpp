@@ -1,6 +1,6 @@
 #include <fstream>
 
-#include "file_bytes.hpp"
+#include "tandem/imageio/file_bytes.hpp"
 
 #include "tandem/imageio/image_files.hpp"
 

@@ -1,5 +1,5 @@
 // A whole file in one sized read (a byte-by-byte stream copy cost 0.4 ms per 640x480
-// frame); errors name the file.
+// frame); errors name the file. For frames, LUTs and any other whole binary file.
 #pragma once
 
 #include <stdint.h>

@@ -56,6 +56,8 @@ class ClosedLoop {
   // Power-cycles the emulated drone (its navdata sequence and state restart).
   void restart_drone() { emu_ = std::make_unique<sim::DroneEmulator>(emu_config_); }
   void set_drone_reachable(bool r) { drone_reachable_ = r; }
+  // Only the AT direction lost (navdata still arrives): the drone's com watchdog fires.
+  void set_at_reachable(bool r) { at_reachable_ = r; }
 
   proxy::ProxyCore& proxy() { return proxy_; }
   sim::DroneEmulator& drone() { return *emu_; }
@@ -84,7 +86,7 @@ class ClosedLoop {
     std::string d;
     while (proxy_.take_at_datagram(&d)) {
       at.push_back({{t_us_}, d});
-      if (drone_reachable_) emu_->on_at_datagram(t, d);
+      if (drone_reachable_ && at_reachable_) emu_->on_at_datagram(t, d);
     }
     size_t n = 0;
     while (const uint8_t* p = proxy_.serial_out().peek(&n)) {
@@ -114,6 +116,7 @@ class ClosedLoop {
   uint64_t next_cmd_us_ = 0;
   uint64_t last_cmd_us_ = 0;
   bool drone_reachable_ = true;
+  bool at_reachable_ = true;
   Sender tx_;
   Receiver rx_;
 };

@@ -7,6 +7,7 @@
 #include <termios.h>
 
 #include <poll.h>
+#include <signal.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <sstream>
@@ -200,7 +201,8 @@ TEST_CASE("take-off move hover and land then serial silence hovers and lands", "
     if (ctl.heartbeats[i].second.failsafe != msg::FailsafeLevel::None)
       CHECK(ctl.heartbeats[i].second.failsafe_cause == msg::FailsafeCause::SerialSilence);
   CHECK(ctl.run(nullptr, 15, [&] { return ctl.nav.ctrl_state == msg::CtrlState::Landed; }));
-  CHECK(rig.proxy->log().find("failsafe land: no valid Command") != std::string::npos);
+  CHECK(rig.proxy->log().find("failsafe land (serial-silence): no valid Command") !=
+        std::string::npos);
   CHECK(rig.proxy->running());
 }
 
@@ -228,6 +230,72 @@ TEST_CASE("the proxy re-handshakes when the emulator restarts", "[e2e]") {
   CHECK(log.find("streaming (demo navdata)", log.find("no navdata for")) != std::string::npos);
 }
 
+// The campaign's link faults: the emulator frozen (SIGSTOP) and killed mid-flight.
+// Navdata loss shows as NavdataStale (hover from navdata_hover_ms = 300 ms, land from
+// navdata_land_ms = 1 s), and the drone does not take off again until a new TakeOff.
+TEST_CASE("emulator frozen or killed in flight: NavdataStale, land, no take-off by itself",
+          "[e2e][safety]") {
+  Rig rig;
+  rig.start_sim();
+  rig.start_proxy();
+  Controller ctl(rig.pty.master);
+  using M = msg::CommandMode;
+  const auto hover = command(M::Hover), up = command(M::TakeOff), fwd = command(M::Move, 0, -0.3);
+  REQUIRE(ctl.run(&hover, 20, [&] { return ctl.navs >= 5; }));
+  auto hovering = [&] { return ctl.nav.ctrl_state == msg::CtrlState::Hovering; };
+  auto landed = [&] {
+    return !ctl.nav.flags.has(msg::NavFlags::kFlying) &&
+           ctl.nav.ctrl_state == msg::CtrlState::Landed;
+  };
+  // Whether the drone left the ground while `c` was sent for `s` seconds.
+  auto flew = [&](const msg::Command& c, double s) {
+    bool up_seen = false;
+    ctl.run(&c, s, [&] {
+      up_seen = up_seen || ctl.nav.flags.has(msg::NavFlags::kFlying);
+      return false;
+    });
+    return up_seen;
+  };
+  auto last_hb = [&] { return ctl.heartbeats.back().second; };
+  REQUIRE(ctl.run(&up, 15, hovering));
+
+  // Frozen for 3 s.
+  size_t hb0 = ctl.heartbeats.size();
+  ::kill(rig.sim->pid(), SIGSTOP);
+  const auto frozen = Clock::now();
+  ctl.run(&fwd, 3, nullptr);
+  ::kill(rig.sim->pid(), SIGCONT);
+  auto seen = [&](msg::FailsafeLevel l) -> double {
+    for (size_t i = hb0; i < ctl.heartbeats.size(); ++i)
+      if (ctl.heartbeats[i].second.failsafe == l &&
+          ctl.heartbeats[i].second.failsafe_cause == msg::FailsafeCause::NavdataStale)
+        return std::chrono::duration<double>(ctl.heartbeats[i].first - frozen).count();
+    return -1;
+  };
+  const double t_hover = seen(msg::FailsafeLevel::Hover), t_land = seen(msg::FailsafeLevel::Land);
+  CHECK(t_hover >= 0.2);
+  CHECK(t_hover <= 1.0);
+  CHECK(t_land >= 0.9);
+  CHECK(t_land <= 2.0);
+  REQUIRE(ctl.run(&fwd, 20, landed));
+  CHECK_FALSE(flew(fwd, 4));
+  CHECK(last_hb().failsafe == msg::FailsafeLevel::Land);
+  CHECK(last_hb().failsafe_cause == msg::FailsafeCause::NavdataStale);
+
+  // A new TakeOff flies; then the emulator is killed and restarted 1.5 s later.
+  REQUIRE(ctl.run(&up, 20, hovering));
+  CHECK(last_hb().failsafe == msg::FailsafeLevel::None);
+  rig.sim->stop();
+  ctl.run(&hover, 1.5, nullptr);
+  const size_t navs_gone = ctl.navs;
+  rig.start_sim(rig.nav_port, rig.at_port);
+  REQUIRE(ctl.run(&hover, 20, [&] { return ctl.navs >= navs_gone + 5; }));
+  CHECK_FALSE(flew(hover, 5));
+  CHECK(last_hb().failsafe == msg::FailsafeLevel::Land);
+  CHECK(last_hb().failsafe_cause == msg::FailsafeCause::NavdataStale);
+  CHECK(rig.proxy->running());
+}
+
 TEST_CASE("bad arguments and an unopenable device give clear errors", "[e2e]") {
   struct Case {
     std::vector<std::string> args;
@@ -241,6 +309,8 @@ TEST_CASE("bad arguments and an unopenable device give clear errors", "[e2e]") {
       {{"--serial", "/dev/null", "--baud", "1234"}, "unsupported --baud"},
       {{"--serial", "/dev/null", "--config", "/nonexistent/proxy.conf"},
        "cannot read config /nonexistent/proxy.conf"},
+      {{"--serial", "/dev/null", "--config", "/tmp"},
+       "cannot read config /tmp: not a regular file"},
   };
   for (const Case& c : cases) {
     auto cmd = proxy_command();

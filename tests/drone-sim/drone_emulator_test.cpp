@@ -237,3 +237,80 @@ TEST_CASE("same seed, same navdata bytes", "[drone-sim]") {
   CHECK(run(5) == run(5));
   CHECK(run(5) != run(6));
 }
+
+// The developer guide describes REF bit 9 as a level ("take off / stay flying" while 1,
+// land while 0, repeated until the navdata shows the change); the emulator reads it so
+// and takes a landed drone up whenever it sees the bit. This is the worst case the proxy
+// guards against (docs/reliability.md): here it is shown for a com-lost landing, an
+// emergency reset on the ground and a drone that has just powered on.
+TEST_CASE("a held REF take-off bit takes a landed drone up again", "[drone-sim][safety]") {
+  Bench b;
+  b.wake();
+  b.config("general:navdata_demo", "TRUE");
+  b.takeoff = true;
+  b.run(4);
+  REQUIRE(b.emu.model().truth().phase == sim::FlightPhase::Flying);
+  b.run(2.1, false);  // com lost: the drone lands by itself
+  b.run(5, false);
+  REQUIRE(b.emu.model().truth().phase == sim::FlightPhase::Landed);
+  b.run(4);  // the client comes back still holding the bit
+  CHECK(b.emu.model().truth().phase == sim::FlightPhase::Flying);
+
+  b.emergency = true;  // emergency: motors off, it falls
+  b.run(3);
+  b.emergency = false;
+  b.run(0.1);
+  b.emergency = true;  // reset on the ground, bit 9 still held
+  b.run(0.1);
+  b.emergency = false;
+  b.run(4);
+  CHECK(b.emu.model().truth().phase == sim::FlightPhase::Flying);
+
+  Bench fresh;  // power-on: the first REF it hears carries bit 9
+  fresh.takeoff = true;
+  fresh.run(4);
+  CHECK(fresh.emu.model().truth().phase == sim::FlightPhase::Flying);
+}
+
+TEST_CASE("a flying drone keeps flying on PCMD and COMWDG alone, without REF",
+          "[drone-sim][safety]") {
+  Bench b;
+  b.wake();
+  b.config("general:navdata_demo", "TRUE");
+  b.takeoff = true;
+  b.run(4);
+  REQUIRE(b.emu.model().truth().phase == sim::FlightPhase::Flying);
+  for (int i = 0; i < 100; ++i) {  // 3 s of what the proxy sends while navdata is stale
+    ardrone::AtBatch a(&b.seq);
+    a.pcmd(0, 0, 0, 0, 0);
+    b.at(a.text());
+    b.run(0.03, false);
+  }
+  CHECK(b.emu.model().truth().phase == sim::FlightPhase::Flying);
+  CHECK(b.emu.stats().com_lost_events == 0);
+}
+
+TEST_CASE("navdata_options must be an integer in range, anything else keeps the old mask",
+          "[drone-sim][safety]") {
+  Bench b;
+  b.wake();
+  b.config("general:navdata_demo", "TRUE");
+  b.config("general:navdata_options", "3");  // demo + time
+  uint32_t invalid = 0;
+  for (const char* bad :
+       {"1e10", "4294967296", "-1", "3.5", "0x3", "", " 3", "99999999999999999999999"}) {
+    CAPTURE(bad);
+    b.config("general:navdata_options", bad);
+    CHECK(b.emu.stats().config_invalid == ++invalid);
+    b.run(0.2);
+    const auto p = b.last();
+    CHECK(p.has_demo);
+    CHECK(p.has_time);
+  }
+  b.config("general:navdata_options", "4294967295");  // every option: accepted
+  CHECK(b.emu.stats().config_invalid == invalid);
+  b.config("general:navdata_options", "1");  // demo only
+  b.run(0.2);
+  CHECK(b.last().has_demo);
+  CHECK_FALSE(b.last().has_time);
+}

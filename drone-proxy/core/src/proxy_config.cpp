@@ -62,6 +62,8 @@ std::string apply_setting(ProxyConfig& c, const std::string& key, const std::str
   if (key == "rate") return dbl(&c.rate_hz);
   if (key == "hover_after_ms") return u32(&c.hover_after_ms);
   if (key == "land_after_ms") return u32(&c.land_after_ms);
+  if (key == "navdata_hover_ms") return u32(&c.navdata_hover_ms);
+  if (key == "navdata_land_ms") return u32(&c.navdata_land_ms);
   if (key == "max_roll") return dbl(&c.max_roll);
   if (key == "max_pitch") return dbl(&c.max_pitch);
   if (key == "max_gaz") return dbl(&c.max_gaz);
@@ -132,6 +134,8 @@ std::string validate(const ProxyConfig& c) {
     if (m < 0 || m > 1) return "max_roll/max_pitch/max_gaz/max_yaw must be in [0, 1]";
   if (c.hover_after_ms == 0 || c.land_after_ms <= c.hover_after_ms)
     return "need 0 < hover_after_ms < land_after_ms";
+  if (c.navdata_hover_ms == 0 || c.navdata_land_ms <= c.navdata_hover_ms)
+    return "need 0 < navdata_hover_ms < navdata_land_ms";
   if (c.at_interval_ms == 0 || c.at_interval_ms > 1000) return "at_interval_ms must be 1..1000";
   if (c.navdata_timeout_ms < 50 || c.wake_interval_ms < 10 || c.ack_timeout_ms < 10)
     return "navdata_timeout_ms >= 50, wake_interval_ms >= 10, ack_timeout_ms >= 10";

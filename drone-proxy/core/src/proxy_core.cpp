@@ -36,7 +36,10 @@ ProxyCore::ProxyCore(const ProxyConfig& config, uint64_t now_us)
 
 void ProxyCore::on_navdata_datagram(uint64_t now_us, const uint8_t* data, size_t len) {
   const AcceptedNavdata* a = navdata_.on_datagram(now_us, data, len);
-  if (a) forward(*a);
+  if (a) {
+    control_.on_navdata(now_us, a->packet->state);
+    forward(*a);
+  }
   for (auto& r : navdata_.take_at_requests()) {
     pending_.push_back(std::move(r));
     at_urgent_ = true;
@@ -85,7 +88,7 @@ void ProxyCore::on_serial_bytes(uint64_t now_us, const uint8_t* data, size_t len
     if (!receiver_.decode(c)) continue;
     ++stats_.commands_ok;
     if (!control_.on_command(now_us, c, navdata_.last_drone_state(), navdata_.has_drone_state()))
-      log_.push_back("command: flat trim refused while flying");
+      log_.push_back(std::string("command: ") + control_.refusal());
     at_urgent_ = true;
   }
 }
@@ -142,7 +145,7 @@ void ProxyCore::build_at(uint64_t now_us) {
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(used));
   if (control_.take_flat_trim()) b.ftrim();
   const DroneCommand d = control_.current(navdata_.last_drone_state());
-  b.ref(d.ref);
+  if (d.send_ref) b.ref(d.ref);
   b.pcmd(d.pcmd_flag, d.roll, d.pitch, d.gaz, d.yaw);
   stats_.at_commands += static_cast<uint32_t>(b.count());
   ++stats_.at_datagrams;
@@ -166,7 +169,7 @@ void ProxyCore::tick(uint64_t now_us) {
     log_.push_back(e.text);
     const bool ended = e.level == msg::FailsafeLevel::None;
     send_text(ended ? msg::Severity::Info : msg::Severity::Warning,
-              ended ? std::string("failsafe ended: Command ok")
+              ended ? std::string("failsafe ended")
                     : std::string("failsafe ") + to_string(e.level) + ": " + to_string(e.cause));
     failsafe_changed = true;
   }

@@ -16,6 +16,10 @@ struct ProxyConfig {
   // Failsafe: no valid Command for this long -> hover (PCMD flag 0), then land.
   uint32_t hover_after_ms = 300;
   uint32_t land_after_ms = 2000;
+  // No accepted navdata for this long -> hover with REF withheld, then REF land and no
+  // take-off until a new TakeOff Command (docs/reliability.md).
+  uint32_t navdata_hover_ms = 300;
+  uint32_t navdata_land_ms = 1000;
   // Commanded fractions are clamped to +-these (1 = the drone's configured maximum).
   double max_roll = 1, max_pitch = 1, max_gaz = 1, max_yaw = 1;
   // Navdata: demo (15 Hz, options demo + time) or full (~200 Hz, every option).

@@ -8,6 +8,7 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -77,15 +78,24 @@ int connected_udp(const sockaddr_in& drone, uint16_t port) {
   return fd;
 }
 
+// The whole config file. fopen() opens a directory and fread() then returns nothing,
+// which would read as an empty config: only a regular file of sane size is taken.
 std::string read_file(const std::string& path) {
+  constexpr off_t kMaxConfigBytes = 1 << 20;
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) die("cannot read config " + path + ": " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(::fileno(f), &st) != 0 || !S_ISREG(st.st_mode))
+    die("cannot read config " + path + ": not a regular file");
+  if (st.st_size > kMaxConfigBytes) die("cannot read config " + path + ": larger than 1 MiB");
   std::string s;
   char buf[4096];
   size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0 && s.size() <= size_t(kMaxConfigBytes))
     s.append(buf, n);
+  const bool failed = std::ferror(f) != 0;
   std::fclose(f);
+  if (failed) die("cannot read config " + path + ": read error");
   return s;
 }
 

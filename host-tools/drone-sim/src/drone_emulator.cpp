@@ -31,6 +31,20 @@ bool parse_double(const std::string& s, double* out) {
   return true;
 }
 
+// A decimal integer in [0, max], nothing else (no sign, exponent or fraction).
+bool parse_uint(const std::string& s, uint64_t max, uint64_t* out) {
+  if (s.empty() || s.size() > 20) return false;
+  uint64_t v = 0;
+  for (char ch : s) {
+    if (ch < '0' || ch > '9') return false;
+    const uint64_t digit = static_cast<uint64_t>(ch - '0');
+    if (v > (max - digit) / 10) return false;
+    v = v * 10 + digit;
+  }
+  *out = v;
+  return true;
+}
+
 // Options the emulator models, in tag order.
 constexpr uint16_t kModelled[] = {tg::kDemo,         tg::kTime,        tg::kRawMeasures,
                                   tg::kPhysMeasures, tg::kEulerAngles, tg::kAltitude,
@@ -163,10 +177,18 @@ void DroneEmulator::apply_config(const std::string& key, const std::string& valu
   if (key == "general:navdata_demo") {
     navdata_demo_ = (value == "TRUE" || value == "true" || value == "1") ? 1 : 0;
   } else if (key == "general:navdata_options") {
-    if (parse_double(value, &d) && d >= 0) navdata_options_ = static_cast<uint32_t>(d);
+    uint64_t mask = 0;
+    if (parse_uint(value, UINT32_MAX, &mask)) {
+      navdata_options_ = static_cast<uint32_t>(mask);
+    } else {
+      ++stats_.config_invalid;  // kept: the previous options stay in force
+    }
   } else if (key == "control:euler_angle_max" || key == "control:control_vz_max" ||
              key == "control:control_yaw" || key == "control:altitude_max") {
-    if (!parse_double(value, &d) || d <= 0) return;
+    if (!parse_double(value, &d) || d <= 0) {
+      ++stats_.config_invalid;
+      return;
+    }
     const DroneModelConfig& m = model_.config();
     double e = m.euler_angle_max_rad, vz = m.vz_max_m_s, yaw = m.yaw_rate_max_rad_s,
            alt = m.altitude_max_m;

@@ -51,6 +51,7 @@ struct EmulatorStats {
   uint32_t malformed = 0;       // unparsable commands
   uint32_t unknown = 0;         // accepted but not modelled (LED, ANIM, ...)
   uint32_t config_ignored = 0;  // 2.0: CONFIG outside the common category without CONFIG_IDS
+  uint32_t config_invalid = 0;  // a value that is not a number in range (kept the old one)
   uint32_t navdata_sent = 0;
   uint32_t wakeups = 0;
   uint32_t com_lost_events = 0;

@@ -1,4 +1,6 @@
 // Image files: PGM, PNG and raw YUYV round trips, and errors that name the file.
+#include <zlib.h>
+
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -149,4 +151,52 @@ TEST_CASE("conversions: demosaic of a flat colour, YUYV round trip", "[imageio]"
   const auto back = yuyv_to_rgb(rgb_to_yuyv(rgb.data(), w, h).data(), w, h);
   for (size_t i = 0; i < rgb.size(); ++i)
     CHECK(std::abs(int(back[i]) - int(rgb[i])) <= 2);
+}
+
+namespace {
+// A valid 1x1 grey PNG whose IHDR is rewritten to claim w x h, grey or RGB (CRC fixed
+// up): 69 bytes.
+std::string png_claiming(uint32_t w, uint32_t h, bool rgb) {
+  const uint8_t px = 0;
+  write_png(tmp("one.png"), &px, 1, 1, 1);
+  std::ifstream in(tmp("one.png"), std::ios::binary);
+  std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(b.size() > 33);
+  for (int i = 0; i < 4; ++i) {
+    b[size_t(16 + i)] = char(w >> (24 - 8 * i));
+    b[size_t(20 + i)] = char(h >> (24 - 8 * i));
+  }
+  if (rgb) b[25] = 2;  // colour type
+  const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(b.data() + 12), 17);
+  for (int i = 0; i < 4; ++i)
+    b[size_t(29 + i)] = char(crc >> (24 - 8 * i));
+  return b;
+}
+}  // namespace
+
+TEST_CASE("PNG: a header claiming a huge image is refused before allocating", "[imageio][safety]") {
+  struct Case {
+    uint32_t w, h;
+    bool rgb;
+    std::string message;
+  };
+  const Case cases[] = {
+      {30000, 30000, false, "larger than 8192 pixels a side"},
+      {100000, 100000, false, "larger than 8192 pixels a side"},
+      {8192, 8192, false, "truncated PNG ("},  // 64 MiB: within the cap, but not in 69 bytes
+      {5000, 5000, true, "would need 71 MiB, more than 64"},
+  };
+  for (const Case& c : cases) {
+    const std::string p = tmp("huge.png");
+    write_bytes(p, png_claiming(c.w, c.h, c.rgb));
+    const std::string e = error_of([&] { read_png(p); });
+    CAPTURE(c.w, c.h, e);
+    CHECK(e.find(p + ": ") == 0);
+    CHECK(e.find(c.message) != std::string::npos);
+    FrameOptions o;
+    CHECK(error_of([&] { load_frame(p, o); }).find(c.message) != std::string::npos);
+  }
+  write_bytes(tmp("huge.pgm"), "P5\n30000 30000\n255\n");
+  CHECK(error_of([&] { read_pgm(tmp("huge.pgm")); }).find("larger than 8192 pixels a side") !=
+        std::string::npos);
 }

@@ -48,6 +48,9 @@ Image read_pgm(const std::string& path) {
   };
   const long w = token("width"), h = token("height"), maxval = token("maxval");
   if (w <= 0 || h <= 0) fail(path, "bad PGM header (zero size)");
+  if (w > kMaxImageSide || h > kMaxImageSide)
+    fail(path, "PGM is " + std::to_string(w) + "x" + std::to_string(h) + ", larger than " +
+                   std::to_string(kMaxImageSide) + " pixels a side");
   if (maxval != 255) {
     fail(path, "PGM maxval " + std::to_string(maxval) + " unsupported (8-bit, maxval 255 only)");
   }

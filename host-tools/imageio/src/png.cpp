@@ -3,10 +3,36 @@
 #include <png.h>
 
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 #include "tandem/imageio/image_files.hpp"
 
 namespace tandem::imageio {
+
+namespace {
+// deflate expands at most ~1032:1; rows carry one filter byte. A file too small for
+// the pixels its header claims is refused before anything is allocated for them.
+constexpr double kMaxDeflateRatio = 1100;
+
+void check_png_size(const std::string& path, const png_image& im) {
+  const uint64_t w = im.width, h = im.height;
+  const std::string dims = std::to_string(w) + "x" + std::to_string(h);
+  if (w > uint64_t(kMaxImageSide) || h > uint64_t(kMaxImageSide))
+    throw ImageError(path + ": PNG is " + dims + ", larger than " + std::to_string(kMaxImageSide) +
+                     " pixels a side");
+  const uint64_t decoded = uint64_t(PNG_IMAGE_SIZE(im));
+  if (decoded > kMaxImageBytes)
+    throw ImageError(path + ": PNG " + dims + " would need " + std::to_string(decoded >> 20) +
+                     " MiB, more than " + std::to_string(kMaxImageBytes >> 20));
+  std::error_code ec;
+  const uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  const uint64_t raw = h * (uint64_t(PNG_IMAGE_ROW_STRIDE(im)) + 1);
+  if (!ec && double(file_bytes) * kMaxDeflateRatio < double(raw))
+    throw ImageError(path + ": truncated PNG (" + std::to_string(file_bytes) +
+                     " bytes cannot hold " + dims + " pixels)");
+}
+}  // namespace
 
 Image read_png(const std::string& path) {
   png_image im;
@@ -21,6 +47,12 @@ Image read_png(const std::string& path) {
   img.width = int(im.width);
   img.height = int(im.height);
   img.channels = colour ? 3 : 1;
+  try {
+    check_png_size(path, im);
+  } catch (...) {
+    png_image_free(&im);
+    throw;
+  }
   img.pixels.resize(PNG_IMAGE_SIZE(im));
   // A grey PNG holds raw values (a Bayer mosaic): no gamma conversion wanted.
   if (!png_image_finish_read(&im, nullptr, img.pixels.data(), 0, nullptr)) {

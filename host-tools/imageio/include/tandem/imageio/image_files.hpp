@@ -21,6 +21,11 @@ struct Image {
   std::vector<std::string> comments;  // PGM comment lines, without the '#'
 };
 
+// Limits checked from the header before pixels are allocated: far above any camera
+// frame (640x480) or rendered image, far below what a crafted header can claim.
+constexpr int kMaxImageSide = 8192;
+constexpr uint64_t kMaxImageBytes = 64ull << 20;
+
 // PGM P5 with maxval 255 (binary, 8 bits per sample).
 Image read_pgm(const std::string& path);
 void write_pgm(const std::string& path, const uint8_t* data, int width, int height,

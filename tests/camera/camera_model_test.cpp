@@ -57,3 +57,37 @@ TEST_CASE("camera_info YAML: the shipped reference file and bad input", "[camera
   CHECK(fails_with("image_width: x\nimage_height: 480\n", "bad value"));
   CHECK(fails_with("- 1\n- 2\n", "mapping"));
 }
+
+TEST_CASE("camera_info YAML: non-finite and implausible numbers are refused", "[camera][safety]") {
+  const std::string good_k = "[500, 0, 320, 0, 500, 240, 0, 0, 1]";
+  auto doc = [](const std::string& k, const std::string& d, int w = 640) {
+    return "image_width: " + std::to_string(w) + "\nimage_height: 480\ncamera_matrix: {data: " + k +
+           "}\ndistortion_coefficients: {data: " + d + "}\n";
+  };
+  auto error = [](const std::string& yaml) -> std::string {
+    try {
+      tandem::camera::parse_camera_info_yaml(yaml, "bad.yaml");
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  CHECK(error(doc(good_k, "[0.1, -0.2, 0, 0, 0]")).empty());
+  const std::pair<std::string, std::string> cases[] = {
+      {doc("[.inf, 0, 320, 0, 500, 240, 0, 0, 1]", "[0, 0, 0, 0]"), "non-finite"},
+      {doc("[.nan, 0, 320, 0, 500, 240, 0, 0, 1]", "[0, 0, 0, 0]"), "non-finite"},
+      {doc("[1e308, 0, 320, 0, 500, 240, 0, 0, 1]", "[0, 0, 0, 0]"), "focal lengths"},
+      {doc("[500, 0, 1e308, 0, 500, 240, 0, 0, 1]", "[0, 0, 0, 0]"), "principal point"},
+      {doc(good_k, "[.inf, 0, 0, 0]"), "non-finite"},
+      {doc(good_k, "[-.inf, 0, 0, 0]"), "non-finite"},
+      {doc(good_k, "[.nan, 0, 0, 0]"), "non-finite"},
+      {doc(good_k, "[1e308, 0, 0, 0]"), "distortion coefficients"},
+      {doc(good_k, "[0, 0, 0, 0]", 1000000), "image size"},
+  };
+  for (const auto& [yaml, what] : cases) {
+    CAPTURE(yaml);
+    const std::string e = error(yaml);
+    CHECK(e.rfind("bad.yaml: ", 0) == 0);
+    CHECK(e.find(what) != std::string::npos);
+  }
+}

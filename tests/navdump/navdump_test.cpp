@@ -1,6 +1,7 @@
 // tandem navdump: raw files (single and concatenated packets, garbage, truncation) and
 // pcap/pcapng captures written here (Ethernet and Linux cooked links, IPv4 fragments,
 // unrelated traffic, a truncated record), through the library and the CLI.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
@@ -43,7 +44,7 @@ void write_file(const std::string& path, const Bytes& b) {
 
 // IPv4/UDP packets (fragmented at a 1500-byte MTU), each with its link header.
 std::vector<Bytes> udp_frames(const Bytes& payload, uint16_t sport, uint16_t dport, uint16_t id,
-                              const Bytes& link) {
+                              const Bytes& link, size_t chunk = 1480) {
   Bytes udp;
   be(udp, sport, 2);
   be(udp, dport, 2);
@@ -51,7 +52,6 @@ std::vector<Bytes> udp_frames(const Bytes& payload, uint16_t sport, uint16_t dpo
   be(udp, 0, 2);
   udp.insert(udp.end(), payload.begin(), payload.end());
   std::vector<Bytes> frames;
-  const size_t chunk = 1480;
   for (size_t off = 0; off < udp.size(); off += chunk) {
     const size_t n = std::min(chunk, udp.size() - off);
     const bool more = off + n < udp.size();
@@ -269,6 +269,9 @@ TEST_CASE("tandem navdump: bad inputs named, exit 1, every good packet printed",
                  "/bad.bin: packet 0 (offset 0, 180 bytes): checksum mismatch") !=
         std::string::npos);
   CHECK(out.find("tandem navdump: " + dir + "/missing.bin: cannot open") != std::string::npos);
+  std::string dir_out;
+  CHECK(test::run_command({TANDEM_CLI_BIN, "navdump", dir}, &dir_out) == 1);
+  CHECK(dir_out.find(dir + ": is a directory, not a file") != std::string::npos);
   CHECK(count(out, "{\"file\":") == 3);
   CHECK(count(out, "\"ok\":true") == 2);
   CHECK(count(out, "\"ok\":false") == 1);
@@ -279,4 +282,37 @@ TEST_CASE("tandem navdump: bad inputs named, exit 1, every good packet printed",
   CHECK(rc == 0);
   CHECK(out.rfind("file,index,", 0) == 0);
   CHECK(count(out, "\n") == 3);
+}
+
+TEST_CASE("pcap: many tiny fragments in a hostile order are reassembled in linear time",
+          "[navdump][safety]") {
+  // A 64 000-byte datagram in 8-byte fragments: the last one first, so the old code
+  // rebuilt the datagram on each of the 8 000 that followed.
+  Bytes payload(64000 - 8);
+  for (size_t i = 0; i < payload.size(); ++i)
+    payload[i] = static_cast<uint8_t>(i * 13);
+  std::vector<Bytes> frames = udp_frames(payload, 5554, 40000, 7, ethernet(), 8);
+  REQUIRE(frames.size() == 8000);
+  std::rotate(frames.begin(), frames.end() - 1, frames.end());
+  frames.insert(frames.begin() + 100, frames[5]);  // a duplicate is harmless
+  test::TempDir tmp("navdump-frag");
+  write_file(tmp.path + "/frag.pcap", pcap(frames, false));
+  const auto s = navdump::read_source(tmp.path + "/frag.pcap", 5554);
+  REQUIRE(s.datagrams.size() == 1);
+  CHECK(s.datagrams[0].bytes == payload);
+  CHECK(s.errors.empty());
+  // Each byte stored once and copied out once.
+  CHECK(s.reassembly_bytes_copied <= 2 * 64000 + 8);
+}
+
+TEST_CASE("raw input is read with a cap, a directory is named", "[navdump][safety]") {
+  const auto zero = navdump::read_source("/dev/zero", 5554, 1u << 20);
+  CHECK_FALSE(zero.readable);
+  REQUIRE(zero.errors.size() == 1);
+  CHECK(zero.errors[0].rfind("larger than 1 MiB", 0) == 0);
+  test::TempDir tmp("navdump-dir");
+  const auto dir = navdump::read_source(tmp.path, 5554);
+  CHECK_FALSE(dir.readable);
+  REQUIRE(dir.errors.size() == 1);
+  CHECK(dir.errors[0] == "is a directory, not a file");
 }

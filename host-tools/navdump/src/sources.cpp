@@ -1,6 +1,7 @@
 #include <pcap/pcap.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -109,10 +110,46 @@ struct FragKey {
     return std::tie(src, dst, id) < std::tie(o.src, o.dst, o.id);
   }
 };
+// One datagram's fragments. `prefix` is how far the bytes from offset 0 are contiguous;
+// each part is absorbed into it once, and the datagram is copied out once when complete,
+// so reassembly is linear in the bytes captured (rebuilding it on every fragment was
+// quadratic on crafted captures).
 struct Fragments {
-  std::map<uint32_t, std::vector<uint8_t>> parts;  // offset -> bytes
+  std::map<uint32_t, std::vector<uint8_t>> parts;  // offset -> bytes (first copy kept)
   uint32_t total = 0;                              // known once the last fragment is seen
+  uint32_t prefix = 0;
+  uint32_t scan_from = 0;  // parts below this offset are absorbed into prefix
 };
+constexpr uint32_t kMaxDatagram = 65535;      // what an IPv4 length field can describe
+constexpr size_t kMaxPendingDatagrams = 256;  // incomplete ones at once; oldest dropped
+
+// Adds a fragment; returns true when the datagram is complete.
+bool add_fragment(Fragments& f, uint32_t off, const uint8_t* p, uint32_t n, bool more,
+                  uint64_t* copied) {
+  if (off + n > kMaxDatagram) return false;
+  if (!more) f.total = off + n;
+  const bool fresh = f.parts.emplace(off, std::vector<uint8_t>(p, p + n)).second;
+  if (fresh) *copied += n;
+  // Below scan_from is inside the contiguous prefix already: only its end can extend it.
+  if (fresh && off < f.scan_from) f.prefix = std::max(f.prefix, off + n);
+  for (auto it = f.parts.lower_bound(f.scan_from); it != f.parts.end() && it->first <= f.prefix;
+       ++it) {
+    f.prefix = std::max<uint32_t>(f.prefix, it->first + static_cast<uint32_t>(it->second.size()));
+    f.scan_from = it->first + 1;
+  }
+  return f.total != 0 && f.prefix >= f.total;
+}
+
+std::vector<uint8_t> assemble(const Fragments& f, uint64_t* copied) {
+  std::vector<uint8_t> whole(f.total);
+  for (const auto& [o, bytes] : f.parts) {
+    if (o >= f.total) continue;
+    const size_t n = std::min<size_t>(bytes.size(), f.total - o);
+    std::copy(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n), whole.begin() + o);
+    *copied += n;
+  }
+  return whole;
+}
 
 // The IPv4 packet inside a link-layer frame, or nullptr.
 const uint8_t* ip_of(int linktype, const uint8_t* p, uint32_t n, uint32_t* ip_len) {
@@ -219,16 +256,15 @@ Source read_capture(const std::string& path, uint16_t port) {
     }
     // A fragment: collect until every byte of the datagram is there.
     const FragKey key{be32(ip + 12), be32(ip + 16), be16(ip + 4)};
-    Fragments& f = pending[key];
-    f.parts[frag_off].assign(payload, payload + plen);
-    if (!more) f.total = frag_off + plen;
-    if (f.total == 0) continue;
-    std::vector<uint8_t> whole;
-    for (const auto& [o, bytes] : f.parts) {
-      if (o != whole.size()) break;
-      whole.insert(whole.end(), bytes.begin(), bytes.end());
+    if (pending.size() >= kMaxPendingDatagrams && pending.find(key) == pending.end()) {
+      s.errors.push_back("frame " + std::to_string(frame) + ": more than " +
+                         std::to_string(kMaxPendingDatagrams) +
+                         " incomplete fragmented datagrams; fragment dropped");
+      continue;
     }
-    if (whole.size() != f.total) continue;
+    Fragments& f = pending[key];
+    if (!add_fragment(f, frag_off, payload, plen, more, &s.reassembly_bytes_copied)) continue;
+    const std::vector<uint8_t> whole = assemble(f, &s.reassembly_bytes_copied);
     pending.erase(key);
     emit(whole.data(), static_cast<uint32_t>(whole.size()), t);
   }
@@ -242,16 +278,28 @@ Source read_capture(const std::string& path, uint16_t port) {
   return s;
 }
 
-Source read_source(const std::string& path, uint16_t port) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+Source read_source(const std::string& path, uint16_t port, size_t max_bytes) {
+  auto unreadable = [](const std::string& why) {
     Source s;
     s.readable = false;
-    s.errors.push_back("cannot open");
+    s.errors.push_back(why);
     return s;
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return unreadable("is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return unreadable("cannot open");
+  // Read in chunks up to the cap: a device or pipe (/dev/zero) has no size to check.
+  std::vector<uint8_t> bytes;
+  std::vector<char> chunk(1 << 16);
+  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+    bytes.insert(bytes.end(), chunk.begin(), chunk.begin() + in.gcount());
+    if (bytes.size() >= 4 && looks_like_capture(bytes)) return read_capture(path, port);
+    if (bytes.size() > max_bytes)
+      return unreadable("larger than " + std::to_string(max_bytes >> 20) +
+                        " MiB: not a raw navdata file (captures are streamed, any size)");
   }
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
+  if (in.bad()) return unreadable("read error");
   if (looks_like_capture(bytes)) return read_capture(path, port);
   Source s = split_raw(bytes);
   if (bytes.empty()) s.errors.push_back("empty file");

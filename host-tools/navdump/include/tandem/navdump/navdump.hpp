@@ -28,6 +28,7 @@ struct Source {
   std::vector<std::string> errors;  // problems of the input itself (truncated capture, ...)
   bool readable = true;             // false: nothing could be read at all
   bool is_capture = false;
+  uint64_t reassembly_bytes_copied = 0;  // fragment bytes stored + datagram bytes assembled
 };
 
 // Whether the bytes start like a pcap or pcapng file.
@@ -38,8 +39,10 @@ bool looks_like_capture(const std::vector<uint8_t>& head);
 Source split_raw(const std::vector<uint8_t>& bytes);
 // Reads a capture file: UDP datagrams sent from `port` (the drone's navdata port).
 Source read_capture(const std::string& path, uint16_t port);
-// Reads `path`, raw or capture by content.
-Source read_source(const std::string& path, uint16_t port);
+// Reads `path`, raw or capture by content. Captures are streamed by libpcap; a raw file
+// is read whole, so it is refused beyond `max_bytes` (a directory is refused by name).
+constexpr size_t kMaxRawBytes = 256u << 20;
+Source read_source(const std::string& path, uint16_t port, size_t max_bytes = kMaxRawBytes);
 
 // Names of the set state bits, in bit order ("flying", "com_watchdog", ...).
 std::vector<std::string> state_bit_names(uint32_t state);

@@ -127,6 +127,10 @@ TEST_CASE("navdata stale: Heartbeat NavdataStale, hover at 300 ms, REF land at 1
     }
   }
   CHECK_FALSE(refs(loop, changes[1].t_us).empty());
+  // No NavState reaches the controller meanwhile: the leader firmware's own NavState-stale
+  // failsafe (hover at 200 ms, land at 1 s; tests/firmware, "navdata loss") takes over.
+  for (const auto& n : loop.navs)
+    CHECK(n.t_us <= frozen_us);
   // Back: the outage landed it, and it stays down until a fresh TakeOff.
   loop.set_drone_reachable(true);
   check_refuses_then_flies(loop, FailsafeCause::NavdataStale);

@@ -18,8 +18,11 @@ import subprocess
 import sys
 import tempfile
 
-# Release that added each call on ARM (man 2 syscalls, "Kernel" column).
+# Release that added each call (man 2 syscalls, "Kernel" column; the ARM socket calls
+# socket/bind/connect/send/recv/getsockname are the EABI entries of the 2.6 series,
+# all well before 2.6.27).
 INTRODUCED = {
+    "bind": "2.6.0",
     "_llseek": "1.2", "brk": "1.0", "clock_gettime": "2.6.0", "clock_nanosleep": "2.6.0",
     "close": "1.0", "connect": "2.6.0", "exit": "1.0", "exit_group": "2.6.0",
     "fcntl64": "2.4.0", "fstat64": "2.4.0", "fstatat64": "2.6.16", "futex": "2.6.0",

@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help bootstrap test firmware firmware-644p flash arm bench format format-check clean
+.PHONY: help bootstrap test asan fuzz firmware firmware-644p flash arm bench format format-check clean
 
 help:
 	@echo "make test           build host + AVR + ARM and run every test (labels host, avr, arm)"
@@ -14,15 +14,31 @@ help:
 	@echo "                    the avrdude command instead (docs/hardware.md: wiring, fuses)"
 	@echo "make arm            build the static armel AR.Drone programs (build/arm)"
 	@echo "make bench          run the benchmarks and print their figures"
+	@echo "make asan           host build and tests under ASan + UBSan (build/asan)"
+	@echo "make fuzz           run every libFuzzer target FUZZ_SECONDS (default 60) on its corpus"
 	@echo "make format         clang-format every source file in place"
 
 bootstrap:
 	@scripts/bootstrap
 
+# The host tests (with every fuzz corpus replayed), then a short mutation run of each
+# fuzz target (docs/reliability.md).
 test: bootstrap
 	cmake --preset host
 	cmake --build --preset host
 	ctest --preset host
+	scripts/fuzz $(TEST_FUZZ_SECONDS)
+
+TEST_FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?= 60
+
+fuzz: bootstrap
+	scripts/fuzz $(FUZZ_SECONDS)
+
+asan: bootstrap
+	cmake --preset asan
+	cmake --build --preset asan
+	ctest --preset asan
 
 firmware: bootstrap
 	cmake --preset avr

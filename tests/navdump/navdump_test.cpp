@@ -29,13 +29,19 @@ Bytes demo_packet(uint32_t seq) {
   w.time(ardrone::TimeOption::from_us(5000000));
   return w.finish();
 }
+// One insert of a fixed-size array per field: byte-wise push_back here made g++ 12
+// under ASan report a (false) -Wstringop-overflow in pcap().
 void le(Bytes& b, uint32_t v, int n) {
-  for (int i = 0; i < n; ++i)
-    b.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  uint8_t bytes[4] = {};
+  for (int i = 0; i < n && i < 4; ++i)
+    bytes[i] = static_cast<uint8_t>(v >> (8 * i));
+  b.insert(b.end(), bytes, bytes + std::min(n, 4));
 }
 void be(Bytes& b, uint32_t v, int n) {
-  for (int i = n - 1; i >= 0; --i)
-    b.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  uint8_t bytes[4] = {};
+  for (int i = 0; i < n && i < 4; ++i)
+    bytes[i] = static_cast<uint8_t>(v >> (8 * (n - 1 - i)));
+  b.insert(b.end(), bytes, bytes + std::min(n, 4));
 }
 void write_file(const std::string& path, const Bytes& b) {
   std::ofstream out(path, std::ios::binary);

@@ -3,6 +3,9 @@ add_executable(pose_accuracy_tests accuracy_test.cpp)
 target_link_libraries(pose_accuracy_tests PRIVATE tandem_vision tandem_render tandem_pose
                                                   Catch2::Catch2WithMain)
 tandem_hosted(pose_accuracy_tests)
+if(TANDEM_SANITIZED)
+  target_compile_definitions(pose_accuracy_tests PRIVATE TANDEM_SANITIZED)
+endif()
 tandem_catch_tests(pose_accuracy_tests "host:pose-accuracy:")
 
 # bench_pose_accuracy (make bench): the same on 10 000 frames, with timings.

@@ -10,16 +10,24 @@
 using namespace tandem;
 using namespace tandem::pose_accuracy;
 
+// Under ASan/UBSan (asan preset) rendering is ~5x slower: the same checks on the first
+// 40 frames of each sequence keep the run near a minute.
+#ifdef TANDEM_SANITIZED
+constexpr int kFramesPerSequence = 40;
+#else
+constexpr int kFramesPerSequence = 200;
+#endif
+
 TEST_CASE("hovering 1.6 m behind: position RMSE at most half the paper's", "[pose-accuracy]") {
   render::HoverOptions options;
   options.distance_m = 1.6;
-  const HoverAccuracy acc = run_hover_accuracy(5000, 3, 200, options);
+  const HoverAccuracy acc = run_hover_accuracy(5000, 3, kFramesPerSequence, options);
   std::printf("sub-pixel centre error RMS %.3f px: common %.3f px, differential %.3f px\n",
               acc.centre_px.rms(), acc.common_px.rms(), acc.differential_px.rms());
   print_table("sub-pixel centres", acc.subpixel);
   print_table("bounding-box centres (the paper's)", acc.bbox);
-  REQUIRE(acc.frames == 600);
-  CHECK(acc.detected >= 597);  // >= 99.5 %
+  REQUIRE(acc.frames == 3 * kFramesPerSequence);
+  CHECK(acc.detected * 1000 >= 995 * acc.frames);  // >= 99.5 %
   const CentreResult& r = acc.subpixel;
   CHECK(r.ok >= acc.detected - 4);
   CHECK(r.gross == 0);

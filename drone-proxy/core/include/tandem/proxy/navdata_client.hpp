@@ -101,7 +101,6 @@ class NavdataClient {
   bool have_time_ = false;
   uint64_t last_time_mod_us_ = 0;
   uint64_t unwrapped_time_us_ = 0;
-  bool comwdg_requested_ = false;
   std::vector<AtRequest> at_;
   std::vector<std::string> log_;
   ardrone::NavdataPacket packet_;

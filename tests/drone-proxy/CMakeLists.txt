@@ -16,7 +16,7 @@ tandem_catch_tests(drone_proxy_e2e_tests "host:drone-proxy:e2e:" TIMEOUT 120)
 if(TANDEM_CROSS)
   foreach(name "take-off move hover and land then serial silence hovers and lands"
                "the proxy re-handshakes when the emulator restarts"
-               "emulator frozen or killed in flight: NavdataStale, land, no take-off by itself"
+               "emulator frozen or killed in flight: NavdataStale then land and no take-off by itself"
                "bad arguments and an unopenable device give clear errors")
     add_test(NAME "arm:drone-proxy:e2e:${name}" COMMAND drone_proxy_e2e_tests -w NoTests "${name}")
     set_tests_properties("arm:drone-proxy:e2e:${name}" PROPERTIES LABELS arm TIMEOUT 180

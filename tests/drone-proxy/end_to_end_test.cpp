@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "../support/process.hpp"
@@ -233,7 +234,7 @@ TEST_CASE("the proxy re-handshakes when the emulator restarts", "[e2e]") {
 // The campaign's link faults: the emulator frozen (SIGSTOP) and killed mid-flight.
 // Navdata loss shows as NavdataStale (hover from navdata_hover_ms = 300 ms, land from
 // navdata_land_ms = 1 s), and the drone does not take off again until a new TakeOff.
-TEST_CASE("emulator frozen or killed in flight: NavdataStale, land, no take-off by itself",
+TEST_CASE("emulator frozen or killed in flight: NavdataStale then land and no take-off by itself",
           "[e2e][safety]") {
   Rig rig;
   rig.start_sim();
@@ -273,11 +274,16 @@ TEST_CASE("emulator frozen or killed in flight: NavdataStale, land, no take-off 
     return -1;
   };
   const double t_hover = seen(msg::FailsafeLevel::Hover), t_land = seen(msg::FailsafeLevel::Land);
+  std::printf("emulator frozen: Heartbeat NavdataStale hover %.3f s, land %.3f s after SIGSTOP\n",
+              t_hover, t_land);
   CHECK(t_hover >= 0.2);
   CHECK(t_hover <= 1.0);
   CHECK(t_land >= 0.9);
   CHECK(t_land <= 2.0);
+  const auto cont = Clock::now();
   REQUIRE(ctl.run(&fwd, 20, landed));
+  std::printf("emulator frozen: landed %.2f s after SIGCONT\n",
+              std::chrono::duration<double>(Clock::now() - cont).count());
   CHECK_FALSE(flew(fwd, 4));
   CHECK(last_hb().failsafe == msg::FailsafeLevel::Land);
   CHECK(last_hb().failsafe_cause == msg::FailsafeCause::NavdataStale);

@@ -62,7 +62,7 @@ TEST_CASE("tilt commands accelerate to the drag-limited speed, with AR.Drone sig
   // Pitch -1: nose down, flies forward (yaw 0: world +x).
   d.set_pcmd(true, 0, -1, 0, 0);
   run(d, 10);
-  const double v_top = 9.80665 * std::tan(0.2094) / 0.5;
+  const double v_top = 9.80665 * std::tan(0.2094) / d.config().drag_per_s;
   CHECK(d.truth().vx_m_s == Approx(v_top).epsilon(0.03));
   CHECK(std::fabs(d.truth().vy_m_s) < 0.01);
   // Roll +0.5: right side down, drifts right (+y) and stops going forward.
@@ -80,10 +80,14 @@ TEST_CASE("tilt commands accelerate to the drag-limited speed, with AR.Drone sig
 TEST_CASE("gaz is a vertical speed, yaw a rate, clockwise positive", "[drone-model]") {
   DroneModel d = flying();
   const double h0 = d.truth().altitude_m;
+  const double v0 = d.truth().vz_up_m_s;  // the take-off's last climb still decaying
   d.set_pcmd(true, 0, 0, 0.5, 0);
   run(d, 2);
-  CHECK(d.truth().vz_up_m_s == Approx(0.35).epsilon(0.02));
-  CHECK(d.truth().altitude_m - h0 == Approx(0.35 * 2 - 0.35 * 0.2).epsilon(0.05));
+  // First-order lag from v0 to 0.35 m/s: v(t) = 0.35 + (v0 - 0.35) e^(-t/tau),
+  // h(t) = 0.35 t + (v0 - 0.35) tau (1 - e^(-t/tau)).
+  const double tau = d.config().vz_tau_s, reach = 1 - std::exp(-2 / tau);
+  CHECK(d.truth().vz_up_m_s == Approx(0.35 + (v0 - 0.35) * (1 - reach)).epsilon(0.02));
+  CHECK(d.truth().altitude_m - h0 == Approx(0.35 * 2 + (v0 - 0.35) * tau * reach).epsilon(0.05));
   d.set_pcmd(true, 0, 0, 0, 0.5);
   run(d, 1);
   CHECK(d.truth().yaw_rate_rad_s == Approx(0.5 * 1.7453).epsilon(0.01));
@@ -102,7 +106,7 @@ TEST_CASE("at yaw +90 deg, nose-down flight goes to world +y (right of the start
     d.step(0.001);
   d.set_pcmd(false, 0, 0, 0, 0);
   run(d, 3);
-  // The yaw-rate lag (0.15 s at 1.75 rad/s) carries it about 0.26 rad further.
+  // The yaw-rate lag (0.04 s at 1.75 rad/s) carries it about 0.07 rad further.
   CHECK(d.truth().yaw_rad > kPi / 2 - 0.05);
   CHECK(d.truth().yaw_rad < kPi / 2 + 0.35);
   const double yaw = d.truth().yaw_rad;

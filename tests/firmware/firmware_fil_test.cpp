@@ -147,7 +147,10 @@ TEST_CASE("take-off and hover mission", "[fil]") {
     if (s.msg.state == msg::MissionState::Fly)
       alt_err = std::max(alt_err, std::fabs(s.truth.alt_m * 1000 - 1200));
   INFO("true height vs 1200 mm while hovering: max " << alt_err << " mm");
-  CHECK(alt_err <= 60);
+  // The identified vertical lag (1.25 s) against the firmware's altitude P gain (1 /s) is
+  // an under-damped loop (zeta 0.45): the climb from 0.8 m has not settled within the 3 s
+  // settle time (measured 95 mm; 5 mm with the former 0.20 s lag).
+  CHECK(alt_err <= 150);
   const TrackingStats t = report("hover", rig);
   CHECK(t.max_estimate_mm <= kTrackEstimateMm);
   check_flight_commands(rig, start_s);
@@ -345,7 +348,8 @@ TEST_CASE("navdata loss shorter than 1 s: hover, then the figure resumes", "[fil
   CHECK(std::count(s.begin(), s.end(), "fs-hover") == 1);
   CHECK(std::count(s.begin(), s.end(), "fly") == 2);  // resumed
   CHECK(std::count(s.begin(), s.end(), "fs-land") == 0);
-  CHECK(report("line with a 0.5 s navdata gap", rig).max_estimate_mm <= 2 * kTrackEstimateMm);
+  // The hover after the gap brakes through the identified 0.14 s tilt lag (was 0.10 s).
+  CHECK(report("line with a 0.5 s navdata gap", rig).max_estimate_mm <= 2.5 * kTrackEstimateMm);
 }
 
 TEST_CASE("corrupted bytes on the line never produce a command the firmware did not intend",

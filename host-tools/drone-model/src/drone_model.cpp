@@ -110,6 +110,9 @@ void DroneModel::substep(double h) {
       if (!takeoff_bit_) {
         enter(FlightPhase::Landing);
       } else if (s.altitude_m >= c.takeoff_height_m - 0.02) {
+        // Parrot's take-off ends in its own altitude hold at the take-off height: without
+        // this the slow gaz response (vz_tau_s) would coast the last climb rate upwards.
+        s.vz_up_m_s = 0;
         enter(FlightPhase::Flying);
       }
       break;
@@ -171,7 +174,10 @@ void DroneModel::substep(double h) {
 
     s.roll_rad += (roll_cmd - s.roll_rad) * h / c.attitude_tau_s;
     s.pitch_rad += (pitch_cmd - s.pitch_rad) * h / c.attitude_tau_s;
-    s.vz_up_m_s += (vz_cmd - s.vz_up_m_s) * h / c.vz_tau_s;
+    // Take-off and landing are Parrot's own programs, faster than the gaz response.
+    const bool automatic = s.phase == FlightPhase::TakingOff || s.phase == FlightPhase::Landing;
+    s.vz_up_m_s += (vz_cmd - s.vz_up_m_s) * h / (automatic ? c.auto_vz_tau_s : c.vz_tau_s);
+    s.vz_up_m_s = std::min(s.vz_up_m_s, 2.0 * (c.altitude_max_m - s.altitude_m));
     s.yaw_rate_rad_s += (yaw_rate_cmd - s.yaw_rate_rad_s) * h / c.yaw_tau_s;
 
     // Tilt accelerates: pitch nose-up pushes backwards, roll right pushes right.

@@ -7,8 +7,8 @@
 // body FRD; yaw clockwise-positive from above. Units: SI inside, drone units in
 // telemetry().
 //
-// Model (all first-order, identified from the SDK's documented behaviour and common
-// flight data, see docs/emulator.md):
+// Model (all first-order; constants from tum_ardrone's identified prediction model and the
+// SDK's defaults, each with its source in docs/simulation.md):
 // - roll/pitch commands are tilt angles (fractions of euler_angle_max) reached through a
 //   first-order lag; tilt accelerates the drone (g tan(tilt)) against linear drag;
 // - gaz is a vertical-speed setpoint (fraction of control_vz_max), yaw a yaw-rate
@@ -33,11 +33,12 @@ struct DroneModelConfig {
   double vz_max_m_s = 0.7;              // control:control_vz_max, 700 mm/s
   double yaw_rate_max_rad_s = 1.7453;   // control:control_yaw, 100 deg/s
   double altitude_max_m = 3.0;          // control:altitude_max
-  // Dynamics.
-  double attitude_tau_s = 0.10;          // roll/pitch lag to the commanded tilt
-  double drag_per_s = 0.50;              // linear drag: top speed g tan(12 deg)/0.5 = 4.2 m/s
-  double vz_tau_s = 0.20;                // vertical-speed lag
-  double yaw_tau_s = 0.15;               // yaw-rate lag
+  // Dynamics (tum_ardrone's identified model, cfg/StateestimationParams.cfg: c3, c1, c7, c5).
+  double attitude_tau_s = 0.14;          // roll/pitch lag to the commanded tilt: 1/c3, c3 = 7 /s
+  double drag_per_s = 0.58;              // linear drag c1: top speed g tan(12 deg)/0.58 = 3.6 m/s
+  double vz_tau_s = 1.25;                // vertical-speed lag: 1/c7, c7 = 0.8 /s
+  double yaw_tau_s = 0.04;               // yaw-rate lag: 1/c5, c5 = 25 /s
+  double auto_vz_tau_s = 0.20;           // vertical lag of Parrot's automatic take-off and landing
   double hover_gain_rad_per_m_s = 0.30;  // own hover: tilt per m/s of velocity to cancel
   double takeoff_height_m = 0.80;        // where the automatic take-off ends
   double takeoff_climb_m_s = 0.60;

@@ -28,12 +28,13 @@ struct ControllerConfig {
   ControllerVariant variant = ControllerVariant::Paper;
   // Follower body origin in the pattern frame (x towards the leader's back, y right, z up).
   Eigen::Vector3d setpoint_m{1.6, 0.0, 0.0};
-  PidGains lateral{0.30, 0.0, 0.30, 0.0, 1.0};       // roll (fraction per m; per m/s)
-  PidGains longitudinal{0.30, 0.0, 0.30, 0.0, 1.0};  // pitch
-  PidGains height{1.0, 0.1, 0.3, 0.2, 1.0};          // gaz (fraction of vz_max per m)
-  PidGains yaw{1.5, 0.0, 0.05, 0.0, 1.0};            // yaw rate (fraction per rad; per rad/s)
+  // Defaults = follower/config/follower.yaml (derivation: docs/follower.md, control).
+  PidGains lateral{1.10, 0.0, 1.18, 0.2, 1.0};       // roll (fraction per m; per m/s)
+  PidGains longitudinal{1.10, 0.0, 1.18, 0.2, 1.0};  // pitch
+  PidGains height{2.6, 0.0, 2.9, 0.2, 1.0};          // gaz (fraction of vz_max per m)
+  PidGains yaw{1.7, 0.0, 0.05, 0.0, 1.0};            // yaw rate (fraction per rad; per rad/s)
   // Improved variant.
-  double latency_ms = 60;          // capture to the command taking effect
+  double latency_ms = 50;          // capture to the command taking effect
   double feed_forward_gain = 1.0;  // 0..1 of the leader-velocity feed-forward
   double max_prediction_ms = 150;  // never extrapolate a pose further than this
   // What the fractions mean on the drone (its configuration), for the feed-forward.

@@ -41,6 +41,17 @@ struct FrameRecord {
   double latency_ms = 0;  // capture to command (processed_us - capture_us)
 };
 
+// One frame's outcome as the filter and supervisor see it: what FramePipeline produces
+// from a frame, or what a vision-free simulation produces from the truth.
+struct PoseMeasurement {
+  FrameStatus status = FrameStatus::NoMarkers;
+  int markers = 0;
+  uint64_t capture_us = 0;
+  Eigen::Vector3d follower_in_pattern_m = Eigen::Vector3d::Zero();  // valid when Ok
+  double relative_yaw_rad = 0, bearing_rad = 0;
+};
+PoseMeasurement measurement_of(const FramePipelineResult& result);
+
 std::string csv_header();
 // Appends one line (with '\n'). Reserve `out` once: appending does not allocate then.
 void append_csv_row(const FrameRecord& record, std::string* out);
@@ -49,7 +60,10 @@ class Follower {
  public:
   explicit Follower(const FollowerConfig& config);
 
+  // A frame captured at capture_us, processed at now_us (the runtime's clock).
   const FrameRecord& on_frame(const vision::ImageView& frame, uint64_t capture_us, uint64_t now_us);
+  // The same without vision: the measurement goes straight to the filter and supervisor.
+  const FrameRecord& on_measurement(const PoseMeasurement& m, uint64_t now_us);
   void on_navstate(const msg::NavState& nav, uint64_t now_us);
   void on_heartbeat(const msg::Heartbeat& hb, uint64_t now_us);
   void on_operator(OperatorCommand cmd, uint64_t now_us);
@@ -67,6 +81,7 @@ class Follower {
 
  private:
   void control_step(uint64_t now_us);
+  void fill_record(uint64_t now_us);
 
   FollowerConfig config_;
   FramePipeline pipeline_;

@@ -46,6 +46,9 @@ struct PipelineConfig {
   bool track = true;            // detector tracking after a frame with three markers
   bool use_history = true;      // feed the previous good pose for continuity
   double max_history_ms = 100;  // an older previous pose is not used
+  // Give the estimator gravity from the follower's attitude (NavState roll/pitch) for
+  // its plausibility test; otherwise the camera's mount defines "up".
+  bool use_imu_gravity = false;
 };
 
 struct FramePipelineResult {

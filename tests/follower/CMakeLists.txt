@@ -1,0 +1,14 @@
+# The follower's pure core: control, supervisor, config, pipeline, closed loop on the
+# drone model.
+add_executable(follower_step_response step_response_main.cpp)
+target_link_libraries(follower_step_response PRIVATE tandem_follower_pipeline tandem_drone_model
+                                                     tandem_ardrone)
+tandem_hosted(follower_step_response)
+
+add_executable(follower_tests control_test.cpp supervisor_test.cpp config_test.cpp closed_loop_test.cpp)
+target_link_libraries(follower_tests PRIVATE tandem_follower_pipeline tandem_drone_model
+                                             tandem_ardrone Catch2::Catch2WithMain)
+target_compile_definitions(follower_tests PRIVATE
+  TANDEM_FOLLOWER_YAML="${PROJECT_SOURCE_DIR}/follower/config/follower.yaml")
+tandem_hosted(follower_tests)
+tandem_catch_tests(follower_tests "host:follower:")

@@ -22,6 +22,6 @@ add_executable(tandem
 )
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
   tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core
-  tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision tandem_pose
+  tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision tandem_pose tandem_follower_pipeline
   nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)

@@ -1,12 +1,14 @@
-// tandem pose: the detector and the PoseEstimator over frames and directories of frames
-// (docs/pose.md §9). One process, frames streamed in name order: the follower's position
-// relative to the leader's pattern, the relative yaw, every P3P candidate, the status and
-// the time spent, one line (JSON with --json) per frame; a summary on stderr.
+// tandem pose: the follower's FramePipeline (detector -> PoseEstimator, follower/pipeline)
+// over frames and directories of frames (docs/pose.md §9). One process, frames streamed in
+// name order: the follower's position relative to the leader's pattern, the relative yaw,
+// every P3P candidate, the status and the time spent, one line (JSON with --json) per
+// frame; a summary on stderr.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -14,10 +16,10 @@
 #include "detection_json.hpp"
 #include "frame_inputs.hpp"
 #include "tandem/camera/camera_model.hpp"
+#include "tandem/follower/frame_pipeline.hpp"
 #include "tandem/geometry/marker_pattern.hpp"
 #include "tandem/pose/pose_estimator.hpp"
 #include "tandem/pose/relative_pose.hpp"
-#include "tandem/vision/detector.hpp"
 #include "verbs.hpp"
 #include "vision_options.hpp"
 
@@ -81,12 +83,7 @@ double median(std::vector<double> v) {
   return v[mid];
 }
 
-}  // namespace
-
-void add_pose(CLI::App& app, Context& ctx) {
-  static PoseArgs a;
-  auto* v = app.add_subcommand(
-      "pose", "Follower pose relative to the leader's pattern from frames (detector + P3P)");
+void add_pose_options(CLI::App* v, PoseArgs& a) {
   v->add_option("FRAME_OR_DIR", a.inputs, "Frame files or directories of frames (name order)")
       ->required();
   v->add_option("--camera", a.camera, "camera_info YAML (its image size is the frame size)")
@@ -112,181 +109,170 @@ void add_pose(CLI::App& app, Context& ctx) {
   v->add_flag("--no-history", a.no_history,
               "Every frame alone: no previous pose for continuity (unrelated frames)");
   v->add_flag("--json", a.json, "One JSON object per line");
-  v->callback([&ctx] {
-    // Configuration first: any error here is a usage error, before any frame is read.
-    imageio::FrameOptions fo;
-    vision::ColorLut lut;
-    vision::DetectorConfig dcfg;
-    pose::PoseEstimatorConfig pcfg;
-    camera::CameraModel cam;
-    geometry::MarkerPattern pattern = geometry::MarkerPattern::paper();
-    geometry::CameraMount mount = geometry::CameraMount::paper_vertical();
-    try {
-      cam = load_yaml_file(a.camera, camera::parse_camera_info_yaml);
-      if (!a.pattern.empty()) pattern = load_yaml_file(a.pattern, geometry::parse_pattern_yaml);
-      if (!a.extrinsics.empty()) mount = load_yaml_file(a.extrinsics, geometry::parse_mount_yaml);
-      fo.width = cam.intrinsics().width;
-      fo.height = cam.intrinsics().height;
-      if ((fo.width & 1) || (fo.height & 1)) {
-        throw Failure(a.camera + ": image size " + std::to_string(fo.width) + "x" +
-                      std::to_string(fo.height) + " must be even (Bayer cells)");
-      }
-      fo.bayer = parse_bayer_option(a.bayer);
-      lut = load_color_lut(a.lut);
-      dcfg.subpixel = parse_subpixel_option(a.subpixel);
-      // The detector's sub-pixel centre estimates the silhouette's area centroid; the
-      // estimator models the ball-centre bias for the kind of centre it is given.
-      if (a.centre == "subpixel") {
-        pcfg.blob_centre = pose::BlobCentre::kCentroid;
-      } else if (a.centre == "bbox") {
-        pcfg.blob_centre = pose::BlobCentre::kBoundingBox;
-      } else {
-        throw Failure("--centre: expected subpixel or bbox, got '" + a.centre + "'");
-      }
-      if (a.solver == "inscribed-angle") {
-        pcfg.solver = pose::P3PSolver::kInscribedAngle;
-      } else if (a.solver == "lambda-twist") {
-        pcfg.solver = pose::P3PSolver::kLambdaTwist;
-      } else {
-        throw Failure("--solver: expected inscribed-angle or lambda-twist, got '" + a.solver + "'");
-      }
-      if (!(a.rate_hz > 0) || !std::isfinite(a.rate_hz)) {
-        throw Failure("--rate-hz must be a positive number of frames per second");
-      }
-    } catch (const Failure& e) {
-      throw Failure(e.what(), kUsageError);
-    }
-    std::optional<pose::PoseEstimator> estimator;
-    try {
-      estimator.emplace(cam, pattern, mount, pcfg);
-    } catch (const std::invalid_argument& e) {
-      const std::string files = a.camera + (a.pattern.empty() ? "" : ", " + a.pattern) +
-                                (a.extrinsics.empty() ? "" : ", " + a.extrinsics);
-      throw Failure(files + ": " + e.what(), kUsageError);
-    }
-    vision::Detector det(fo.width, fo.height, lut, dcfg);
+}
 
-    vision::Detection prev_detection;
-    std::optional<Eigen::Isometry3d> history;  // the previous frame's pose, if it was ok
-    const double age_s = 1.0 / a.rate_hz;
-    int ok = 0, ambiguous = 0, no_solution = 0, no_detection = 0;
-    std::vector<double> total_ms, detect_ms, pose_ms;
-    auto on_frame = [&](const std::string& path, const imageio::Frame& frame, double load_ms) {
-      using clock = std::chrono::steady_clock;
-      const auto t0 = clock::now();
-      const vision::Detection& d =
-          a.track ? det.track(frame.view(), prev_detection) : det.detect(frame.view());
-      const auto t1 = clock::now();
-      prev_detection = d;
-      // Three markers (detector ok or ambiguous): the estimator runs.
-      const bool solved = d.count == 3 && d.status != vision::DetectionStatus::invalid_frame;
-      pose::PoseEstimate est;
-      const bool had_history = history.has_value();
-      if (solved) {
-        pose::PoseInput in;
-        for (int i = 0; i < 3; ++i) {
-          const vision::Marker& m = d.markers[size_t(i)];
-          in.markers[size_t(i)].centre_px = pcfg.blob_centre == pose::BlobCentre::kCentroid
-                                                ? Eigen::Vector2d(m.x_px, m.y_px)
-                                                : Eigen::Vector2d(m.bbox_x_px, m.bbox_y_px);
-          in.markers[size_t(i)].radius_px = m.radius_px;
-        }
-        in.previous_camera_from_pattern = history;
-        in.previous_age_s = age_s;
-        est = estimator->estimate(in);
-      }
-      const auto t2 = clock::now();
-      const double det_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-      const double p_ms = solved ? std::chrono::duration<double, std::milli>(t2 - t1).count() : 0;
-      const double tot_ms = load_ms + det_ms + p_ms;
+// Options -> the pipeline's configuration; any error is a usage error (exit 2), raised
+// before any frame is read.
+follower::PipelineConfig pipeline_config(const PoseArgs& a, imageio::FrameOptions* fo) {
+  follower::PipelineConfig c;
+  c.camera = load_yaml_file(a.camera, camera::parse_camera_info_yaml);
+  if (!a.pattern.empty()) c.pattern = load_yaml_file(a.pattern, geometry::parse_pattern_yaml);
+  if (!a.extrinsics.empty()) c.mount = load_yaml_file(a.extrinsics, geometry::parse_mount_yaml);
+  fo->width = c.camera.intrinsics().width;
+  fo->height = c.camera.intrinsics().height;
+  if ((fo->width & 1) || (fo->height & 1)) {
+    throw Failure(a.camera + ": image size " + std::to_string(fo->width) + "x" +
+                  std::to_string(fo->height) + " must be even (Bayer cells)");
+  }
+  fo->bayer = parse_bayer_option(a.bayer);
+  c.lut = load_color_lut(a.lut);
+  c.detector.subpixel = parse_subpixel_option(a.subpixel);
+  // The detector's sub-pixel centre estimates the silhouette's area centroid; the
+  // estimator models the ball-centre bias for the kind of centre it is given.
+  if (a.centre == "subpixel") {
+    c.centre = follower::CentreKind::Subpixel;
+  } else if (a.centre == "bbox") {
+    c.centre = follower::CentreKind::BoundingBox;
+  } else {
+    throw Failure("--centre: expected subpixel or bbox, got '" + a.centre + "'");
+  }
+  if (a.solver == "inscribed-angle") {
+    c.pose.solver = pose::P3PSolver::kInscribedAngle;
+  } else if (a.solver == "lambda-twist") {
+    c.pose.solver = pose::P3PSolver::kLambdaTwist;
+  } else {
+    throw Failure("--solver: expected inscribed-angle or lambda-twist, got '" + a.solver + "'");
+  }
+  if (!(a.rate_hz > 0) || !std::isfinite(a.rate_hz)) {
+    throw Failure("--rate-hz must be a positive number of frames per second");
+  }
+  c.track = a.track;
+  c.use_history = !a.no_history;
+  c.max_history_ms = 1.5e3 / a.rate_hz;  // the previous frame's pose only
+  return c;
+}
 
-      // The frame's status: the detector's when it found no three markers; a detection
-      // in doubt makes any pose ambiguous; else the estimator's.
-      std::string status, reason;
-      if (!solved) {
-        status = vision::to_string(d.status);
-        reason = "detector: " + std::to_string(d.count) + " of 3 markers";
-      } else if (d.status == vision::DetectionStatus::ambiguous) {
-        status = "ambiguous";
-        reason = "detector: another round region could stand in for a ball";
-        if (est.status != pose::PoseStatus::kOk) {
-          reason += std::string("; pose: ") + std::string(pose::to_string(est.status)) +
-                    (*est.reason ? std::string(", ") + est.reason : "");
-        }
-      } else {
-        status = std::string(pose::to_string(est.status));
-        reason = est.reason;
+std::unique_ptr<follower::FramePipeline> make_pipeline(const PoseArgs& a,
+                                                       const follower::PipelineConfig& c) {
+  try {
+    return std::make_unique<follower::FramePipeline>(c);
+  } catch (const std::invalid_argument& e) {
+    const std::string files = a.camera + (a.pattern.empty() ? "" : ", " + a.pattern) +
+                              (a.extrinsics.empty() ? "" : ", " + a.extrinsics);
+    throw Failure(files + ": " + e.what(), kUsageError);
+  }
+}
+
+// The frame's status as this verb has always printed it, and why it has no pose.
+struct StatusText {
+  std::string status, reason;
+};
+StatusText status_text(const follower::FramePipelineResult& r) {
+  const vision::Detection& d = r.detection;
+  const pose::PoseEstimate& est = r.estimate;
+  switch (r.status) {
+    case follower::FrameStatus::InvalidFrame:
+    case follower::FrameStatus::NoMarkers:
+    case follower::FrameStatus::TooFewMarkers:
+      return {vision::to_string(d.status),
+              "detector: " + std::to_string(d.count) + " of 3 markers"};
+    case follower::FrameStatus::AmbiguousMarkers: {
+      std::string reason = "detector: another round region could stand in for a ball";
+      if (est.status != pose::PoseStatus::kOk) {
+        reason += std::string("; pose: ") + std::string(pose::to_string(est.status)) +
+                  (*est.reason ? std::string(", ") + est.reason : "");
       }
-      const bool pose_ok = status == "ok";
-      if (pose_ok) {
+      return {"ambiguous", reason};
+    }
+    default:
+      return {std::string(pose::to_string(est.status)), est.reason};
+  }
+}
+
+struct FrameTimes {
+  double load_ms, detect_ms, pose_ms, total_ms;
+};
+
+void print_json(const std::string& path, const imageio::Frame& frame,
+                const follower::FramePipelineResult& r, const StatusText& st, const FrameTimes& t,
+                const follower::PipelineConfig& c) {
+  const pose::PoseEstimate& est = r.estimate;
+  const bool pose_ok = r.status == follower::FrameStatus::Ok;
+  nlohmann::json candidates = nlohmann::json::array();
+  for (int k = 0; k < est.candidate_count; ++k) {
+    candidates.push_back(candidate_json(est.candidates[size_t(k)], c.pattern, c.mount));
+  }
+  nlohmann::json j;
+  j["file"] = path;
+  j["format"] = vision::to_string(frame.format);
+  j["status"] = st.status;
+  if (!pose_ok) j["reason"] = st.reason;
+  j["detection"] = {{"status", vision::to_string(r.detection.status)},
+                    {"count", r.detection.count},
+                    {"tracked", r.detection.tracked},
+                    {"markers", markers_json(r.detection)}};
+  j["position"] = pose_ok ? position_json(est.pose) : nlohmann::json(nullptr);
+  j["relative_yaw_rad"] = pose_ok ? nlohmann::json(est.pose.relative_yaw_rad) : nullptr;
+  j["relative_yaw_deg"] = pose_ok ? nlohmann::json(est.pose.relative_yaw_rad * kDeg) : nullptr;
+  j["pose_status"] = r.pose_ran ? nlohmann::json(pose::to_string(est.status)) : nullptr;
+  j["selected"] = est.selected;
+  j["plausible_poses"] = est.plausible_poses;
+  j["previous_pose"] = r.pose_ran && r.had_history;
+  j["predicted_assignment"] = est.predicted_assignment;
+  j["correspondence_fallback"] = est.correspondence_fallback;
+  j["continuity_break"] = est.continuity_break;
+  j["candidates"] = candidates;
+  j["time_ms"] = {
+      {"load", t.load_ms}, {"detect", t.detect_ms}, {"pose", t.pose_ms}, {"total", t.total_ms}};
+  std::cout << j.dump() << "\n";
+}
+
+void print_text(const std::string& path, const follower::FramePipelineResult& r,
+                const StatusText& st, const FrameTimes& t) {
+  const pose::PoseEstimate& est = r.estimate;
+  std::cout << path << ": " << st.status;
+  if (r.status == follower::FrameStatus::Ok) {
+    const Eigen::Vector3d& p = est.pose.follower_in_pattern_m;
+    std::cout << std::fixed << std::setprecision(3) << ", pattern (" << p.x() << ", " << p.y()
+              << ", " << p.z() << ") m, yaw " << std::setprecision(2)
+              << est.pose.relative_yaw_rad * kDeg << " deg";
+  } else {
+    std::cout << " (" << st.reason << ")";
+  }
+  if (r.pose_ran) {
+    std::cout << ", " << est.candidate_count << " candidates, " << est.plausible_poses
+              << " plausible";
+  }
+  std::cout << std::fixed << std::setprecision(3) << ", " << t.total_ms << " ms\n";
+}
+
+// Counts per status and the per-frame times, for the summary line.
+struct PoseSummary {
+  int ok = 0, ambiguous = 0, no_solution = 0, no_detection = 0;
+  std::vector<double> total_ms, detect_ms, pose_ms;
+
+  void add(const follower::FramePipelineResult& r, const FrameTimes& t) {
+    switch (r.status) {
+      case follower::FrameStatus::Ok:
         ++ok;
-      } else if (status == "ambiguous") {
+        break;
+      case follower::FrameStatus::AmbiguousMarkers:
+      case follower::FrameStatus::AmbiguousPose:
         ++ambiguous;
-      } else if (status == "no_solution") {
+        break;
+      case follower::FrameStatus::NoPose:
         ++no_solution;
-      } else {
+        break;
+      default:
         ++no_detection;
-      }
-      // Continuity only from an ok pose one frame old: anything else resets it.
-      if (pose_ok && !a.no_history) {
-        history = est.pose.camera_from_pattern;
-      } else {
-        history.reset();
-      }
-      total_ms.push_back(tot_ms);
-      detect_ms.push_back(det_ms);
-      if (solved) pose_ms.push_back(p_ms);
+        break;
+    }
+    total_ms.push_back(t.total_ms);
+    detect_ms.push_back(t.detect_ms);
+    if (r.pose_ran) pose_ms.push_back(t.pose_ms);
+  }
 
-      if (a.json) {
-        nlohmann::json candidates = nlohmann::json::array();
-        for (int k = 0; k < est.candidate_count; ++k) {
-          candidates.push_back(candidate_json(est.candidates[size_t(k)], pattern, mount));
-        }
-        nlohmann::json j;
-        j["file"] = path;
-        j["format"] = vision::to_string(frame.format);
-        j["status"] = status;
-        if (!pose_ok) j["reason"] = reason;
-        j["detection"] = {{"status", vision::to_string(d.status)},
-                          {"count", d.count},
-                          {"tracked", d.tracked},
-                          {"markers", markers_json(d)}};
-        j["position"] = pose_ok ? position_json(est.pose) : nlohmann::json(nullptr);
-        j["relative_yaw_rad"] = pose_ok ? nlohmann::json(est.pose.relative_yaw_rad) : nullptr;
-        j["relative_yaw_deg"] =
-            pose_ok ? nlohmann::json(est.pose.relative_yaw_rad * kDeg) : nullptr;
-        j["pose_status"] = solved ? nlohmann::json(pose::to_string(est.status)) : nullptr;
-        j["selected"] = est.selected;
-        j["plausible_poses"] = est.plausible_poses;
-        j["previous_pose"] = solved && had_history;
-        j["predicted_assignment"] = est.predicted_assignment;
-        j["correspondence_fallback"] = est.correspondence_fallback;
-        j["continuity_break"] = est.continuity_break;
-        j["candidates"] = candidates;
-        j["time_ms"] = {{"load", load_ms}, {"detect", det_ms}, {"pose", p_ms}, {"total", tot_ms}};
-        std::cout << j.dump() << "\n";
-      } else {
-        std::cout << path << ": " << status;
-        if (pose_ok) {
-          const Eigen::Vector3d& p = est.pose.follower_in_pattern_m;
-          std::cout << std::fixed << std::setprecision(3) << ", pattern (" << p.x() << ", " << p.y()
-                    << ", " << p.z() << ") m, yaw " << std::setprecision(2)
-                    << est.pose.relative_yaw_rad * kDeg << " deg";
-        } else {
-          std::cout << " (" << reason << ")";
-        }
-        if (solved) {
-          std::cout << ", " << est.candidate_count << " candidates, " << est.plausible_poses
-                    << " plausible";
-        }
-        std::cout << std::fixed << std::setprecision(3) << ", " << tot_ms << " ms\n";
-      }
-    };
-    auto on_error = [&](const std::string&, const std::string&) {
-      history.reset();
-      prev_detection = vision::Detection{};
-    };
-    const FrameLoopCounts counts = for_each_frame(a.inputs, fo, "pose", a.json, on_frame, on_error);
+  void print(const FrameLoopCounts& counts) const {
     const int inputs = counts.frames + counts.failed;
     std::cerr << "tandem pose: " << inputs << (inputs == 1 ? " input: " : " inputs: ") << ok
               << " ok, " << ambiguous << " ambiguous, " << no_solution << " no solution, "
@@ -296,6 +282,61 @@ void add_pose(CLI::App& app, Context& ctx) {
                 << " ms (detect " << median(detect_ms) << ", pose " << median(pose_ms) << ")";
     }
     std::cerr << "\n";
+  }
+};
+
+// The two pipeline steps, timed apart; the capture time of frame i is i / rate.
+const follower::FramePipelineResult& run_frame(follower::FramePipeline& pipeline,
+                                               const imageio::Frame& frame, uint64_t capture_us,
+                                               FrameTimes* t) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const vision::Detection& d = pipeline.detect(frame.view());
+  const auto t1 = clock::now();
+  const follower::FramePipelineResult& r = pipeline.solve(d, capture_us);
+  const auto t2 = clock::now();
+  t->detect_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  t->pose_ms = r.pose_ran ? std::chrono::duration<double, std::milli>(t2 - t1).count() : 0;
+  t->total_ms = t->load_ms + t->detect_ms + t->pose_ms;
+  return r;
+}
+
+}  // namespace
+
+void add_pose(CLI::App& app, Context& ctx) {
+  static PoseArgs a;
+  auto* v = app.add_subcommand(
+      "pose", "Follower pose relative to the leader's pattern from frames (detector + P3P)");
+  add_pose_options(v, a);
+  v->callback([&ctx] {
+    imageio::FrameOptions fo;
+    follower::PipelineConfig config;
+    try {
+      config = pipeline_config(a, &fo);
+    } catch (const Failure& e) {
+      throw Failure(e.what(), kUsageError);
+    }
+    const std::unique_ptr<follower::FramePipeline> pipeline = make_pipeline(a, config);
+    PoseSummary summary;
+    uint64_t index = 0;
+    auto on_frame = [&](const std::string& path, const imageio::Frame& frame, double load_ms) {
+      FrameTimes t{load_ms, 0, 0, 0};
+      const uint64_t capture_us = uint64_t(std::llround(double(index++) * 1e6 / a.rate_hz));
+      const follower::FramePipelineResult& r = run_frame(*pipeline, frame, capture_us, &t);
+      const StatusText st = status_text(r);
+      summary.add(r, t);
+      if (a.json) {
+        print_json(path, frame, r, st, t, config);
+      } else {
+        print_text(path, r, st, t);
+      }
+    };
+    auto on_error = [&](const std::string&, const std::string&) {
+      ++index;
+      pipeline->reset();
+    };
+    const FrameLoopCounts counts = for_each_frame(a.inputs, fo, "pose", a.json, on_frame, on_error);
+    summary.print(counts);
     report_failed_inputs(counts, "pose", ctx);
   });
 }

@@ -1,12 +1,12 @@
 # Detector + P3P against the renderer's ground truth (the paper's Table I experiment).
 add_executable(pose_accuracy_tests accuracy_test.cpp)
-target_link_libraries(pose_accuracy_tests PRIVATE tandem_vision tandem_render tandem_pose
+target_link_libraries(pose_accuracy_tests PRIVATE tandem_follower_pipeline tandem_render
                                                   Catch2::Catch2WithMain)
 tandem_hosted(pose_accuracy_tests)
 tandem_catch_tests(pose_accuracy_tests "host:pose-accuracy:")
 
 # bench_pose_accuracy (make bench): the same on 10 000 frames, with timings.
 add_executable(bench_pose_accuracy bench_pose_accuracy.cpp)
-target_link_libraries(bench_pose_accuracy PRIVATE tandem_vision tandem_render tandem_pose)
+target_link_libraries(bench_pose_accuracy PRIVATE tandem_follower_pipeline tandem_render)
 tandem_hosted(bench_pose_accuracy)
 tandem_add_bench(bench_pose_accuracy)

@@ -1,8 +1,8 @@
-// The follower's position estimate end to end on rendered frames: renderer -> detector
-// (tracking the previous frame's markers) -> PoseEstimator (fed the previous pose), scored
-// against the renderer's ground truth. The paper's Table I experiment: the follower
-// hovering 1.6 m behind the leader with small relative motion, 60 Hz. Shared by the
-// accuracy test (a fixed-seed sample) and bench_pose_accuracy (10 000 frames).
+// The follower's position estimate end to end on rendered frames: renderer -> the
+// follower's FramePipeline (detector tracking the previous frame's markers ->
+// PoseEstimator fed the previous pose), scored against the renderer's ground truth. The paper's
+// Table I experiment: the follower hovering 1.6 m behind the leader with small relative motion, 60
+// Hz. Shared by the accuracy test (a fixed-seed sample) and bench_pose_accuracy (10 000 frames).
 #pragma once
 
 #include <algorithm>
@@ -12,10 +12,9 @@
 #include <vector>
 
 #include "../vision/scoring.hpp"
-#include "tandem/pose/pose_estimator.hpp"
+#include "tandem/follower/frame_pipeline.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
-#include "tandem/vision/detector.hpp"
 
 namespace tandem::pose_accuracy {
 
@@ -59,22 +58,12 @@ struct HoverAccuracy {
   vision_scoring::ErrorStats centre_px, common_px, differential_px;
 };
 
-inline void score_pose(const pose::PoseEstimator& estimator, const vision::Detection& d, bool bbox,
-                       const render::GroundTruth& truth, std::optional<Eigen::Isometry3d>* previous,
-                       double frame_dt_s, CentreResult* out) {
-  pose::PoseInput in;
-  for (size_t k = 0; k < 3; ++k) {
-    const auto& m = d.markers[k];
-    in.markers[k].centre_px =
-        bbox ? Eigen::Vector2d(m.bbox_x_px, m.bbox_y_px) : Eigen::Vector2d(m.x_px, m.y_px);
-    in.markers[k].radius_px = m.radius_px;
-  }
-  in.previous_camera_from_pattern = *previous;
-  in.previous_age_s = frame_dt_s;
-  const auto t0 = std::chrono::steady_clock::now();
-  const pose::PoseEstimate est = estimator.estimate(in);
-  out->pose_us.push_back(
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+// Scores one pipeline's pose (the estimator's own status: a detection in doubt still
+// counts when its pose is ok) against the truth.
+inline void score_pose(const follower::FramePipelineResult& r, const render::GroundTruth& truth,
+                       double pose_us, CentreResult* out) {
+  const pose::PoseEstimate& est = r.estimate;
+  out->pose_us.push_back(pose_us);
   switch (est.status) {
     case pose::PoseStatus::kOk:
       ++out->ok;
@@ -86,11 +75,7 @@ inline void score_pose(const pose::PoseEstimator& estimator, const vision::Detec
       ++out->no_solution;
       break;
   }
-  if (est.status != pose::PoseStatus::kOk) {
-    previous->reset();
-    return;
-  }
-  *previous = est.pose.camera_from_pattern;
+  if (est.status != pose::PoseStatus::kOk) return;
   const Eigen::Vector3d err =
       est.pose.follower_in_paper_m - geometry::pattern_to_paper(truth.follower_in_pattern_m);
   for (int a = 0; a < 3; ++a)
@@ -99,56 +84,62 @@ inline void score_pose(const pose::PoseEstimator& estimator, const vision::Detec
   if (err.norm() > 0.10) ++out->gross;
 }
 
+inline void score_centres(const vision::Detection& d, const render::GroundTruth& truth,
+                          HoverAccuracy* acc) {
+  const vision_scoring::FrameScore sc = vision_scoring::score(d, truth);
+  if (!sc.detected) return;
+  const double mx = (sc.sub_dx[0] + sc.sub_dx[1] + sc.sub_dx[2]) / 3;
+  const double my = (sc.sub_dy[0] + sc.sub_dy[1] + sc.sub_dy[2]) / 3;
+  acc->common_px.add(std::hypot(mx, my));
+  for (int k = 0; k < 3; ++k) {
+    acc->centre_px.add(sc.sub_px[k]);
+    acc->differential_px.add(std::hypot(sc.sub_dx[k] - mx, sc.sub_dy[k] - my));
+  }
+}
+
+inline double elapsed_us(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // `sequences` smooth 60 Hz hover sequences of `frames_each` frames, seeds seed, seed+1, ...
+// Two pipelines, one per kind of ball centre, share the sub-pixel one's detection.
 inline HoverAccuracy run_hover_accuracy(uint64_t seed, int sequences, int frames_each,
                                         const render::HoverOptions& options) {
   HoverAccuracy acc;
   render::Renderer renderer;
-  vision::Detector detector(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
-  const auto pattern = geometry::MarkerPattern::paper();
-  // The detector's sub-pixel centre estimates the silhouette's area centroid.
-  pose::PoseEstimatorConfig sub_cfg, bbox_cfg;
-  sub_cfg.blob_centre = pose::BlobCentre::kCentroid;
-  bbox_cfg.blob_centre = pose::BlobCentre::kBoundingBox;
-  const pose::PoseEstimator sub_est(options.camera, pattern, options.mount, sub_cfg);
-  const pose::PoseEstimator bbox_est(options.camera, pattern, options.mount, bbox_cfg);
+  follower::PipelineConfig config;
+  config.camera = options.camera;
+  config.mount = options.mount;
+  config.centre = follower::CentreKind::Subpixel;
+  follower::FramePipeline sub(config);
+  config.centre = follower::CentreKind::BoundingBox;
+  follower::FramePipeline bbox(config);
   constexpr double kRateHz = 60.0;
   std::vector<uint8_t> frame(640 * 480);
   for (int s = 0; s < sequences; ++s) {
     const render::HoverSequence seq(seed + uint64_t(s), options, kRateHz);
-    vision::Detection previous_detection;
-    bool tracking = false;
-    std::optional<Eigen::Isometry3d> sub_prev, bbox_prev;
+    sub.reset();
+    bbox.reset();
     for (int i = 0; i < frames_each; ++i) {
       const render::Scene scene = seq.frame(i);
       const render::GroundTruth truth = renderer.render(scene, frame.data(), frame.size());
       const vision::ImageView view{frame.data(), 640, 480, 640, scene.sensor.format};
-      const auto t0 = std::chrono::steady_clock::now();
-      const vision::Detection& d =
-          tracking ? detector.track(view, previous_detection) : detector.detect(view);
-      acc.detect_us.push_back(
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      const uint64_t capture_us = uint64_t(std::llround(i * 1e6 / kRateHz));
+      auto t0 = std::chrono::steady_clock::now();
+      const vision::Detection& d = sub.detect(view);
+      acc.detect_us.push_back(elapsed_us(t0));
       ++acc.frames;
-      tracking = d.count == 3;
-      previous_detection = d;
-      if (d.count != 3) {  // an invalid frame has no markers either
-        sub_prev.reset();
-        bbox_prev.reset();
-        continue;
-      }
+      t0 = std::chrono::steady_clock::now();
+      const follower::FramePipelineResult& rs = sub.solve(d, capture_us);
+      const double sub_us = elapsed_us(t0);
+      t0 = std::chrono::steady_clock::now();
+      const follower::FramePipelineResult& rb = bbox.solve(rs.detection, capture_us);
+      const double bbox_us = elapsed_us(t0);
+      if (!rs.pose_ran) continue;  // an invalid frame has no markers either
       ++acc.detected;
-      const vision_scoring::FrameScore sc = vision_scoring::score(d, truth);
-      if (sc.detected) {
-        const double mx = (sc.sub_dx[0] + sc.sub_dx[1] + sc.sub_dx[2]) / 3;
-        const double my = (sc.sub_dy[0] + sc.sub_dy[1] + sc.sub_dy[2]) / 3;
-        acc.common_px.add(std::hypot(mx, my));
-        for (int k = 0; k < 3; ++k) {
-          acc.centre_px.add(sc.sub_px[k]);
-          acc.differential_px.add(std::hypot(sc.sub_dx[k] - mx, sc.sub_dy[k] - my));
-        }
-      }
-      score_pose(sub_est, d, false, truth, &sub_prev, 1.0 / kRateHz, &acc.subpixel);
-      score_pose(bbox_est, d, true, truth, &bbox_prev, 1.0 / kRateHz, &acc.bbox);
+      score_centres(rs.detection, truth, &acc);
+      score_pose(rs, truth, sub_us, &acc.subpixel);
+      score_pose(rb, truth, bbox_us, &acc.bbox);
     }
   }
   return acc;

@@ -5,10 +5,18 @@ target_link_libraries(follower_step_response PRIVATE tandem_follower_pipeline ta
                                                      tandem_ardrone)
 tandem_hosted(follower_step_response)
 
-add_executable(follower_tests control_test.cpp supervisor_test.cpp config_test.cpp closed_loop_test.cpp)
-target_link_libraries(follower_tests PRIVATE tandem_follower_pipeline tandem_drone_model
+add_executable(follower_tests control_test.cpp supervisor_test.cpp config_test.cpp closed_loop_test.cpp
+                              pipeline_test.cpp)
+target_link_libraries(follower_tests PRIVATE tandem_follower_pipeline tandem_drone_model tandem_render
                                              tandem_ardrone Catch2::Catch2WithMain)
 target_compile_definitions(follower_tests PRIVATE
   TANDEM_FOLLOWER_YAML="${PROJECT_SOURCE_DIR}/follower/config/follower.yaml")
 tandem_hosted(follower_tests)
 tandem_catch_tests(follower_tests "host:follower:")
+
+# Replaces the global operator new to prove the per-frame path never allocates.
+add_executable(follower_alloc_tests alloc_test.cpp)
+target_link_libraries(follower_alloc_tests PRIVATE tandem_follower_pipeline tandem_render
+                                                   Catch2::Catch2WithMain)
+tandem_hosted(follower_alloc_tests)
+tandem_catch_tests(follower_alloc_tests "host:follower:")

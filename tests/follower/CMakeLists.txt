@@ -6,7 +6,7 @@ target_link_libraries(follower_step_response PRIVATE tandem_follower_pipeline ta
 tandem_hosted(follower_step_response)
 
 add_executable(follower_tests control_test.cpp supervisor_test.cpp config_test.cpp closed_loop_test.cpp
-                              pipeline_test.cpp)
+                              pipeline_test.cpp identification_test.cpp)
 target_link_libraries(follower_tests PRIVATE tandem_follower_pipeline tandem_drone_model tandem_render
                                              tandem_ardrone Catch2::Catch2WithMain)
 target_compile_definitions(follower_tests PRIVATE
@@ -20,3 +20,9 @@ target_link_libraries(follower_alloc_tests PRIVATE tandem_follower_pipeline tand
                                                    Catch2::Catch2WithMain)
 tandem_hosted(follower_alloc_tests)
 tandem_catch_tests(follower_alloc_tests "host:follower:")
+
+# bench_follower (make bench): time and callgrind instructions per frame of the whole path.
+add_executable(bench_follower bench_follower.cpp)
+target_link_libraries(bench_follower PRIVATE tandem_follower_pipeline tandem_render)
+tandem_hosted(bench_follower)
+tandem_add_bench(bench_follower)

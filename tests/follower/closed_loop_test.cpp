@@ -96,7 +96,7 @@ TEST_CASE("closed loop: Improved follows a leader flying a line closer than Pape
   CHECK(rmse[1] < 0.9 * rmse[0]);
 }
 
-TEST_CASE("closed loop: marker loss hovers the drone, then lands it; reacquiring resumes",
+TEST_CASE("closed loop: marker loss hovers the drone, then lands it, reacquiring resumes",
           "[follower][closed-loop]") {
   LoopOptions o;
   o.follow_s = 12;

@@ -97,7 +97,7 @@ TEST_CASE("pipeline: statuses without a pose", "[follower][pipeline]") {
   CHECK(std::string(to_string(FrameStatus::AmbiguousPose)) == "AmbiguousPose");
 }
 
-TEST_CASE("pipeline: process is detect then solve; history needs a recent Ok pose",
+TEST_CASE("pipeline: process is detect then solve, history needs a recent Ok pose",
           "[follower][pipeline]") {
   Frames f;
   FramePipeline a{PipelineConfig{}}, b{PipelineConfig{}};

@@ -101,101 +101,143 @@ inline void apply(const msg::Command& c, sim::DroneModel* m) {
 
 }  // namespace detail
 
-inline LoopResult run_closed_loop(const LoopOptions& o) {
-  LoopResult out;
-  sim::DroneModel model(o.drone, o.seed);
-  model.flat_trim();  // as before every flight
-  follower::Follower f(o.config);
-  std::mt19937_64 rng(o.seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
+// The loop's state; run() steps it in 1 ms ticks of simulated time.
+class ClosedLoop {
+ public:
+  explicit ClosedLoop(const LoopOptions& o)
+      : o_(o), model_(o.drone, o.seed), f_(o.config), rng_(o.seed) {
+    model_.flat_trim();  // as before every flight
+  }
+
+  LoopResult run() {
+    f_.on_operator(follower::OperatorCommand::Start, 0);
+    for (uint64_t now = 0; now < end_us_ && now < uint64_t(60e6); now += 1000) {
+      model_.step(1e-3);
+      apply_due_commands(now);
+      if (now % 5000 == 0) send_navstate(now);  // navdata at 200 Hz
+      maybe_show_leader(now);
+      const LeaderPose leader = leader_at(now);
+      if (double(now) >= next_frame_us_) capture(now, leader);  // 1 ms resolution
+      deliver(now);
+      if (f_.state() == follower::FollowerState::Follow) out_.followed = true;
+      if (shown_ && now % 10000 == 0) {
+        const sim::TrueState& t = model_.truth();
+        out_.samples.push_back({seconds_since_shown(now), detail::in_pattern(t, leader),
+                                detail::bearing_of(t, leader), f_.state(), applied_});
+      }
+    }
+    out_.final_truth = model_.truth();
+    return out_;
+  }
+
+ private:
   struct Pending {
     uint64_t due_us;
     follower::PoseMeasurement m;
   };
-  std::deque<Pending> poses;
-  std::deque<std::pair<uint64_t, msg::Command>> commands;
-  const double frame_us = 1e6 / o.frame_rate_hz;
-  double next_frame_us = 0;
-  const uint64_t processing_us = uint64_t(o.processing_ms * 1e3);
-  const uint64_t transport_us = uint64_t(o.transport_ms * 1e3);
-  bool leader_shown = false;
-  uint64_t shown_us = 0, airborne_us = 0, end_us = ~uint64_t(0);
-  LeaderPose leader0;
-  msg::Command applied;
-  uint32_t seq = 0;
-  auto send = [&](uint64_t now) {
-    if (const auto c = f.command(now)) commands.emplace_back(now + transport_us, *c);
-  };
-  f.on_operator(follower::OperatorCommand::Start, 0);
-  for (uint64_t now = 0; now < end_us && now < uint64_t(60e6); now += 1000) {
-    model.step(1e-3);
-    const sim::TrueState& truth = model.truth();
-    while (!commands.empty() && commands.front().first <= now) {
-      detail::apply(commands.front().second, &model);
-      applied = commands.front().second;
-      commands.pop_front();
+
+  double seconds_since_shown(uint64_t now) const {
+    return shown_ ? double(now - shown_us_) * 1e-6 : 0.0;
+  }
+
+  void apply_due_commands(uint64_t now) {
+    while (!commands_.empty() && commands_.front().first <= now) {
+      detail::apply(commands_.front().second, &model_);
+      applied_ = commands_.front().second;
+      commands_.pop_front();
     }
-    if (now % 5000 == 0) {  // navdata at 200 Hz
-      const sim::DroneTelemetry tel = model.telemetry();
-      msg::NavState nav;
-      if (ardrone::to_navstate(tel.state_bits, ++seq, tel.demo, uint32_t(tel.drone_time_us), false,
-                               &nav)) {
-        f.on_navstate(nav, now);
-      }
+  }
+
+  void send_navstate(uint64_t now) {
+    const sim::DroneTelemetry tel = model_.telemetry();
+    msg::NavState nav;
+    if (ardrone::to_navstate(tel.state_bits, ++seq_, tel.demo, uint32_t(tel.drone_time_us), false,
+                             &nav)) {
+      f_.on_navstate(nav, now);
     }
-    if (!leader_shown && truth.phase == sim::FlightPhase::Flying) {
-      if (airborne_us == 0) airborne_us = now;
-      if (double(now - airborne_us) * 1e-6 >= o.hover_before_s) {
-        const Eigen::Vector3d start = o.config.controller.setpoint_m +
-                                      Eigen::Vector3d(o.offset_x_m, o.offset_y_m, o.offset_z_m);
-        leader0 = detail::leader_for(truth, start, truth.yaw_rad);
-        leader_shown = true;
-        shown_us = now;
-        end_us = now + uint64_t(o.follow_s * 1e6);
-      }
+  }
+
+  // The leader appears hover_before_s after the take-off ends, offset from the setpoint.
+  void maybe_show_leader(uint64_t now) {
+    const sim::TrueState& t = model_.truth();
+    if (shown_ || t.phase != sim::FlightPhase::Flying) return;
+    if (airborne_us_ == 0) airborne_us_ = now;
+    if (double(now - airborne_us_) * 1e-6 < o_.hover_before_s) return;
+    const Eigen::Vector3d start = o_.config.controller.setpoint_m +
+                                  Eigen::Vector3d(o_.offset_x_m, o_.offset_y_m, o_.offset_z_m);
+    leader0_ = detail::leader_for(t, start, t.yaw_rad);
+    shown_ = true;
+    shown_us_ = now;
+    end_us_ = now + uint64_t(o_.follow_s * 1e6);
+  }
+
+  LeaderPose leader_at(uint64_t now) const {
+    LeaderPose l = leader0_;
+    if (!shown_ || !o_.leader_motion) return l;
+    const LeaderPose d = o_.leader_motion(seconds_since_shown(now));
+    l.x_m += d.x_m;
+    l.y_m += d.y_m;
+    l.height_m += d.height_m;
+    l.yaw_rad += d.yaw_rad;
+    return l;
+  }
+
+  // A frame: the true relative pose plus noise, delivered after the processing delay.
+  void capture(uint64_t now, const LeaderPose& leader) {
+    next_frame_us_ += 1e6 / o_.frame_rate_hz;
+    const sim::TrueState& t = model_.truth();
+    follower::PoseMeasurement m;
+    m.capture_us = now;
+    if (shown_ && o_.visible(seconds_since_shown(now))) {
+      m.status = follower::FrameStatus::Ok;
+      m.markers = 3;
+      m.follower_in_pattern_m =
+          detail::in_pattern(t, leader) + Eigen::Vector3d(o_.sigma_depth_m * n01_(rng_),
+                                                          o_.sigma_lateral_m * n01_(rng_),
+                                                          o_.sigma_lateral_m * n01_(rng_));
+      m.relative_yaw_rad =
+          std::remainder(t.yaw_rad - leader.yaw_rad, 2 * M_PI) + o_.sigma_yaw_rad * n01_(rng_);
+      m.bearing_rad = detail::bearing_of(t, leader) + o_.sigma_bearing_rad * n01_(rng_);
     }
-    LeaderPose leader = leader0;
-    const double t_s = leader_shown ? double(now - shown_us) * 1e-6 : 0.0;
-    if (leader_shown && o.leader_motion) {
-      const LeaderPose d = o.leader_motion(t_s);
-      leader.x_m += d.x_m;
-      leader.y_m += d.y_m;
-      leader.height_m += d.height_m;
-      leader.yaw_rad += d.yaw_rad;
-    }
-    if (double(now) >= next_frame_us) {  // a frame is captured (1 ms resolution)
-      next_frame_us += frame_us;
-      follower::PoseMeasurement m;
-      m.capture_us = now;
-      if (leader_shown && o.visible(t_s)) {
-        m.status = follower::FrameStatus::Ok;
-        m.markers = 3;
-        m.follower_in_pattern_m =
-            detail::in_pattern(truth, leader) + Eigen::Vector3d(o.sigma_depth_m * n01(rng),
-                                                                o.sigma_lateral_m * n01(rng),
-                                                                o.sigma_lateral_m * n01(rng));
-        m.relative_yaw_rad =
-            std::remainder(truth.yaw_rad - leader.yaw_rad, 2 * M_PI) + o.sigma_yaw_rad * n01(rng);
-        m.bearing_rad = detail::bearing_of(truth, leader) + o.sigma_bearing_rad * n01(rng);
-      }
-      poses.push_back({now + processing_us, m});
-    }
+    poses_.push_back({now + uint64_t(o_.processing_ms * 1e3), m});
+  }
+
+  // Poses reach the Follower; a Command follows each, and one every 20 ms between them.
+  void deliver(uint64_t now) {
     bool sent = false;
-    while (!poses.empty() && poses.front().due_us <= now) {
-      f.on_measurement(poses.front().m, now);
-      poses.pop_front();
+    while (!poses_.empty() && poses_.front().due_us <= now) {
+      f_.on_measurement(poses_.front().m, now);
+      poses_.pop_front();
       send(now);
       sent = true;
     }
-    if (!sent && now % 20000 == 0) send(now);  // >= 50 Hz between frames
-    if (f.state() == follower::FollowerState::Follow) out.followed = true;
-    if (leader_shown && now % 10000 == 0) {
-      out.samples.push_back({t_s, detail::in_pattern(truth, leader),
-                             detail::bearing_of(truth, leader), f.state(), applied});
+    if (!sent && now % 20000 == 0) send(now);
+  }
+
+  void send(uint64_t now) {
+    if (const auto c = f_.command(now)) {
+      commands_.emplace_back(now + uint64_t(o_.transport_ms * 1e3), *c);
     }
   }
-  out.final_truth = model.truth();
-  return out;
+
+  const LoopOptions& o_;
+  sim::DroneModel model_;
+  follower::Follower f_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> n01_{0.0, 1.0};
+  std::deque<Pending> poses_;
+  std::deque<std::pair<uint64_t, msg::Command>> commands_;
+  double next_frame_us_ = 0;
+  bool shown_ = false;
+  uint64_t shown_us_ = 0, airborne_us_ = 0, end_us_ = ~uint64_t(0);
+  LeaderPose leader0_;
+  msg::Command applied_;
+  uint32_t seq_ = 0;
+  LoopResult out_;
+};
+
+inline LoopResult run_closed_loop(const LoopOptions& o) {
+  return ClosedLoop(o).run();
 }
 
 // Step-response figures of one axis of the error (position - setpoint), from its start.

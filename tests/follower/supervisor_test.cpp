@@ -32,16 +32,16 @@ struct Flight {
   explicit Flight(SupervisorConfig c = {}) : s(c) {
     s.on_operator(OperatorCommand::Start, t);
     REQUIRE(s.state() == FollowerState::TakeOff);
-    REQUIRE(s.directive(t) == Directive::TakeOff);
+    REQUIRE(s.directive() == Directive::TakeOff);
     advance(500 * kMs, false);
     s.on_navstate(nav(true, msg::CtrlState::Hovering), t);
     REQUIRE(s.state() == FollowerState::Acquire);
     REQUIRE(s.reason() == StateReason::Airborne);
-    REQUIRE(s.directive(t) == Directive::Hover);
+    REQUIRE(s.directive() == Directive::Hover);
     advance(500 * kMs, true);
     s.on_good_pose(t - 10 * kMs, t);
     REQUIRE(s.state() == FollowerState::Follow);
-    REQUIRE(s.directive(t) == Directive::Follow);
+    REQUIRE(s.directive() == Directive::Follow);
   }
   // Time passes with NavState every 50 ms (and good poses at 60 Hz if `poses`).
   void advance(uint64_t dt, bool poses, bool flying = true) {
@@ -64,7 +64,7 @@ TEST_CASE("supervisor: idle until Start, and quitting on the ground finishes at 
           "[follower][supervisor]") {
   Supervisor s;
   CHECK(s.state() == FollowerState::Idle);
-  CHECK(s.directive(0) == Directive::None);
+  CHECK(s.directive() == Directive::None);
   s.on_good_pose(0, 0);  // a pose alone does nothing
   s.on_navstate(nav(false, msg::CtrlState::Landed), 1000);
   CHECK(s.state() == FollowerState::Idle);
@@ -83,14 +83,14 @@ TEST_CASE("supervisor: the full flight, Start to Landed", "[follower][supervisor
   f.s.on_operator(OperatorCommand::Quit, f.t);
   CHECK(f.s.state() == FollowerState::Land);
   CHECK(f.s.reason() == StateReason::OperatorQuit);
-  CHECK(f.s.directive(f.t) == Directive::Land);
+  CHECK(f.s.directive() == Directive::Land);
   CHECK_FALSE(f.s.finished());
   f.advance(1000 * kMs, true);
   CHECK(f.s.state() == FollowerState::Land);  // poses do not resume following while landing
   f.s.on_navstate(nav(false, msg::CtrlState::Landed), f.t);
   CHECK(f.s.state() == FollowerState::Landed);
   CHECK(f.s.reason() == StateReason::Touchdown);
-  CHECK(f.s.directive(f.t) == Directive::None);
+  CHECK(f.s.directive() == Directive::None);
   CHECK(f.s.finished());
 }
 
@@ -103,7 +103,7 @@ TEST_CASE("supervisor: marker loss hovers within 100 ms, lands after 5 s",
   f.advance(2 * kMs, false);  // 101 ms
   CHECK(f.s.state() == FollowerState::Lost);
   CHECK(f.s.reason() == StateReason::PoseLost);
-  CHECK(f.s.directive(f.t) == Directive::Hover);
+  CHECK(f.s.directive() == Directive::Hover);
   while (f.t - last_capture <= 5000 * kMs - kMs)
     f.advance(kMs, false);
   CHECK(f.s.state() == FollowerState::Lost);
@@ -192,9 +192,9 @@ TEST_CASE("supervisor: the proxy's failsafe: Hover holds, Land lands", "[followe
   Flight f;
   f.s.on_heartbeat(proxy(msg::FailsafeLevel::Hover, msg::FailsafeCause::NavdataStale), f.t);
   CHECK(f.s.state() == FollowerState::Follow);
-  CHECK(f.s.directive(f.t) == Directive::Hover);
+  CHECK(f.s.directive() == Directive::Hover);
   f.s.on_heartbeat(proxy(msg::FailsafeLevel::None, msg::FailsafeCause::None), f.t);
-  CHECK(f.s.directive(f.t) == Directive::Follow);
+  CHECK(f.s.directive() == Directive::Follow);
   msg::Heartbeat leader = proxy(msg::FailsafeLevel::Land, msg::FailsafeCause::SerialSilence);
   leader.node = msg::NodeId::Leader;  // someone else's failsafe is not ours
   f.s.on_heartbeat(leader, f.t);

@@ -177,8 +177,7 @@ void Supervisor::tick(uint64_t now_us) {
   }
 }
 
-Directive Supervisor::directive(uint64_t now_us) const {
-  (void)now_us;
+Directive Supervisor::directive() const {
   switch (state_) {
     case FollowerState::Idle:
     case FollowerState::Landed:

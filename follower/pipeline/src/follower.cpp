@@ -110,7 +110,7 @@ void Follower::on_operator(OperatorCommand cmd, uint64_t now_us) {
 
 std::optional<msg::Command> Follower::command(uint64_t now_us) {
   supervisor_.tick(now_us);
-  switch (supervisor_.directive(now_us)) {
+  switch (supervisor_.directive()) {
     case Directive::None:
       return std::nullopt;
     case Directive::TakeOff:

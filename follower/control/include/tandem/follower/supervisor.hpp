@@ -73,7 +73,7 @@ class Supervisor {
   void on_operator(OperatorCommand cmd, uint64_t now_us);
   void tick(uint64_t now_us);  // timers; the other handlers call it too
 
-  Directive directive(uint64_t now_us) const;
+  Directive directive() const;  // call tick(now) first
   // A command computed from a pose captured at capture_us may be sent at now_us.
   bool pose_fresh(uint64_t capture_us, uint64_t now_us) const;
 

@@ -1,0 +1,32 @@
+# The follower program's thin runtime: camera sources (V4L2, IIDC, replay, simulation
+# socket), the serial link to the drone-proxy, latency statistics; and the program
+# itself (main.cpp, once the pure core is there). Host and static armhf builds.
+add_library(tandem_follower_runtime STATIC
+  src/v4l2_io.cpp
+  src/v4l2_source.cpp
+  src/iidc_source.cpp
+  src/iidc_dc1394.cpp
+  src/frame_files.cpp
+  src/replay_source.cpp
+  src/sim_frame_wire.cpp
+  src/sim_source.cpp
+  src/camera_uri.cpp
+  src/serial_link.cpp
+)
+target_include_directories(tandem_follower_runtime PUBLIC include)
+target_link_libraries(tandem_follower_runtime PUBLIC tandem_vision tandem_common)
+tandem_hosted(tandem_follower_runtime)
+
+# PNG replay where libpng is there (host; armhf from scripts/armhf-sysroot).
+if(TARGET PNG::PNG)
+  target_link_libraries(tandem_follower_runtime PRIVATE PNG::PNG)
+  target_compile_definitions(tandem_follower_runtime PRIVATE TANDEM_FOLLOWER_HAVE_PNG)
+endif()
+# IIDC cameras through libdc1394 where it is found (host builds).
+if(TANDEM_TARGET STREQUAL "host")
+  pkg_check_modules(DC1394 IMPORTED_TARGET libdc1394-2)
+  if(DC1394_FOUND)
+    target_link_libraries(tandem_follower_runtime PRIVATE PkgConfig::DC1394)
+    target_compile_definitions(tandem_follower_runtime PRIVATE TANDEM_FOLLOWER_HAVE_DC1394)
+  endif()
+endif()

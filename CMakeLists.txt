@@ -3,6 +3,7 @@
 #   host (default) - simulation, tools, tests; also drives the two cross builds below
 #   avr            - the leader's firmware (cmake/avr-gcc.cmake)
 #   arm            - the programs that run on the AR.Drones (cmake/arm-linux-gnueabi.cmake)
+#                    and on the follower's board (cmake/armhf-cortex-a8.cmake)
 cmake_minimum_required(VERSION 3.25)
 project(tandem VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -13,6 +14,16 @@ add_subdirectory(common)
 if(TANDEM_TARGET STREQUAL "avr")
   add_subdirectory(firmware-leader)
   add_subdirectory(tests/avr)
+  return()
+endif()
+
+if(TANDEM_TARGET STREQUAL "arm" AND TANDEM_ARM_BOARD STREQUAL "follower")
+  # The follower board (cmake/armhf-cortex-a8.cmake): the follower program and its tests.
+  enable_testing()
+  include(cmake/ArmhfDeps.cmake)
+  add_subdirectory(follower)
+  add_subdirectory(host-tools/sim-frames)
+  add_subdirectory(tests/arm-follower)
   return()
 endif()
 
@@ -57,9 +68,11 @@ if(TANDEM_CROSS)
   tandem_sub_build(sub-avr avr-gcc.cmake -DCMAKE_BUILD_TYPE=MinSizeRel -DAVR_MCU=atmega1284p)
   tandem_sub_build(sub-avr644 avr-gcc.cmake -DCMAKE_BUILD_TYPE=MinSizeRel -DAVR_MCU=atmega644p)
   tandem_sub_build(sub-arm arm-linux-gnueabi.cmake -DCMAKE_BUILD_TYPE=Release)
+  tandem_sub_build(sub-armhf armhf-cortex-a8.cmake -DCMAKE_BUILD_TYPE=Release)
   set(TANDEM_SUB_AVR ${CMAKE_BINARY_DIR}/sub-avr/bin)
   set(TANDEM_SUB_AVR644 ${CMAKE_BINARY_DIR}/sub-avr644/bin)
   set(TANDEM_SUB_ARM ${CMAKE_BINARY_DIR}/sub-arm/bin)
+  set(TANDEM_SUB_ARMHF ${CMAKE_BINARY_DIR}/sub-armhf/bin)
 endif()
 
 # Test code that needs a cross-built artefact checks TANDEM_CROSS and uses TANDEM_SUB_*.

@@ -30,3 +30,8 @@ set_tests_properties(arm:common:tests PROPERTIES LABELS arm)
 
 add_test(NAME arm:ardrone:tests COMMAND ${qemu} ${TANDEM_SUB_ARM}/ardrone_tests_arm)
 set_tests_properties(arm:ardrone:tests PROPERTIES LABELS arm)
+
+# The follower board's sub-build (static armhf Cortex-A8 NEON) under its own core.
+set(qemu_a8 qemu-arm -cpu cortex-a8)
+add_test(NAME arm:follower-runtime:tests COMMAND ${qemu_a8} ${TANDEM_SUB_ARMHF}/follower_runtime_tests_armhf)
+set_tests_properties(arm:follower-runtime:tests PROPERTIES LABELS arm)

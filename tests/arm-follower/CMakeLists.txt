@@ -1,0 +1,16 @@
+# The follower board's sub-build (static armhf, Cortex-A8 NEON): the follower runtime's
+# tests, run by the host build under `qemu-arm -cpu cortex-a8` (label arm).
+set(catch_dir ${CMAKE_BINARY_DIR}/catch2-include)
+configure_file(/usr/include/catch2/catch.hpp ${catch_dir}/catch2/catch.hpp COPYONLY)
+add_library(tandem_catch_main_armhf STATIC ${PROJECT_SOURCE_DIR}/tests/arm/catch_main.cpp)
+target_include_directories(tandem_catch_main_armhf PUBLIC ${catch_dir})
+tandem_hosted(tandem_catch_main_armhf)
+
+set(rt ${PROJECT_SOURCE_DIR}/tests/follower-runtime)
+add_executable(follower_runtime_tests_armhf ${rt}/v4l2_source_test.cpp ${rt}/iidc_source_test.cpp
+                                            ${rt}/sources_test.cpp ${rt}/serial_link_test.cpp)
+target_link_libraries(follower_runtime_tests_armhf PRIVATE tandem_follower_runtime
+                      tandem_sim_frames tandem_catch_main_armhf util)
+tandem_hosted(follower_runtime_tests_armhf)
+tandem_arm_binary_check(follower_runtime_tests_armhf)
+add_test(NAME arm:follower-runtime:tests COMMAND follower_runtime_tests_armhf)

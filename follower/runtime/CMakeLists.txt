@@ -12,6 +12,8 @@ add_library(tandem_follower_runtime STATIC
   src/sim_source.cpp
   src/camera_uri.cpp
   src/serial_link.cpp
+  src/follower_args.cpp
+  src/csv_log.cpp
 )
 target_include_directories(tandem_follower_runtime PUBLIC include)
 target_link_libraries(tandem_follower_runtime PUBLIC tandem_vision tandem_common)

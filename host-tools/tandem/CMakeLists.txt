@@ -9,6 +9,7 @@ add_executable(tandem
   verb_send.cpp
   verb_monitor.cpp
   verb_deploy.cpp
+  verb_deploy_follower.cpp
   verb_flash.cpp
   verb_param.cpp
   verb_render.cpp
@@ -21,7 +22,7 @@ add_executable(tandem
   detection_json.cpp
 )
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
-  tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core
+  tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_follower_deploy tandem_proxy_core
   tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision tandem_pose
   nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)

@@ -32,3 +32,13 @@ if(TANDEM_TARGET STREQUAL "host")
     target_compile_definitions(tandem_follower_runtime PRIVATE TANDEM_FOLLOWER_HAVE_DC1394)
   endif()
 endif()
+
+# The follower program (docs/follower.md): host build for tests and the simulation,
+# static armhf for the board (stripped there).
+add_executable(follower main.cpp)
+target_link_libraries(follower PRIVATE tandem_follower_runtime tandem_follower_pipeline)
+tandem_hosted(follower)
+if(TANDEM_TARGET STREQUAL "arm")
+  target_link_options(follower PRIVATE -s)
+  tandem_arm_binary_check(follower)
+endif()

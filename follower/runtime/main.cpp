@@ -35,9 +35,9 @@ using namespace tandem;
 using namespace tandem::follower;
 using namespace tandem::follower::runtime;
 
-constexpr uint64_t kCommandPeriodUs = 20000;     // >= 50 Hz between frames
-constexpr uint64_t kSerialRetryUs = 500000;      // reopen a vanished port every 0.5 s
-constexpr uint64_t kSerialGiveUpUs = 10000000;   // then give up: the proxy has landed
+constexpr uint64_t kCommandPeriodUs = 20000;    // >= 50 Hz between frames
+constexpr uint64_t kSerialRetryUs = 500000;     // reopen a vanished port every 0.5 s
+constexpr uint64_t kSerialGiveUpUs = 10000000;  // then give up: the proxy has landed
 constexpr uint64_t kStatsPeriodUs = 10000000;
 
 volatile std::sig_atomic_t g_signals = 0;
@@ -74,8 +74,8 @@ FollowerConfig load_config(const FollowerArgs& a) {
   try {
     FollowerConfig c;
     if (!a.camera_info.empty())
-      c.pipeline.camera = camera::parse_camera_info_yaml(read_text(a.camera_info, "camera info"),
-                                                         a.camera_info);
+      c.pipeline.camera =
+          camera::parse_camera_info_yaml(read_text(a.camera_info, "camera info"), a.camera_info);
     if (!a.pattern.empty())
       c.pipeline.pattern = geometry::parse_pattern_yaml(read_text(a.pattern, "pattern"), a.pattern);
     if (!a.mount.empty())
@@ -97,7 +97,9 @@ class Runtime {
  public:
   Runtime(const FollowerArgs& args, Follower& follower, std::unique_ptr<FrameSource> camera,
           int serial_fd)
-      : args_(args), follower_(follower), camera_(std::move(camera)),
+      : args_(args),
+        follower_(follower),
+        camera_(std::move(camera)),
         serial_(std::make_unique<SerialLink>(serial_fd, args.serial)) {}
   bool open_log(std::string* error) { return log_.open(args_.log, csv_header(), error); }
   int run();
@@ -208,10 +210,17 @@ void Runtime::on_stdin() {
       continue;
     }
     switch (parse_operator_line(stdin_line_)) {
-      case OperatorLine::Start: operator_command(OperatorCommand::Start, "start"); break;
-      case OperatorLine::Land: operator_command(OperatorCommand::Land, "land"); break;
-      case OperatorLine::Quit: operator_command(OperatorCommand::Quit, "quit"); break;
-      case OperatorLine::Empty: break;
+      case OperatorLine::Start:
+        operator_command(OperatorCommand::Start, "start");
+        break;
+      case OperatorLine::Land:
+        operator_command(OperatorCommand::Land, "land");
+        break;
+      case OperatorLine::Quit:
+        operator_command(OperatorCommand::Quit, "quit");
+        break;
+      case OperatorLine::Empty:
+        break;
       case OperatorLine::Unknown:
         log_line("operator: unknown command '" + stdin_line_ + "' (start, land, quit)");
         break;

@@ -18,9 +18,8 @@ void step(const std::string& s) {
 std::string joined(const std::vector<std::string>& argv) {
   std::string s;
   for (const auto& a : argv)
-    s += (s.empty() ? "" : " ") + (a.find_first_of(" ;'\"$") == std::string::npos
-                                       ? a
-                                       : deploy::shell_quote(a));
+    s += (s.empty() ? "" : " ") +
+         (a.find_first_of(" ;'\"$") == std::string::npos ? a : deploy::shell_quote(a));
   return s;
 }
 
@@ -60,8 +59,8 @@ void run(const deploy::FollowerDeployOptions& o, bool dry_run) {
     return r.output;
   };
   if (dry_run) step("dry run: nothing is sent to " + where);
-  const std::string uname = last_line(
-      exec(deploy::ssh_command(o, deploy::probe_script(o)), "probe"));
+  const std::string uname =
+      last_line(exec(deploy::ssh_command(o, deploy::probe_script(o)), "probe"));
   if (!dry_run && !deploy::machine_matches(machine, uname))
     throw Failure(o.binary + " is built for " + machine + " but " + o.host + " is " + uname +
                   "; use the board's build (build/host/sub-armhf/bin/follower)");
@@ -69,16 +68,16 @@ void run(const deploy::FollowerDeployOptions& o, bool dry_run) {
     exec(deploy::scp_command(o, local, remote), "upload " + local);
   exec(deploy::ssh_command(o, deploy::install_script(o)), "install");
   if (!dry_run)
-    step("installed " + deploy::remote_program(o) + " on " + o.host + " (" + uname + "); run: " +
-         deploy::remote_program(o) + " --camera iidc: --serial /dev/ttyO3 --config " + o.dir +
-         "/follower.yaml --log run.csv");
+    step("installed " + deploy::remote_program(o) + " on " + o.host + " (" + uname +
+         "); run: " + deploy::remote_program(o) + " --camera iidc: --serial /dev/ttyO3 --config " +
+         o.dir + "/follower.yaml --log run.csv");
 }
 
 }  // namespace
 
 void add_deploy_follower(CLI::App& app, Context& ctx) {
-  auto* verb = app.add_subcommand(
-      "deploy-follower", "Install the follower program on its ARM board over ssh/scp");
+  auto* verb = app.add_subcommand("deploy-follower",
+                                  "Install the follower program on its ARM board over ssh/scp");
   static deploy::FollowerDeployOptions o;
   static bool dry_run = false;
   verb->add_option("binary", o.binary, "The follower program (static armhf for the board)")

@@ -41,9 +41,9 @@ struct SshStandIn {
 
   SshStandIn() {
     for (const char* k : {"host_key", "user_key"})
-      REQUIRE(test::run_command({"ssh-keygen", "-q", "-t", "ed25519", "-N", "", "-f",
-                                 dir + "/" + k},
-                                nullptr, 30) == 0);
+      REQUIRE(
+          test::run_command({"ssh-keygen", "-q", "-t", "ed25519", "-N", "", "-f", dir + "/" + k},
+                            nullptr, 30) == 0);
     std::filesystem::copy_file(dir + "/user_key.pub", dir + "/authorized_keys");
     ::mkdir("/run/sshd", 0755);  // sshd's privilege-separation directory
     std::ofstream(dir + "/sshd_config")
@@ -58,8 +58,8 @@ struct SshStandIn {
     REQUIRE(!sshd->wait_for_line("listening on 127.0.0.1 port", 10).empty());
   }
   std::string args(const std::string& install_dir) const {
-    return "--host 127.0.0.1 --port " + std::to_string(port) + " --user " + user +
-           " --identity " + dir + "/user_key --ssh-option StrictHostKeyChecking=no" +
+    return "--host 127.0.0.1 --port " + std::to_string(port) + " --user " + user + " --identity " +
+           dir + "/user_key --ssh-option StrictHostKeyChecking=no" +
            " --ssh-option UserKnownHostsFile=" + dir + "/known_hosts --dir " + install_dir;
   }
 };
@@ -85,7 +85,7 @@ TEST_CASE("deploy-follower installs the program and its config over ssh", "[depl
   CAPTURE(out, ssh.sshd->log());
   CHECK(out.find("deploy-follower: installed " + board + "/follower on 127.0.0.1") !=
         std::string::npos);
-  struct stat st{};
+  struct stat st {};
   REQUIRE(::stat((board + "/follower").c_str(), &st) == 0);
   CHECK((st.st_mode & 0777) == 0755);
   CHECK(test::read_text(board + "/follower") == test::read_text(TANDEM_FOLLOWER_BIN));

@@ -65,8 +65,10 @@ std::string parse_follower_args(int argc, const char* const* argv, FollowerArgs*
     if (!err.empty()) return err;
   }
   if (a->help) return "";
-  for (auto [v, name] : {std::pair{&a->camera, "--camera URI"}, {&a->serial, "--serial DEV"},
-                         {&a->config, "--config FILE"}, {&a->log, "--log FILE"}}) {
+  for (auto [v, name] : {std::pair{&a->camera, "--camera URI"},
+                         {&a->serial, "--serial DEV"},
+                         {&a->config, "--config FILE"},
+                         {&a->log, "--log FILE"}}) {
     if (v->empty()) return std::string(name) + " is required";
   }
   return "";

@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "tandem/deploy/deploy_plan.hpp"
+
 extern char** environ;
 
 namespace tandem::deploy {
@@ -27,23 +29,21 @@ std::vector<std::string> common_options(const FollowerDeployOptions& o) {
 }
 }  // namespace
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 std::string elf_machine(const std::vector<uint8_t>& h) {
   if (h.size() < 20 || h[0] != 0x7f || h[1] != 'E' || h[2] != 'L' || h[3] != 'F') return "";
   const bool little = h[5] == 1;
   const unsigned m = little ? unsigned(h[18] | (h[19] << 8)) : unsigned((h[18] << 8) | h[19]);
   switch (m) {
-    case 3: return "i386";
-    case 40: return "arm";
-    case 62: return "x86_64";
-    case 183: return "aarch64";
-    default: return "other";
+    case 3:
+      return "i386";
+    case 40:
+      return "arm";
+    case 62:
+      return "x86_64";
+    case 183:
+      return "aarch64";
+    default:
+      return "other";
   }
 }
 

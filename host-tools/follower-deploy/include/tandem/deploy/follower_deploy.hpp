@@ -42,11 +42,11 @@ std::string probe_script(const FollowerDeployOptions& o);
 std::string install_script(const FollowerDeployOptions& o);
 std::string remote_program(const FollowerDeployOptions& o);  // DIR/follower
 
-// Quotes `s` for a POSIX shell ('...').
+// Quotes `s` for a POSIX shell ('...'); the drone deployment's (deploy_plan.hpp).
 std::string shell_quote(const std::string& s);
 
 struct CommandResult {
-  int status = -1;  // exit status, -1 if it could not run or was killed
+  int status = -1;     // exit status, -1 if it could not run or was killed
   std::string output;  // stdout and stderr
 };
 // Runs argv (PATH lookup) to completion, stdin from /dev/null.

@@ -70,9 +70,9 @@ function(tandem_avr_image tgt flash_budget ram_budget)
 endfunction()
 
 # AVR executables that run under simavr carry a .mmcu tag naming part and clock
-# (source: host-tools/avrsim/target/simavr_mmcu.c; stripped from the .hex).
+# (source: firmware-leader/avr/simavr_mmcu.c, beside the AVR runtime; stripped from the .hex).
 function(tandem_avr_simavr_tag tgt)
-  set(src ${PROJECT_SOURCE_DIR}/host-tools/avrsim/target/simavr_mmcu.c)
+  set(src ${PROJECT_SOURCE_DIR}/firmware-leader/avr/simavr_mmcu.c)
   target_sources(${tgt} PRIVATE ${src})
   set_source_files_properties(${src} TARGET_DIRECTORY ${tgt}
     PROPERTIES INCLUDE_DIRECTORIES /usr/include/simavr/avr

@@ -2,6 +2,3 @@
 add_subdirectory(ardrone)
 add_subdirectory(core)
 add_subdirectory(runtime)
-if(TANDEM_TARGET STREQUAL "host")
-  add_subdirectory(bench)
-endif()

@@ -1,9 +1,7 @@
-# Leader firmware: the pure core (host + AVR), the thin AVR runtime, and on the host the
-# firmware-in-the-loop rig (simavr + the AR.Drone model) with its benchmark.
+# Leader firmware: the pure core (host + AVR) and the thin AVR runtime. It depends on
+# common/ only; the host harness (firmware in the loop) is host-tools/fil, its tests and
+# the leader-core vectors are under tests/.
 add_subdirectory(core)
-add_subdirectory(vectors)
 if(TANDEM_TARGET STREQUAL "avr")
   add_subdirectory(avr)
-elseif(TANDEM_TARGET STREQUAL "host")
-  add_subdirectory(fil)
 endif()

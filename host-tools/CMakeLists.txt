@@ -1,6 +1,7 @@
 # Host tools: libraries used by tests and the simulation, and the `tandem` CLI.
 add_subdirectory(avrsim)
 add_subdirectory(drone-model)
+add_subdirectory(fil)
 add_subdirectory(drone-sim)
 add_subdirectory(navdump)
 add_subdirectory(serial-tools)

@@ -44,3 +44,9 @@ endif()
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME host:style:clang-format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format --check)
 set_tests_properties(host:style:clang-format PROPERTIES LABELS host)
+
+# One direction of dependencies between the top-level folders (docs/architecture.md):
+# includes, CMake paths and linked targets.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME host:style:layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers)
+set_tests_properties(host:style:layers PROPERTIES LABELS host)

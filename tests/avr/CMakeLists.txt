@@ -1,8 +1,16 @@
-# AVR sub-build: the common-layer test vectors as a simavr test ELF.
-add_executable(common_vectors_avr.elf vectors_avr_main.cpp avr_test_io.cpp ../vectors/common_vectors.cpp)
+# AVR sub-build: the common-layer and leader-core test vectors as simavr test ELFs
+# (compared with the native output by tests/cross). Output over avr_test_io (polled UART0).
+function(tandem_avr_test_elf tgt)
+  add_executable(${tgt} ${ARGN} avr_test_io.cpp)
+  tandem_freestanding(${tgt})
+  tandem_warnings(${tgt})
+  tandem_avr_simavr_tag(${tgt})
+  target_compile_options(${tgt} PRIVATE -ffunction-sections -fdata-sections)
+  target_link_options(${tgt} PRIVATE -Wl,--gc-sections)
+endfunction()
+
+tandem_avr_test_elf(common_vectors_avr.elf vectors_avr_main.cpp ../vectors/common_vectors.cpp)
 target_link_libraries(common_vectors_avr.elf PRIVATE tandem_common)
-tandem_freestanding(common_vectors_avr.elf)
-tandem_warnings(common_vectors_avr.elf)
-tandem_avr_simavr_tag(common_vectors_avr.elf)
-target_link_options(common_vectors_avr.elf PRIVATE -Wl,--gc-sections)
-target_compile_options(common_vectors_avr.elf PRIVATE -ffunction-sections -fdata-sections)
+
+tandem_avr_test_elf(leader_vectors_avr.elf leader_vectors_avr_main.cpp ../vectors/leader_vectors.cpp)
+target_link_libraries(leader_vectors_avr.elf PRIVATE tandem_leader_core)

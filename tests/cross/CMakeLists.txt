@@ -3,18 +3,28 @@
 set(compare ${CMAKE_CURRENT_SOURCE_DIR}/compare_output.cmake)
 set(qemu qemu-arm -cpu arm926)
 
-foreach(sub sub-avr sub-avr644)
-  set(elf ${CMAKE_BINARY_DIR}/${sub}/bin/common_vectors_avr.elf)
-  set(name avr:common:vectors)
-  if(sub STREQUAL "sub-avr644")
-    set(name avr:common:vectors-644p)
-  endif()
-  add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -DREFERENCE=$<TARGET_FILE:common_vectors>
-            "-DTARGET=$<TARGET_FILE:tandem>|avr-run|${elf}"
-            -P ${compare})
-  set_tests_properties(${name} PROPERTIES LABELS avr)
-endforeach()
+# avr:<area>:vectors (ATmega1284P) and avr:<area>:vectors-644p: <reference> natively against
+# <area>_vectors_avr.elf (tests/avr) under simavr; extra arguments go to `tandem avr-run`.
+function(tandem_avr_vector_tests area reference)
+  foreach(sub sub-avr sub-avr644)
+    set(elf ${CMAKE_BINARY_DIR}/${sub}/bin/${area}_vectors_avr.elf)
+    set(name avr:${area}:vectors)
+    if(sub STREQUAL "sub-avr644")
+      set(name avr:${area}:vectors-644p)
+    endif()
+    list(JOIN ARGN "|" run_args)
+    if(run_args)
+      set(run_args "${run_args}|")
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} -DREFERENCE=$<TARGET_FILE:${reference}>
+              "-DTARGET=$<TARGET_FILE:tandem>|avr-run|${run_args}${elf}"
+              -P ${compare})
+    set_tests_properties(${name} PROPERTIES LABELS avr)
+  endforeach()
+endfunction()
+tandem_avr_vector_tests(common common_vectors)
+tandem_avr_vector_tests(leader leader_vectors --max-seconds 600)
 
 add_test(NAME arm:common:vectors
   COMMAND ${CMAKE_COMMAND} -DREFERENCE=$<TARGET_FILE:common_vectors>

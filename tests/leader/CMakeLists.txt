@@ -27,3 +27,10 @@ add_test(NAME host:leader:flash-verb-missing-port
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:tandem> -DHEX=${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/flash_missing_port.cmake)
 set_tests_properties(host:leader:flash-verb-missing-port PROPERTIES LABELS host)
+
+# Leader-core test vectors, natively: the reference the simavr runs (tests/avr, compared in
+# tests/cross as avr:leader:vectors*) must match byte for byte.
+add_executable(leader_vectors ${PROJECT_SOURCE_DIR}/tests/vectors/leader_vectors_main.cpp
+                              ${PROJECT_SOURCE_DIR}/tests/vectors/leader_vectors.cpp)
+target_link_libraries(leader_vectors PRIVATE tandem_leader_core)
+tandem_hosted(leader_vectors)

@@ -18,6 +18,7 @@ function(tandem_catch_tests tgt prefix)
   catch_discover_tests(${tgt} EXTRA_ARGS -w NoTests TEST_PREFIX "${prefix}" ${mode}
                        PROPERTIES LABELS ${label} ${arg_UNPARSED_ARGUMENTS})
 endfunction()
+add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(camera)
 add_subdirectory(geometry)

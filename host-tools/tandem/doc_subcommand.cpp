@@ -34,7 +34,7 @@ void add_doc_subcommand(
     }
     std::ofstream out(path);
     if (!(out << updated)) throw Failure(path + ": cannot write");
-    ctx.exit_code = 0;
+    ctx.exit_code = Exit::Ok;
   });
 }
 

@@ -89,7 +89,7 @@ void report_failed_inputs(const FrameLoopCounts& counts, const std::string& verb
   if (counts.failed == 0) return;
   std::cerr << "tandem " << verb << ": " << counts.failed << " of "
             << (counts.failed + counts.frames) << " inputs could not be processed\n";
-  ctx.exit_code = 1;
+  ctx.exit_code = Exit::Failed;
 }
 
 std::string read_text_file(const std::string& path) {
@@ -118,9 +118,9 @@ void parse_size(const std::string& text, const std::string& option, int* w, int*
     if (n1 != x || n2 != text.size() - x - 1 || *w <= 0 || *h <= 0)
       throw std::invalid_argument("bad");
   } catch (const std::exception&) {
-    throw Failure(option + " expects WIDTHxHEIGHT, e.g. 640x480 (got '" + text + "')", 2);
+    throw Failure(option + " expects WIDTHxHEIGHT, e.g. 640x480 (got '" + text + "')", Exit::Usage);
   }
-  if ((*w & 1) || (*h & 1)) throw Failure(option + ": width and height must be even", 2);
+  if ((*w & 1) || (*h & 1)) throw Failure(option + ": width and height must be even", Exit::Usage);
 }
 
 }  // namespace tandem::cli

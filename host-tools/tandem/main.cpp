@@ -4,6 +4,11 @@
 #include "verbs.hpp"
 
 namespace {
+using tandem::cli::Exit;
+int exit_code(Exit e) {
+  return static_cast<int>(e);
+}
+
 // In the order `tandem --help` lists them; one verb per line.
 // clang-format off
 constexpr tandem::cli::AddVerb kVerbs[] = {
@@ -25,11 +30,20 @@ constexpr tandem::cli::AddVerb kVerbs[] = {
 // clang-format on
 }  // namespace
 
+std::string tandem::cli::exit_table() {
+  std::string t = "Exit codes:";
+#define TANDEM_X_EXIT_LINE(name, code, doc) t += "\n  " #code "  " doc;
+  TANDEM_CLI_EXITS(TANDEM_X_EXIT_LINE)
+#undef TANDEM_X_EXIT_LINE
+  return t;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "tandem: one quadrotor follows another using onboard vision (host tools and simulation)"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every verb");
+  app.footer(tandem::cli::exit_table());
   tandem::cli::Context ctx;
   for (auto add : kVerbs)
     add(app, ctx);
@@ -38,17 +52,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" that exit 0; every real usage error exits 2, as
     // the verbs' own usage failures do (CLI11's own codes are 100+).
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? exit_code(Exit::Ok) : exit_code(Exit::Usage);
   } catch (const tandem::cli::Failure& e) {
     const auto* verb = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
     std::cerr << "tandem" << (verb ? " " + verb->get_name() : std::string()) << ": " << e.what()
               << "\n";
-    return e.code;
+    return exit_code(e.code);
   } catch (const std::exception& e) {
     const auto* verb = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
     std::cerr << "tandem" << (verb ? " " + verb->get_name() : std::string()) << ": " << e.what()
               << "\n";
-    return 1;
+    return exit_code(Exit::Failed);
   }
-  return ctx.exit_code;
+  return exit_code(ctx.exit_code);
 }

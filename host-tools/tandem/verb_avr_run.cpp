@@ -26,17 +26,30 @@ void add_avr_run(CLI::App& app, Context& ctx) {
     try {
       r = avrsim::run_verdict(elf, max_s, options);
     } catch (const std::exception& e) {
-      throw Failure(e.what(), 2);
+      throw Failure(e.what(), Exit::Usage);
     }
     if (!quiet) std::cout << r.output << std::flush;
-    if (r.exit_code == avrsim::kVerdictCrashed)
-      std::cerr << "tandem avr-run: " << elf << ": firmware crashed\n";
-    if (r.exit_code == avrsim::kVerdictTimeout) {
-      std::cerr << "tandem avr-run: " << elf << ": no verdict within " << max_s << " s simulated\n";
+    switch (r.verdict) {
+      case avrsim::Verdict::Pass:
+        ctx.exit_code = Exit::Ok;
+        break;
+      case avrsim::Verdict::Fail:
+        ctx.exit_code = Exit::Failed;
+        break;
+      case avrsim::Verdict::Crashed:
+        std::cerr << "tandem avr-run: " << elf << ": firmware crashed\n";
+        ctx.exit_code = Exit::Incompatible;
+        break;
+      case avrsim::Verdict::Timeout:
+        std::cerr << "tandem avr-run: " << elf << ": no verdict within " << max_s
+                  << " s simulated\n";
+        ctx.exit_code = Exit::Timeout;
+        break;
+      case avrsim::Verdict::NoVerdict:
+        std::cerr << "tandem avr-run: " << elf << ": stopped without a verdict\n";
+        ctx.exit_code = Exit::NoVerdict;
+        break;
     }
-    if (r.exit_code == avrsim::kVerdictNoVerdict)
-      std::cerr << "tandem avr-run: " << elf << ": stopped without a verdict\n";
-    ctx.exit_code = r.exit_code;
   });
 }
 

@@ -80,7 +80,8 @@ void add_bench(CLI::App& app, Context& ctx) {
     if (!rest.empty()) {
       if (rest.front().rfind("-", 0) == 0)
         throw Failure(
-            "unknown option '" + rest.front() + "' (tandem bench [--list] [NAME [ARGS...]])", 2);
+            "unknown option '" + rest.front() + "' (tandem bench [--list] [NAME [ARGS...]])",
+            Exit::Usage);
       names.push_back(rest.front());
       args.assign(rest.begin() + 1, rest.end());
     }
@@ -96,7 +97,8 @@ void add_bench(CLI::App& app, Context& ctx) {
       return;
     }
     std::vector<std::string> run = names.empty() ? have : names;
-    if (run.empty()) throw Failure("no benchmark programs in " + dir.string() + "; " + hint, 2);
+    if (run.empty())
+      throw Failure("no benchmark programs in " + dir.string() + "; " + hint, Exit::Usage);
     for (const auto& n : run) {
       if (std::find(have.begin(), have.end(), n) == have.end()) {
         std::string known;
@@ -104,7 +106,7 @@ void add_bench(CLI::App& app, Context& ctx) {
           known += (known.empty() ? "" : ", ") + h;
         throw Failure("no benchmark '" + n + "' in " + dir.string() +
                           " (built: " + (known.empty() ? "none" : known) + "); " + hint,
-                      2);
+                      Exit::Usage);
       }
     }
     int failed = 0;
@@ -116,7 +118,7 @@ void add_bench(CLI::App& app, Context& ctx) {
         ++failed;
       }
     }
-    ctx.exit_code = failed ? 1 : 0;
+    ctx.exit_code = failed ? Exit::Failed : Exit::Ok;
   });
 }
 

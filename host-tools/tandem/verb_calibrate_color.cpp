@@ -1,6 +1,7 @@
 // tandem calibrate-color: a colour LUT (lut.bin) from frames whose balls are labelled
 // (a JSON file beside the frame, as `tandem render` writes) or found automatically by the
 // detector with the built-in colour model.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -66,6 +67,163 @@ std::vector<Ball> read_labels(const std::string& path) {
   }
   return out;
 }
+
+imageio::FrameOptions frame_options(const CalibArgs& a) {
+  imageio::FrameOptions fo;
+  parse_size(a.size, "--size", &fo.width, &fo.height);
+  if (!a.bayer.empty()) {
+    vision::PixelFormat f;
+    if (!vision::parse_pixel_format(a.bayer, &f) || !vision::is_bayer(f)) {
+      throw Failure("--bayer: unknown Bayer phase '" + a.bayer + "'");
+    }
+    fo.bayer = f;
+  }
+  return fo;
+}
+
+// The LUT the detector labels frames with: --detect-lut, else the colour model's.
+vision::ColorLut detection_lut(const CalibArgs& a, const vision::ColorLut& model_lut) {
+  if (a.seed_lut.empty()) return model_lut;
+  const auto bytes = read_binary_file(a.seed_lut);
+  try {
+    return vision::decode_lut(bytes.data(), bytes.size(), a.seed_lut);
+  } catch (const std::runtime_error& e) {
+    throw Failure(e.what());
+  }
+}
+
+// The balls of one frame: from FRAME.json, or found by the detector (`*source` says which).
+std::vector<Ball> frame_balls(const CalibArgs& a, const std::string& path,
+                              const imageio::Frame& frame, vision::Detector& det,
+                              std::string* source) {
+  const std::string lj = json_beside(path);
+  const bool have_json = std::ifstream(lj).good();
+  *source = "json";
+  if (a.labels == "json" || (a.labels == "any" && have_json)) return read_labels(lj);
+  *source = "auto";
+  std::vector<Ball> balls;
+  const vision::Detection& d = det.detect(frame.view());
+  if (d.status == vision::DetectionStatus::Ok) {
+    for (int i = 0; i < d.count; ++i) {
+      const auto& m = d.markers[size_t(i)];
+      balls.push_back({m.x_px, m.y_px, m.radius_px, true});
+    }
+  }
+  return balls;
+}
+
+// The RGB of cell (qx, qy) as the detector sees it: a Bayer quad (R, (G1+G2)/2, B) or a
+// 2x2 YUYV block converted.
+vision::Rgb cell_rgb(const imageio::Frame& frame, int qx, int qy) {
+  const vision::ImageView view = frame.view();
+  if (vision::is_bayer(frame.format)) {
+    int sum[3] = {0, 0, 0};
+    for (int dy = 0; dy < 2; ++dy) {
+      for (int dx = 0; dx < 2; ++dx) {
+        sum[vision::bayer_channel(frame.format, dx, dy)] +=
+            view.data[size_t(2 * qy + dy) * size_t(view.stride) + size_t(2 * qx + dx)];
+      }
+    }
+    return {double(sum[0]), double(sum[1] / 2), double(sum[2])};
+  }
+  const uint8_t* c = view.data + size_t(2 * qy) * size_t(view.stride) + size_t(4 * qx);
+  const uint8_t* d = c + view.stride;
+  const vision::Rgb rgb = vision::yuv_to_rgb(
+      {(c[0] + c[2] + d[0] + d[2]) / 4.0, (c[1] + d[1]) / 2.0, (c[3] + d[3]) / 2.0});
+  auto q = [](double x) { return double(std::lround(std::clamp(x, 0.0, 255.0))); };
+  return {q(rgb.r), q(rgb.g), q(rgb.b)};
+}
+
+// One sample per 2x2 cell: positive well inside a ball, negative well outside every
+// ball, none in the ring between.
+void add_samples(const CalibArgs& a, const imageio::Frame& frame, const std::vector<Ball>& balls,
+                 vision::ColorHistogram* hist) {
+  const int cw = frame.width / 2, ch = frame.height / 2;
+  for (int qy = 0; qy < ch; ++qy) {
+    for (int qx = 0; qx < cw; ++qx) {
+      const double px = 2 * qx + 0.5, py = 2 * qy + 0.5;
+      bool pos = false, neutral = false;
+      for (const auto& b : balls) {
+        const double d = std::hypot(px - b.x, py - b.y);
+        if (b.positive && d <= a.inner * b.r - 1.0) pos = true;
+        if (d < a.outer * b.r + 3.0) neutral = true;
+      }
+      if (!pos && neutral) continue;
+      const vision::Rgb rgb = cell_rgb(frame, qx, qy);
+      hist->add(int(rgb.r), int(rgb.g), int(rgb.b), pos);
+    }
+  }
+}
+
+struct Tally {
+  int used = 0, failed = 0, unlabelled = 0;
+};
+
+// Every input frame's samples into `hist`; unusable inputs are reported and counted.
+Tally sample_frames(const CalibArgs& a, const imageio::FrameOptions& fo, vision::Detector& det,
+                    vision::ColorHistogram* hist) {
+  Tally t;
+  for (const auto& in : expand_frame_inputs(a.inputs)) {
+    std::vector<Ball> balls;
+    imageio::Frame frame;
+    std::string source = "json";
+    try {
+      if (!in.error.empty()) throw std::runtime_error(in.error);
+      frame = imageio::load_frame(in.path, fo);
+      balls = frame_balls(a, in.path, frame, det, &source);
+    } catch (const std::exception& e) {
+      ++t.failed;
+      std::cerr << "tandem calibrate-color: " << e.what() << "\n";
+      continue;
+    }
+    if (std::none_of(balls.begin(), balls.end(), [](const Ball& b) { return b.positive; })) {
+      ++t.unlabelled;
+      std::cerr << "tandem calibrate-color: " << in.path << ": no balls (" << source
+                << " labels), frame skipped\n";
+      continue;
+    }
+    ++t.used;
+    add_samples(a, frame, balls, hist);
+  }
+  return t;
+}
+
+void calibrate(const CalibArgs& a, Context& ctx) {
+  if (a.labels != "json" && a.labels != "auto" && a.labels != "any") {
+    throw Failure("--labels: expected json, auto or any, got '" + a.labels + "'");
+  }
+  const imageio::FrameOptions fo = frame_options(a);
+  const vision::ColorLut model_lut = vision::ColorLut::from_model(vision::ColorModel{});
+  vision::Detector det(fo.width, fo.height, detection_lut(a, model_lut));
+  vision::ColorHistogram hist;
+  const Tally t = sample_frames(a, fo, det, &hist);
+  if (t.used == 0) throw Failure("no usable frames: nothing to calibrate from");
+  vision::CalibrationReport rep;
+  vision::ColorLut lut = vision::lut_from_histogram(hist, a.opt, &rep);
+  if (a.union_model) {
+    for (int i = 0; i < vision::ColorLut::kSize; ++i)
+      if (model_lut[i]) lut.set(i, true);
+  }
+  const std::vector<uint8_t> bytes = vision::encode_lut(lut);
+  std::ofstream out(a.out, std::ios::binary);
+  if (!out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()))) {
+    throw Failure(a.out + ": cannot write");
+  }
+  std::cout << a.out << ": " << lut.count() << " of " << vision::ColorLut::kSize
+            << " bins marked, from " << t.used << " frames (" << hist.positives << " positive, "
+            << hist.negatives << " negative cell samples); " << rep.accepted_bins
+            << " bins from samples, " << rep.grown_bins << " grown, " << rep.rejected_bins
+            << " rejected; covers " << 100.0 * rep.positive_coverage << " % of positives, "
+            << 100.0 * rep.negative_leak << " % of negatives\n";
+  if (t.unlabelled > 0) {
+    std::cerr << "tandem calibrate-color: " << t.unlabelled
+              << " frames without balls were skipped\n";
+  }
+  if (t.failed > 0) {
+    std::cerr << "tandem calibrate-color: " << t.failed << " inputs could not be used\n";
+    ctx.exit_code = Exit::Failed;
+  }
+}
 }  // namespace
 
 void add_calibrate_color(CLI::App& app, Context& ctx) {
@@ -94,135 +252,7 @@ void add_calibrate_color(CLI::App& app, Context& ctx) {
   v->add_option("--grow", a.opt.grow_steps, "Grow into negative-free neighbour bins, steps")
       ->capture_default_str();
   v->add_flag("--union-model", a.union_model, "Also keep every bin of the built-in colour model");
-  v->callback([&ctx] {
-    if (a.labels != "json" && a.labels != "auto" && a.labels != "any") {
-      throw Failure("--labels: expected json, auto or any, got '" + a.labels + "'");
-    }
-    imageio::FrameOptions fo;
-    parse_size(a.size, "--size", &fo.width, &fo.height);
-    if (!a.bayer.empty()) {
-      vision::PixelFormat f;
-      if (!vision::parse_pixel_format(a.bayer, &f) || !vision::is_bayer(f)) {
-        throw Failure("--bayer: unknown Bayer phase '" + a.bayer + "'");
-      }
-      fo.bayer = f;
-    }
-    const vision::ColorLut model_lut = vision::ColorLut::from_model(vision::ColorModel{});
-    vision::ColorLut detect_lut = model_lut;
-    if (!a.seed_lut.empty()) {
-      const auto bytes = read_binary_file(a.seed_lut);
-      try {
-        detect_lut = vision::decode_lut(bytes.data(), bytes.size(), a.seed_lut);
-      } catch (const std::runtime_error& e) {
-        throw Failure(e.what());
-      }
-    }
-    vision::Detector det(fo.width, fo.height, detect_lut);
-    vision::ColorHistogram hist;
-    int used = 0, failed = 0, unlabelled = 0;
-    for (const auto& in : expand_frame_inputs(a.inputs)) {
-      std::string error = in.error;
-      std::vector<Ball> balls;
-      imageio::Frame frame;
-      std::string source = "json";
-      try {
-        if (!error.empty()) throw std::runtime_error(error);
-        frame = imageio::load_frame(in.path, fo);
-        const std::string lj = json_beside(in.path);
-        const bool have_json = std::ifstream(lj).good();
-        if (a.labels == "json" || (a.labels == "any" && have_json)) {
-          balls = read_labels(lj);
-        } else {
-          source = "auto";
-          const vision::Detection& d = det.detect(frame.view());
-          if (d.status == vision::DetectionStatus::ok) {
-            for (int i = 0; i < d.count; ++i) {
-              const auto& m = d.markers[size_t(i)];
-              balls.push_back({m.x_px, m.y_px, m.radius_px, true});
-            }
-          }
-        }
-      } catch (const std::exception& e) {
-        ++failed;
-        std::cerr << "tandem calibrate-color: " << e.what() << "\n";
-        continue;
-      }
-      int positives = 0;
-      for (const auto& b : balls)
-        positives += b.positive ? 1 : 0;
-      if (positives == 0) {
-        ++unlabelled;
-        std::cerr << "tandem calibrate-color: " << in.path << ": no balls (" << source
-                  << " labels), frame skipped\n";
-        continue;
-      }
-      ++used;
-      // One sample per 2x2 cell, as the detector sees it.
-      const int cw = frame.width / 2, ch = frame.height / 2;
-      const vision::ImageView view = frame.view();
-      for (int qy = 0; qy < ch; ++qy) {
-        for (int qx = 0; qx < cw; ++qx) {
-          const double px = 2 * qx + 0.5, py = 2 * qy + 0.5;
-          bool pos = false, neutral = false;
-          for (const auto& b : balls) {
-            const double d = std::hypot(px - b.x, py - b.y);
-            if (b.positive && d <= a.inner * b.r - 1.0) pos = true;
-            if (d < a.outer * b.r + 3.0) neutral = true;
-          }
-          if (!pos && neutral) continue;
-          int r, g, bl;
-          if (vision::is_bayer(frame.format)) {
-            int sum[3] = {0, 0, 0};
-            for (int dy = 0; dy < 2; ++dy) {
-              for (int dx = 0; dx < 2; ++dx) {
-                sum[vision::bayer_channel(frame.format, dx, dy)] +=
-                    view.data[size_t(2 * qy + dy) * size_t(view.stride) + size_t(2 * qx + dx)];
-              }
-            }
-            r = sum[0];
-            g = sum[1] / 2;
-            bl = sum[2];
-          } else {
-            const uint8_t* c = view.data + size_t(2 * qy) * size_t(view.stride) + size_t(4 * qx);
-            const uint8_t* d = c + view.stride;
-            const vision::Rgb rgb = vision::yuv_to_rgb(
-                {(c[0] + c[2] + d[0] + d[2]) / 4.0, (c[1] + d[1]) / 2.0, (c[3] + d[3]) / 2.0});
-            auto q = [](double x) { return int(std::lround(std::clamp(x, 0.0, 255.0))); };
-            r = q(rgb.r);
-            g = q(rgb.g);
-            bl = q(rgb.b);
-          }
-          hist.add(r, g, bl, pos);
-        }
-      }
-    }
-    if (used == 0) throw Failure("no usable frames: nothing to calibrate from");
-    vision::CalibrationReport rep;
-    vision::ColorLut lut = vision::lut_from_histogram(hist, a.opt, &rep);
-    if (a.union_model) {
-      for (int i = 0; i < vision::ColorLut::kSize; ++i)
-        if (model_lut[i]) lut.set(i, true);
-    }
-    const std::vector<uint8_t> bytes = vision::encode_lut(lut);
-    std::ofstream out(a.out, std::ios::binary);
-    if (!out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()))) {
-      throw Failure(a.out + ": cannot write");
-    }
-    std::cout << a.out << ": " << lut.count() << " of " << vision::ColorLut::kSize
-              << " bins marked, from " << used << " frames (" << hist.positives << " positive, "
-              << hist.negatives << " negative cell samples); " << rep.accepted_bins
-              << " bins from samples, " << rep.grown_bins << " grown, " << rep.rejected_bins
-              << " rejected; covers " << 100.0 * rep.positive_coverage << " % of positives, "
-              << 100.0 * rep.negative_leak << " % of negatives\n";
-    if (unlabelled > 0) {
-      std::cerr << "tandem calibrate-color: " << unlabelled
-                << " frames without balls were skipped\n";
-    }
-    if (failed > 0) {
-      std::cerr << "tandem calibrate-color: " << failed << " inputs could not be used\n";
-      ctx.exit_code = 1;
-    }
-  });
+  v->callback([&ctx] { calibrate(a, ctx); });
 }
 
 }  // namespace tandem::cli

@@ -16,7 +16,7 @@ namespace tandem::cli {
 namespace {
 std::vector<uint8_t> read_binary(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Failure(path + ": cannot read", 2);
+  if (!in) throw Failure(path + ": cannot read", Exit::Usage);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
@@ -26,11 +26,11 @@ void step(const std::string& s) {
 
 void run(const deploy::DeployOptions& o, bool serial_given) {
   if (!proxy::is_ipv4_literal(o.drone))
-    throw Failure("--drone '" + o.drone + "' is not a numeric IPv4 address", 2);
+    throw Failure("--drone '" + o.drone + "' is not a numeric IPv4 address", Exit::Usage);
   std::vector<std::vector<uint8_t>> files;
   for (const auto& b : o.binaries) {
     files.push_back(read_binary(b));
-    if (files.back().empty()) throw Failure(b + ": empty file", 2);
+    if (files.back().empty()) throw Failure(b + ": empty file", Exit::Usage);
   }
   const bool default_boot = o.boot_script == deploy::DeployOptions{}.boot_script;
   const std::string target = o.drone + " (FTP " + std::to_string(o.ftp_port) + ", telnet " +
@@ -115,7 +115,7 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
     shell.close();
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const Failure*>(&e)) throw;
-    throw Failure(e.what(), 1);
+    throw Failure(e.what(), Exit::Failed);
   }
 }
 }  // namespace

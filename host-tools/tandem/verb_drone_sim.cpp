@@ -57,7 +57,8 @@ int bind_udp(const in_addr& addr, uint16_t port, uint16_t* bound) {
   a.sin_addr = addr;
   a.sin_port = htons(port);
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
-    throw Failure("cannot bind UDP port " + std::to_string(port) + ": " + std::strerror(errno), 2);
+    throw Failure("cannot bind UDP port " + std::to_string(port) + ": " + std::strerror(errno),
+                  Exit::Usage);
   socklen_t len = sizeof a;
   ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
   *bound = ntohs(a.sin_port);
@@ -75,127 +76,173 @@ struct Options {
   bool quiet = false;
 };
 
-void run(const Options& o) {
-  in_addr addr{};
-  if (::inet_pton(AF_INET, o.address.c_str(), &addr) != 1)
-    throw Failure("--address '" + o.address + "' is not a numeric IPv4 address", 2);
-  if (!(o.speed > 0) || o.speed > 100) throw Failure("--speed must be in (0, 100]", 2);
-  sim::EmulatorConfig config;
-  config.seed = o.seed;
-  config.drone_version = o.drone_version;
-  sim::DroneEmulator emu(config);
-
-  std::ofstream log;
-  if (!o.log_path.empty()) {
-    log.open(o.log_path);
-    if (!log) throw Failure(o.log_path + ": cannot write", 2);
-    log << "t_s,phase,x_m,y_m,altitude_m,vx_m_s,vy_m_s,vz_up_m_s,roll_rad,pitch_rad,yaw_rad,"
-           "yaw_rate_rad_s,battery_pct,state_bits\n"
-        << std::fixed;
+// The emulator behind its two sockets, stepped by the scaled monotonic clock.
+class Server {
+ public:
+  Server(const Options& o, const in_addr& addr) : o_(o), emu_(config(o)) {
+    open_log();
+    uint16_t nav_port = 0, at_port = 0;
+    nav_ = bind_udp(addr, static_cast<uint16_t>(o.navdata_port), &nav_port);
+    at_ = bind_udp(addr, static_cast<uint16_t>(o.at_port), &at_port);
+    phase_ = emu_.model().truth().phase;
+    // The first line is machine-readable: tests start the emulator on port 0 and read it.
+    std::cerr << "tandem drone-sim: listening " << o.address << " navdata " << nav_port << " at "
+              << at_port << " (AR.Drone " << o.drone_version << ".0, seed " << o.seed << ", speed "
+              << o.speed << "x)" << std::endl;
   }
-  uint16_t nav_port = 0, at_port = 0;
-  const int nav = bind_udp(addr, static_cast<uint16_t>(o.navdata_port), &nav_port);
-  const int at = bind_udp(addr, static_cast<uint16_t>(o.at_port), &at_port);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  // The first line is machine-readable: tests start the emulator on port 0 and read it.
-  std::cerr << "tandem drone-sim: listening " << o.address << " navdata " << nav_port << " at "
-            << at_port << " (AR.Drone " << o.drone_version << ".0, seed " << o.seed << ", speed "
-            << o.speed << "x)" << std::endl;
+  ~Server() {
+    ::close(nav_);
+    ::close(at_);
+  }
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
 
-  using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  auto sim_now = [&] {
-    return std::chrono::duration<double>(clock::now() - start).count() * o.speed;
-  };
-  sockaddr_in client{};
-  bool have_client = false;
-  std::vector<std::vector<uint8_t>> out;
-  uint8_t buf[65536];
-  double next_log = 0;
-  sim::FlightPhase phase = emu.model().truth().phase;
-  uint32_t com_lost_events = 0;
-
-  auto flush = [&] {
-    for (const auto& p : out)
-      if (have_client)
-        ::sendto(nav, p.data(), p.size(), 0, reinterpret_cast<const sockaddr*>(&client),
-                 sizeof client);
-    out.clear();
-  };
-
-  while (!g_stop) {
-    const double now = sim_now();
-    if (o.duration_s > 0 && now / o.speed >= o.duration_s) break;
-    emu.advance(now, &out);
-    flush();
-    const auto& s = emu.model().truth();
-    if (log.is_open()) {
-      while (next_log <= now) {
-        log << std::setprecision(3) << emu.time_s() << ',' << phase_name(s.phase) << ','
-            << std::setprecision(4) << s.x_m << ',' << s.y_m << ',' << s.altitude_m << ','
-            << s.vx_m_s << ',' << s.vy_m_s << ',' << s.vz_up_m_s << ',' << s.roll_rad << ','
-            << s.pitch_rad << ',' << s.yaw_rad << ',' << s.yaw_rate_rad_s << ','
-            << std::setprecision(2) << emu.model().battery_pct() << ',' << emu.last_state() << '\n';
-        next_log += 0.02;
-      }
+  void serve() {
+    while (!g_stop) {
+      const double now = sim_now();
+      if (o_.duration_s > 0 && now / o_.speed >= o_.duration_s) break;
+      advance(now);
+      log_state(now);
+      report_events(now);
+      const double next = std::min(emu_.next_navdata_s(), now + 0.02 * o_.speed);
+      const int timeout_ms =
+          std::max(0, static_cast<int>(std::ceil((next - sim_now()) / o_.speed * 1000)));
+      pollfd fds[2] = {{nav_, POLLIN, 0}, {at_, POLLIN, 0}};
+      if (::poll(fds, 2, timeout_ms) < 0 && errno != EINTR)
+        throw Failure(std::string("poll: ") + std::strerror(errno));
+      if (fds[0].revents & POLLIN) receive_navdata_requests();
+      if (fds[1].revents & POLLIN) receive_at_commands();
     }
-    if (!o.quiet && s.phase != phase) {
+  }
+
+  void report_stats() const {
+    const auto& st = emu_.stats();
+    std::cerr << "tandem drone-sim: stopped after " << std::setprecision(1) << std::fixed
+              << emu_.time_s() << " s: " << st.commands << " AT commands (" << st.seq_rejected
+              << " out of sequence, " << st.malformed << " malformed, " << st.config_ignored
+              << " CONFIG without CONFIG_IDS), " << st.navdata_sent << " navdata packets, "
+              << st.wakeups << " wake-ups" << std::endl;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  static sim::EmulatorConfig config(const Options& o) {
+    sim::EmulatorConfig c;
+    c.seed = o.seed;
+    c.drone_version = o.drone_version;
+    return c;
+  }
+
+  double sim_now() const {
+    return std::chrono::duration<double>(Clock::now() - start_).count() * o_.speed;
+  }
+
+  void open_log() {
+    if (o_.log_path.empty()) return;
+    log_.open(o_.log_path);
+    if (!log_) throw Failure(o_.log_path + ": cannot write", Exit::Usage);
+    log_ << "t_s,phase,x_m,y_m,altitude_m,vx_m_s,vy_m_s,vz_up_m_s,roll_rad,pitch_rad,yaw_rad,"
+            "yaw_rate_rad_s,battery_pct,state_bits\n"
+         << std::fixed;
+  }
+
+  // Runs the emulator up to `t` and sends the navdata it produced to the client.
+  void advance(double t) {
+    emu_.advance(t, &out_);
+    for (const auto& p : out_)
+      if (have_client_)
+        ::sendto(nav_, p.data(), p.size(), 0, reinterpret_cast<const sockaddr*>(&client_),
+                 sizeof client_);
+    out_.clear();
+  }
+
+  // One CSV row per 20 ms of simulated time.
+  void log_state(double now) {
+    if (!log_.is_open()) return;
+    const auto& s = emu_.model().truth();
+    while (next_log_ <= now) {
+      log_ << std::setprecision(3) << emu_.time_s() << ',' << phase_name(s.phase) << ','
+           << std::setprecision(4) << s.x_m << ',' << s.y_m << ',' << s.altitude_m << ','
+           << s.vx_m_s << ',' << s.vy_m_s << ',' << s.vz_up_m_s << ',' << s.roll_rad << ','
+           << s.pitch_rad << ',' << s.yaw_rad << ',' << s.yaw_rate_rad_s << ','
+           << std::setprecision(2) << emu_.model().battery_pct() << ',' << emu_.last_state()
+           << '\n';
+      next_log_ += 0.02;
+    }
+  }
+
+  // Flight-phase changes and command-link losses, on stderr unless --quiet.
+  void report_events(double now) {
+    if (o_.quiet) return;
+    const auto& s = emu_.model().truth();
+    if (s.phase != phase_) {
       std::cerr << "tandem drone-sim: [" << std::setprecision(3) << std::fixed << now << "] "
-                << phase_name(phase) << " -> " << phase_name(s.phase) << std::endl;
-      phase = s.phase;
+                << phase_name(phase_) << " -> " << phase_name(s.phase) << std::endl;
+      phase_ = s.phase;
     }
-    if (!o.quiet && emu.stats().com_lost_events != com_lost_events) {
-      com_lost_events = emu.stats().com_lost_events;
+    if (emu_.stats().com_lost_events != com_lost_events_) {
+      com_lost_events_ = emu_.stats().com_lost_events;
       std::cerr << "tandem drone-sim: [" << now << "] no AT command for 2 s: com lost, landing"
                 << std::endl;
     }
+  }
 
-    const double next = std::min(emu.next_navdata_s(), now + 0.02 * o.speed);
-    const int timeout_ms =
-        std::max(0, static_cast<int>(std::ceil((next - sim_now()) / o.speed * 1000)));
-    pollfd fds[2] = {{nav, POLLIN, 0}, {at, POLLIN, 0}};
-    if (::poll(fds, 2, timeout_ms) < 0 && errno != EINTR)
-      throw Failure(std::string("poll: ") + std::strerror(errno));
-    if (fds[0].revents & POLLIN) {
-      sockaddr_in from{};
-      socklen_t len = sizeof from;
-      ssize_t n;
-      while ((n = ::recvfrom(nav, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len)) >=
-             0) {
-        const double t = sim_now();
-        emu.advance(t, &out);
-        flush();
-        if (!o.quiet && (!have_client || from.sin_port != client.sin_port ||
-                         from.sin_addr.s_addr != client.sin_addr.s_addr || !emu.streaming()))
-          std::cerr << "tandem drone-sim: [" << std::setprecision(3) << std::fixed << t
-                    << "] navdata to " << inet_ntoa(from.sin_addr) << ":" << ntohs(from.sin_port)
-                    << std::endl;
-        client = from;
-        have_client = true;
-        emu.on_navdata_request(t, buf, static_cast<size_t>(n));
-        len = sizeof from;
-      }
-    }
-    if (fds[1].revents & POLLIN) {
-      ssize_t n;
-      while ((n = ::recv(at, buf, sizeof buf, 0)) >= 0) {
-        const double t = sim_now();
-        emu.advance(t, &out);
-        flush();
-        emu.on_at_datagram(
-            t, std::string_view(reinterpret_cast<const char*>(buf), static_cast<size_t>(n)));
-      }
+  // Navdata port: whoever writes to it becomes the client.
+  void receive_navdata_requests() {
+    sockaddr_in from{};
+    socklen_t len = sizeof from;
+    ssize_t n;
+    while ((n = ::recvfrom(nav_, buf_, sizeof buf_, 0, reinterpret_cast<sockaddr*>(&from), &len)) >=
+           0) {
+      const double t = sim_now();
+      advance(t);
+      if (!o_.quiet && (!have_client_ || from.sin_port != client_.sin_port ||
+                        from.sin_addr.s_addr != client_.sin_addr.s_addr || !emu_.streaming()))
+        std::cerr << "tandem drone-sim: [" << std::setprecision(3) << std::fixed << t
+                  << "] navdata to " << inet_ntoa(from.sin_addr) << ":" << ntohs(from.sin_port)
+                  << std::endl;
+      client_ = from;
+      have_client_ = true;
+      emu_.on_navdata_request(t, buf_, static_cast<size_t>(n));
+      len = sizeof from;
     }
   }
-  ::close(nav);
-  ::close(at);
-  const auto& st = emu.stats();
-  std::cerr << "tandem drone-sim: stopped after " << std::setprecision(1) << std::fixed
-            << emu.time_s() << " s: " << st.commands << " AT commands (" << st.seq_rejected
-            << " out of sequence, " << st.malformed << " malformed, " << st.config_ignored
-            << " CONFIG without CONFIG_IDS), " << st.navdata_sent << " navdata packets, "
-            << st.wakeups << " wake-ups" << std::endl;
+
+  void receive_at_commands() {
+    ssize_t n;
+    while ((n = ::recv(at_, buf_, sizeof buf_, 0)) >= 0) {
+      const double t = sim_now();
+      advance(t);
+      emu_.on_at_datagram(
+          t, std::string_view(reinterpret_cast<const char*>(buf_), static_cast<size_t>(n)));
+    }
+  }
+
+  const Options& o_;
+  sim::DroneEmulator emu_;
+  std::ofstream log_;
+  int nav_ = -1, at_ = -1;
+  const Clock::time_point start_ = Clock::now();
+  sockaddr_in client_{};
+  bool have_client_ = false;
+  std::vector<std::vector<uint8_t>> out_;
+  uint8_t buf_[65536];
+  double next_log_ = 0;
+  sim::FlightPhase phase_;
+  uint32_t com_lost_events_ = 0;
+};
+
+void run(const Options& o) {
+  in_addr addr{};
+  if (::inet_pton(AF_INET, o.address.c_str(), &addr) != 1)
+    throw Failure("--address '" + o.address + "' is not a numeric IPv4 address", Exit::Usage);
+  if (!(o.speed > 0) || o.speed > 100) throw Failure("--speed must be in (0, 100]", Exit::Usage);
+  Server server(o, addr);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  server.serve();
+  server.report_stats();
 }
 
 }  // namespace

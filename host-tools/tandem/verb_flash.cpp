@@ -34,14 +34,14 @@ void add_flash(CLI::App& app, Context& ctx) {
       std::cout << flash::shell_line(argv) << "\n";
       return;
     }
-    if (auto why = flash::check_hex(o)) throw Failure(*why, 2);
-    if (auto why = flash::check_port(o)) throw Failure(*why, 2);
+    if (auto why = flash::check_hex(o)) throw Failure(*why, Exit::Usage);
+    if (auto why = flash::check_port(o)) throw Failure(*why, Exit::Usage);
     std::cerr << "+ " << flash::shell_line(argv) << "\n";
     std::string error;
     const int rc = flash::run(argv, &error);
-    if (rc < 0) throw Failure(error + " (install avrdude, or give --avrdude)", 2);
-    if (rc != 0) throw Failure("avrdude failed (exit " + std::to_string(rc) + ")", rc);
-    ctx.exit_code = 0;
+    if (rc < 0) throw Failure(error + " (install avrdude, or give --avrdude)", Exit::Usage);
+    if (rc != 0) throw Failure("avrdude failed (exit " + std::to_string(rc) + ")");
+    ctx.exit_code = Exit::Ok;
   });
 }
 

@@ -74,10 +74,10 @@ void add_monitor(CLI::App& app, Context& ctx) {
         }
       }
     } catch (const std::runtime_error& e) {
-      throw Failure(e.what(), 1);
+      throw Failure(e.what(), Exit::Failed);
     }
     std::cout << "# " << counters(rx) << std::endl;
-    ctx.exit_code = 0;
+    ctx.exit_code = Exit::Ok;
   });
 }
 

@@ -51,7 +51,7 @@ void add_navdump(CLI::App& app, Context& ctx) {
       }
     }
     std::cout.flush();
-    ctx.exit_code = bad ? 1 : 0;
+    ctx.exit_code = bad ? Exit::Failed : Exit::Ok;
   });
 }
 

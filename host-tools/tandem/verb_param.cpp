@@ -37,7 +37,7 @@ struct Session {
     try {
       link = std::make_unique<leader_tools::SerialLink>(o.port, o.baud);
     } catch (const std::exception& e) {
-      throw Failure(e.what(), 2);
+      throw Failure(e.what(), Exit::Usage);
     }
     client = std::make_unique<leader_tools::ParamClient>(*link, o.timeout_ms);
   }
@@ -62,7 +62,8 @@ const char* status_text(msg::ParamStatus s) {
 uint8_t index_of(const std::string& name) {
   const int i = leader_tools::resolve_param(name);
   if (i < 0)
-    throw Failure("no parameter '" + name + "' (tandem param list, or docs/firmware.md)", 2);
+    throw Failure("no parameter '" + name + "' (tandem param list, or docs/firmware.md)",
+                  Exit::Usage);
   return static_cast<uint8_t>(i);
 }
 
@@ -73,7 +74,7 @@ void check_table(const msg::ParamValue& v) {
     << std::hex << v.table_crc << ") is not this tool's (" << std::dec
     << static_cast<int>(leader::kParamCount) << ", 0x" << std::hex << leader::kParamTableCrc
     << "): build tandem and the firmware from the same source";
-  throw Failure(m.str(), 3);
+  throw Failure(m.str(), Exit::Incompatible);
 }
 
 void print(const msg::ParamValue& v) {
@@ -135,9 +136,9 @@ void add_param(CLI::App& app, Context& ctx) {
     check_table(v);
     print(v);
     if (v.status != msg::ParamStatus::Ok)
-      throw Failure(std::string("refused: ") + status_text(v.status), 1);
+      throw Failure(std::string("refused: ") + status_text(v.status), Exit::Failed);
     if (set_save && s.client->control(msg::MissionAction::SaveParams) != msg::AckStatus::Ok)
-      throw Failure("saving refused (only on the ground)", 1);
+      throw Failure("saving refused (only on the ground)", Exit::Failed);
   });
 
   auto* save =
@@ -146,7 +147,7 @@ void add_param(CLI::App& app, Context& ctx) {
   save->callback([] {
     Session s(link);
     if (s.client->control(msg::MissionAction::SaveParams) != msg::AckStatus::Ok)
-      throw Failure("saving refused (only on the ground)", 1);
+      throw Failure("saving refused (only on the ground)", Exit::Failed);
   });
 
   auto* reset = verb->add_subcommand(
@@ -155,7 +156,7 @@ void add_param(CLI::App& app, Context& ctx) {
   reset->callback([] {
     Session s(link);
     if (s.client->control(msg::MissionAction::ResetParams) != msg::AckStatus::Ok)
-      throw Failure("reset refused (only on the ground)", 1);
+      throw Failure("reset refused (only on the ground)", Exit::Failed);
   });
 }
 

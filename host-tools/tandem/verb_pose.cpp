@@ -25,7 +25,7 @@ namespace tandem::cli {
 
 namespace {
 
-constexpr int kUsageError = 2;
+constexpr Exit kUsageError = Exit::Usage;
 constexpr double kDeg = 180.0 / M_PI;
 
 struct PoseArgs {
@@ -137,16 +137,16 @@ void add_pose(CLI::App& app, Context& ctx) {
       // The detector's sub-pixel centre estimates the silhouette's area centroid; the
       // estimator models the ball-centre bias for the kind of centre it is given.
       if (a.centre == "subpixel") {
-        pcfg.blob_centre = pose::BlobCentre::kCentroid;
+        pcfg.blob_centre = pose::BlobCentre::Centroid;
       } else if (a.centre == "bbox") {
-        pcfg.blob_centre = pose::BlobCentre::kBoundingBox;
+        pcfg.blob_centre = pose::BlobCentre::BoundingBox;
       } else {
         throw Failure("--centre: expected subpixel or bbox, got '" + a.centre + "'");
       }
       if (a.solver == "inscribed-angle") {
-        pcfg.solver = pose::P3PSolver::kInscribedAngle;
+        pcfg.solver = pose::P3PSolver::InscribedAngle;
       } else if (a.solver == "lambda-twist") {
-        pcfg.solver = pose::P3PSolver::kLambdaTwist;
+        pcfg.solver = pose::P3PSolver::LambdaTwist;
       } else {
         throw Failure("--solver: expected inscribed-angle or lambda-twist, got '" + a.solver + "'");
       }
@@ -179,14 +179,14 @@ void add_pose(CLI::App& app, Context& ctx) {
       const auto t1 = clock::now();
       prev_detection = d;
       // Three markers (detector ok or ambiguous): the estimator runs.
-      const bool solved = d.count == 3 && d.status != vision::DetectionStatus::invalid_frame;
+      const bool solved = d.count == 3 && d.status != vision::DetectionStatus::InvalidFrame;
       pose::PoseEstimate est;
       const bool had_history = history.has_value();
       if (solved) {
         pose::PoseInput in;
         for (int i = 0; i < 3; ++i) {
           const vision::Marker& m = d.markers[size_t(i)];
-          in.markers[size_t(i)].centre_px = pcfg.blob_centre == pose::BlobCentre::kCentroid
+          in.markers[size_t(i)].centre_px = pcfg.blob_centre == pose::BlobCentre::Centroid
                                                 ? Eigen::Vector2d(m.x_px, m.y_px)
                                                 : Eigen::Vector2d(m.bbox_x_px, m.bbox_y_px);
           in.markers[size_t(i)].radius_px = m.radius_px;
@@ -206,10 +206,10 @@ void add_pose(CLI::App& app, Context& ctx) {
       if (!solved) {
         status = vision::to_string(d.status);
         reason = "detector: " + std::to_string(d.count) + " of 3 markers";
-      } else if (d.status == vision::DetectionStatus::ambiguous) {
+      } else if (d.status == vision::DetectionStatus::Ambiguous) {
         status = "ambiguous";
         reason = "detector: another round region could stand in for a ball";
-        if (est.status != pose::PoseStatus::kOk) {
+        if (est.status != pose::PoseStatus::Ok) {
           reason += std::string("; pose: ") + std::string(pose::to_string(est.status)) +
                     (*est.reason ? std::string(", ") + est.reason : "");
         }

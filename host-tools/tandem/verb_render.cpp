@@ -90,12 +90,12 @@ void add_render(CLI::App& app, Context& ctx) {
     vision::PixelFormat fmt;
     if (!vision::parse_pixel_format(a.format, &fmt)) {
       throw Failure("--format: unknown format '" + a.format + "' (RGGB, GRBG, GBRG, BGGR, YUYV)",
-                    2);
+                    Exit::Usage);
     }
     if (!(a.exposure_ms >= 0) || !(a.psf_px >= 0) || !(a.read_noise_dn >= 0) ||
         !(a.brightness > 0)) {
       throw Failure("--exposure-ms, --psf-px and --read-noise-dn must be >= 0, --brightness > 0",
-                    2);
+                    Exit::Usage);
     }
     s.sensor.format = fmt;
     s.sensor.exposure_s = a.exposure_ms * 1e-3;
@@ -160,7 +160,7 @@ void add_render(CLI::App& app, Context& ctx) {
       throw Failure(truth_path + ": cannot write");
     std::cout << a.out << ": " << w << "x" << h << " " << vision::to_string(fmt) << ", "
               << truth.visible_balls() << " balls visible, truth in " << truth_path << "\n";
-    ctx.exit_code = 0;
+    ctx.exit_code = Exit::Ok;
   });
 }
 

@@ -44,10 +44,10 @@ void add_send(CLI::App& app, Context&) {
     try {
       c = serial::make_command(action, roll, pitch, gaz, yaw);
     } catch (const std::exception& e) {
-      throw Failure(e.what(), 2);
+      throw Failure(e.what(), Exit::Usage);
     }
     if (action != "move" && (roll != 0 || pitch != 0 || gaz != 0 || yaw != 0))
-      throw Failure("--roll/--pitch/--gaz/--yaw only apply to move", 2);
+      throw Failure("--roll/--pitch/--gaz/--yaw only apply to move", Exit::Usage);
     try {
       serial::SerialPort port(device, baud);
       Sender sender;
@@ -68,7 +68,7 @@ void add_send(CLI::App& app, Context&) {
       port.drain();
       std::cout << "sent " << sent << " x " << text << " to " << device << "\n";
     } catch (const std::runtime_error& e) {
-      throw Failure(e.what(), 1);
+      throw Failure(e.what(), Exit::Failed);
     }
   });
 }

@@ -25,7 +25,7 @@ vision::SubpixelMethod parse_subpixel_option(const std::string& text);
 // A YAML file through one of the follower's parsers (parse(text, source), which throw
 // std::runtime_error starting with the file name); failures are usage errors (exit 2).
 template <class Parse>
-auto load_yaml_file(const std::string& path, Parse parse, int exit_code = 2) {
+auto load_yaml_file(const std::string& path, Parse parse, Exit exit_code = Exit::Usage) {
   std::string text;
   try {
     text = read_text_file(path);

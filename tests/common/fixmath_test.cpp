@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "tandem/fixmath.hpp"
@@ -11,7 +12,7 @@
 using namespace tandem;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 struct Err {
   double max = 0, sum = 0;
   long n = 0;

@@ -3,6 +3,7 @@
 // sensor noise, determinism per seed; and its conversion into NavState.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "tandem/ardrone/navstate_conversion.hpp"
 #include "tandem/sim/drone_model.hpp"
@@ -12,7 +13,7 @@ using sim::DroneModel;
 using sim::FlightPhase;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 void run(DroneModel& d, double seconds, double dt = 0.005) {
   for (double t = 0; t < seconds; t += dt)

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <numbers>
 #include <random>
 #include <string>
 #include <utility>
@@ -33,7 +34,7 @@ using Values = std::initializer_list<std::pair<ParamId, int>>;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kTrackEstimateMm = 80, kTrackTrueMm = 100, kYawMrad = 80;
 
 RigOptions options(double hz = 15, const char* elf = TANDEM_LEADER_ELF) {

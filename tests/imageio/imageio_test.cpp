@@ -93,11 +93,11 @@ TEST_CASE("load_frame: formats, Bayer phase from the file, size checks", "[image
   const auto px = ramp(8 * 6);
   write_pgm(tmp("p.pgm"), px.data(), 8, 6, {"tandem render bayer=BGGR seed=1"});
   Frame f = load_frame(tmp("p.pgm"), o);
-  CHECK(f.format == vision::PixelFormat::bayer_bggr);
+  CHECK(f.format == vision::PixelFormat::BayerBggr);
   CHECK(f.bytes == px);
   CHECK(f.view().stride == 8);
-  o.bayer = vision::PixelFormat::bayer_grbg;  // the option wins over the comment
-  CHECK(load_frame(tmp("p.pgm"), o).format == vision::PixelFormat::bayer_grbg);
+  o.bayer = vision::PixelFormat::BayerGrbg;  // the option wins over the comment
+  CHECK(load_frame(tmp("p.pgm"), o).format == vision::PixelFormat::BayerGrbg);
   o.bayer.reset();
   // A colour PNG is re-mosaicked: RGGB keeps R at (0,0), G at (1,0), B at (1,1).
   std::vector<uint8_t> rgb(8 * 6 * 3);
@@ -108,7 +108,7 @@ TEST_CASE("load_frame: formats, Bayer phase from the file, size checks", "[image
   }
   write_png(tmp("c.png"), rgb.data(), 8, 6, 3);
   f = load_frame(tmp("c.png"), o);
-  CHECK(f.format == vision::PixelFormat::bayer_rggb);
+  CHECK(f.format == vision::PixelFormat::BayerRggb);
   CHECK(f.bytes[0] == 200);
   CHECK(f.bytes[1] == 100);
   CHECK(f.bytes[8 + 1] == 50);
@@ -116,7 +116,7 @@ TEST_CASE("load_frame: formats, Bayer phase from the file, size checks", "[image
   const auto y = ramp(8 * 6 * 2);
   write_raw(tmp("y.yuyv"), y.data(), y.size());
   f = load_frame(tmp("y.yuyv"), o);
-  CHECK(f.format == vision::PixelFormat::yuyv);
+  CHECK(f.format == vision::PixelFormat::Yuyv);
   CHECK(f.view().stride == 16);
   // Errors name the file.
   o.width = 640;
@@ -142,8 +142,8 @@ TEST_CASE("conversions: demosaic of a flat colour, YUYV round trip", "[imageio]"
     rgb[i + 1] = 90;
     rgb[i + 2] = 30;
   }
-  for (auto phase : {vision::PixelFormat::bayer_rggb, vision::PixelFormat::bayer_grbg,
-                     vision::PixelFormat::bayer_gbrg, vision::PixelFormat::bayer_bggr}) {
+  for (auto phase : {vision::PixelFormat::BayerRggb, vision::PixelFormat::BayerGrbg,
+                     vision::PixelFormat::BayerGbrg, vision::PixelFormat::BayerBggr}) {
     CHECK(demosaic(mosaic(rgb.data(), w, h, phase).data(), w, h, phase) == rgb);
   }
   const auto back = yuyv_to_rgb(rgb_to_yuyv(rgb.data(), w, h).data(), w, h);

@@ -3,6 +3,7 @@
 // angle yaw, altitude hold, feed-forward, and the output clamps.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "tandem/leader/angles.hpp"
 #include "tandem/leader/controller.hpp"
@@ -13,7 +14,7 @@ using namespace tandem::leader;
 using test::params;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 Setpoint setpoint(double x_mm, double y_mm, int alt_mm = 1000, double yaw_rad = 0) {
   Setpoint s;
@@ -38,9 +39,9 @@ ControlOutput control(const Setpoint& s, const Estimate& e, const Params& p) {
 }  // namespace
 
 TEST_CASE("controller: position error -> tilt towards the setpoint, at any yaw", "[controller]") {
-  const Params p = params({{ParamId::PosKp, 1000},
-                           {ParamId::PosKd, 0},
-                           {ParamId::FfDrag, 0},
+  const Params p = params({{ParamId::PosKpMmS2PerM, 1000},
+                           {ParamId::PosKdMmS2PerMS, 0},
+                           {ParamId::FfDragMmS2PerMS, 0},
                            {ParamId::TiltLimitPct, 100}});
   // 0.5 m error * 1/s^2 = 500 mm/s^2; full tilt is g * 0.209 rad = 2049 mm/s^2.
   const double k = 500.0 / (9807.0 * 209 / 1000);
@@ -67,9 +68,9 @@ TEST_CASE("controller: position error -> tilt towards the setpoint, at any yaw",
 }
 
 TEST_CASE("controller: velocity and acceleration feed-forward, damping", "[controller]") {
-  const Params p = params({{ParamId::PosKp, 0},
-                           {ParamId::PosKd, 2000},
-                           {ParamId::FfDrag, 500},
+  const Params p = params({{ParamId::PosKpMmS2PerM, 0},
+                           {ParamId::PosKdMmS2PerMS, 2000},
+                           {ParamId::FfDragMmS2PerMS, 500},
                            {ParamId::TiltLimitPct, 100}});
   const double full = 9807.0 * 209 / 1000;
   Setpoint s = setpoint(0, 0);
@@ -103,9 +104,9 @@ TEST_CASE("controller: outputs clamped to the configured limits", "[controller]"
 }
 
 TEST_CASE("controller: yaw takes the shortest turn, altitude hold", "[controller]") {
-  const Params p = params({{ParamId::YawKp, 1000},
+  const Params p = params({{ParamId::YawKpMradSPerRad, 1000},
                            {ParamId::YawLimitPct, 100},
-                           {ParamId::AltKp, 1000},
+                           {ParamId::AltKpMmSPerM, 1000},
                            {ParamId::GazLimitPct, 100}});
   // Setpoint 170 deg, estimate -170 deg: 20 deg counter-clockwise, not 340 clockwise.
   ControlOutput o = control(setpoint(0, 0, 1000, 170 * kPi / 180), at(-170 * kPi / 180), p);

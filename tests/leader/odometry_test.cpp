@@ -4,6 +4,7 @@
 // duplicates, gaps, and reset on mission start.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "tandem/leader/odometry.hpp"
 
@@ -11,7 +12,7 @@ using namespace tandem;
 using namespace tandem::leader;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 msg::NavState nav(uint32_t t_us, double yaw_rad, int vx, int vy, uint16_t seq = 0) {
   msg::NavState n;

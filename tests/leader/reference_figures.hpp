@@ -5,10 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace tandem::leader::reference {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 struct Path {
   double s = 0, v = 0, a = 0;  // mm, mm/s, mm/s^2

@@ -76,17 +76,17 @@ inline void score_pose(const pose::PoseEstimator& estimator, const vision::Detec
   out->pose_us.push_back(
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   switch (est.status) {
-    case pose::PoseStatus::kOk:
+    case pose::PoseStatus::Ok:
       ++out->ok;
       break;
-    case pose::PoseStatus::kAmbiguous:
+    case pose::PoseStatus::Ambiguous:
       ++out->ambiguous;
       break;
-    case pose::PoseStatus::kNoSolution:
+    case pose::PoseStatus::NoSolution:
       ++out->no_solution;
       break;
   }
-  if (est.status != pose::PoseStatus::kOk) {
+  if (est.status != pose::PoseStatus::Ok) {
     previous->reset();
     return;
   }
@@ -108,8 +108,8 @@ inline HoverAccuracy run_hover_accuracy(uint64_t seed, int sequences, int frames
   const auto pattern = geometry::MarkerPattern::paper();
   // The detector's sub-pixel centre estimates the silhouette's area centroid.
   pose::PoseEstimatorConfig sub_cfg, bbox_cfg;
-  sub_cfg.blob_centre = pose::BlobCentre::kCentroid;
-  bbox_cfg.blob_centre = pose::BlobCentre::kBoundingBox;
+  sub_cfg.blob_centre = pose::BlobCentre::Centroid;
+  bbox_cfg.blob_centre = pose::BlobCentre::BoundingBox;
   const pose::PoseEstimator sub_est(options.camera, pattern, options.mount, sub_cfg);
   const pose::PoseEstimator bbox_est(options.camera, pattern, options.mount, bbox_cfg);
   constexpr double kRateHz = 60.0;

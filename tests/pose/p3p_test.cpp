@@ -88,7 +88,7 @@ void report(const char* name, const Tally& t) {
 TEST_CASE("P3P on 10^6 noise-free operating-range poses: truth found, exact, unique",
           "[pose][p3p]") {
   synthetic::SceneGenerator gen(kCamera, kPattern, kMount, synthetic::OperatingRange{}, 20240501);
-  const P3PSolver solvers[] = {P3PSolver::kInscribedAngle, P3PSolver::kLambdaTwist};
+  const P3PSolver solvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist};
   Tally tallies[2];
   for (int c = 0; c < 1000000; ++c) {
     const synthetic::Scene s = gen.next();
@@ -132,8 +132,8 @@ TEST_CASE("P3P on generic problems: wide field of view, depths 0.1 to 100", "[po
       p[i] = R.transpose() * (x - t);
     }
     int counts[3];
-    const P3PSolver solvers[] = {P3PSolver::kInscribedAngle, P3PSolver::kLambdaTwist,
-                                 P3PSolver::kInscribedAngleSampled};
+    const P3PSolver solvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist,
+                                 P3PSolver::InscribedAngleSampled};
     for (int k = 0; k < 3; ++k) {
       if (k == 2 && c % 10) continue;  // the sampled search is slow: every tenth case
       P3PSolutions sols;
@@ -165,8 +165,8 @@ TEST_CASE("the sampled reference search finds the same solutions", "[pose][p3p]"
     const synthetic::Scene s = gen.next();
     const P3PBearings b = bearings_of(s);
     P3PSolutions fast, sampled;
-    const int nf = solve_p3p(P3PSolver::kInscribedAngle, b, kPoints, fast);
-    const int ns = solve_p3p(P3PSolver::kInscribedAngleSampled, b, kPoints, sampled);
+    const int nf = solve_p3p(P3PSolver::InscribedAngle, b, kPoints, fast);
+    const int ns = solve_p3p(P3PSolver::InscribedAngleSampled, b, kPoints, sampled);
     bool same = nf == ns;
     for (int k = 0; k < ns && same; ++k) {
       same = closest(fast, nf, sampled[k].R, sampled[k].t).position_m < 1e-9;
@@ -197,7 +197,7 @@ TEST_CASE("symmetric views: the follower straight behind the leader", "[pose][p3
     for (int i = 0; i < 3; ++i)
       b[i] = (R * kPoints[i] + t).normalized();
     for (P3PSolver solver :
-         {P3PSolver::kInscribedAngle, P3PSolver::kLambdaTwist, P3PSolver::kInscribedAngleSampled}) {
+         {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist, P3PSolver::InscribedAngleSampled}) {
       P3PSolutions sols;
       const int n = solve_p3p(solver, b, kPoints, sols);
       INFO(to_string(solver) << " d " << d << " elevation " << elev);
@@ -232,8 +232,8 @@ TEST_CASE("roots next to the feasibility edge are found", "[pose][p3p]") {
     outside += !inside;
     if (edge > 1e-4 * k) continue;
     ++near_edge;
-    const P3PSolver solvers[] = {P3PSolver::kInscribedAngle, P3PSolver::kLambdaTwist,
-                                 P3PSolver::kInscribedAngleSampled};
+    const P3PSolver solvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist,
+                                 P3PSolver::InscribedAngleSampled};
     for (int j = 0; j < 3; ++j) {
       P3PSolutions sols;
       const int n = solve_p3p(solvers[j], b, kPoints, sols);
@@ -298,7 +298,7 @@ TEST_CASE("tracking: Newton from the previous frame's root", "[pose][p3p][tracki
   CHECK(m.position_m < 1e-9);
   // Seeded with the other solution, tracking stays on that solution's branch.
   P3PSolutions all;
-  const int n = solve_p3p(P3PSolver::kInscribedAngle, bearings_of(s), kPoints, all);
+  const int n = solve_p3p(P3PSolver::InscribedAngle, bearings_of(s), kPoints, all);
   REQUIRE(n == 2);
   const int other =
       1 -

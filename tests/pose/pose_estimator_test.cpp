@@ -79,10 +79,10 @@ TEST_CASE("noise-free pixels through the distorted lens: exact pose in both fram
     PoseInput in = centres_of(s);
     std::shuffle(in.markers.begin(), in.markers.end(), gen.rng());  // detector order is arbitrary
     const PoseEstimate e = est.estimate(in);
-    ok += e.status == PoseStatus::kOk;
-    ambiguous += e.status == PoseStatus::kAmbiguous;
-    none += e.status == PoseStatus::kNoSolution;
-    if (e.status != PoseStatus::kOk) continue;
+    ok += e.status == PoseStatus::Ok;
+    ambiguous += e.status == PoseStatus::Ambiguous;
+    none += e.status == PoseStatus::NoSolution;
+    if (e.status != PoseStatus::Ok) continue;
     wrong += wrong_pick(e, s);
     const Eigen::Isometry3d truth_pf =
         s.camera_from_pattern.inverse() * kMount.body_from_camera.inverse();
@@ -131,7 +131,7 @@ TEST_CASE("sphere-bias correction on bounding-box centres of the balls' images",
     }
     const PoseEstimate a = with.estimate(in), b = without.estimate(in);
     const PoseEstimate p = without.estimate(pinhole_corrected);
-    if (a.status != PoseStatus::kOk || b.status != PoseStatus::kOk || p.status != PoseStatus::kOk)
+    if (a.status != PoseStatus::Ok || b.status != PoseStatus::Ok || p.status != PoseStatus::Ok)
       continue;
     const Eigen::Vector3d truth = s.camera_from_pattern.inverse().translation();
     err_with.push_back((a.pose.camera_in_pattern_m - truth).norm());
@@ -176,7 +176,7 @@ TEST_CASE("pixel noise: the paper's hover 1.6 m behind, error scales with the no
         m.centre_px += Eigen::Vector2d(noise(gen.rng()), noise(gen.rng()));
       in.gravity_cam = s.gravity_cam;
       const PoseEstimate e = est.estimate(in);
-      if (e.status != PoseStatus::kOk) {
+      if (e.status != PoseStatus::Ok) {
         ++flagged;
         continue;
       }
@@ -222,7 +222,7 @@ TEST_CASE("ambiguity is flagged, and resolved by the previous pose",
     in.markers[ball].radius_px = 600 * 0.02 / p.norm();
   }
   const PoseEstimate alone = est.estimate(in);
-  CHECK(alone.status == PoseStatus::kAmbiguous);
+  CHECK(alone.status == PoseStatus::Ambiguous);
   CHECK(alone.plausible_poses >= 2);
   CHECK(std::string(alone.reason).find("correspondence") != std::string::npos);
   // All candidates are there for debugging, the truth among them.
@@ -239,7 +239,7 @@ TEST_CASE("ambiguity is flagged, and resolved by the previous pose",
       prev.linear() * Eigen::AngleAxisd(0.017, Eigen::Vector3d::UnitY()).toRotationMatrix();
   in.previous_camera_from_pattern = prev;
   const PoseEstimate tracked = est.estimate(in);
-  CHECK(tracked.status == PoseStatus::kOk);
+  CHECK(tracked.status == PoseStatus::Ok);
   CHECK(tracked.predicted_assignment);
   CHECK((tracked.pose.camera_from_pattern.translation() - truth.translation()).norm() < 1e-9);
   CHECK_FALSE(tracked.continuity_break);
@@ -297,14 +297,14 @@ TEST_CASE("a flight sequence: continuity keeps the right pose through wide azimu
     in.previous_camera_from_pattern = previous;
     in.previous_age_s = (f - last_ok) / 60.0;
     const PoseEstimate e = est.estimate(in);
-    ok += e.status == PoseStatus::kOk;
-    ambiguous += e.status == PoseStatus::kAmbiguous;
-    none += e.status == PoseStatus::kNoSolution;
+    ok += e.status == PoseStatus::Ok;
+    ambiguous += e.status == PoseStatus::Ambiguous;
+    none += e.status == PoseStatus::NoSolution;
     const bool can_decide =
         std::fabs(az) < 29.0 * M_PI / 180 || (previous && in.previous_age_s < 0.1);
     decidable += can_decide;
-    decided += can_decide && e.status == PoseStatus::kOk;
-    if (e.status == PoseStatus::kOk) {
+    decided += can_decide && e.status == PoseStatus::Ok;
+    if (e.status == PoseStatus::Ok) {
       wrong += rotation_deg(e.pose.camera_from_pattern.linear(), truth.linear()) > 30;
       breaks += e.continuity_break;
       previous = e.pose.camera_from_pattern;
@@ -334,12 +334,12 @@ TEST_CASE("tracking mode gives the full search's pose", "[pose][estimator][track
     const synthetic::Scene s = gen.next();
     PoseInput in = centres_of(s);
     const PoseEstimate a = full.estimate(in);
-    if (a.status != PoseStatus::kOk) continue;
+    if (a.status != PoseStatus::Ok) continue;
     ++cases;
     in.previous_camera_from_pattern = a.pose.camera_from_pattern;
     const PoseEstimate b = tracking.estimate(in);
     tracked += b.tracked;
-    same += b.status == PoseStatus::kOk &&
+    same += b.status == PoseStatus::Ok &&
             (b.pose.camera_from_pattern.translation() - a.pose.camera_from_pattern.translation())
                     .norm() < 1e-9;
   }
@@ -352,11 +352,11 @@ TEST_CASE("bad input: no solution with a reason, never a guess", "[pose][estimat
   synthetic::SceneGenerator gen(kCamera, kPattern, kMount, following(), 66);
   const synthetic::Scene s = gen.next();
   PoseInput in = centres_of(s);
-  REQUIRE(est.estimate(in).status == PoseStatus::kOk);
+  REQUIRE(est.estimate(in).status == PoseStatus::Ok);
   SECTION("non-finite centre") {
     in.markers[1].centre_px.x() = NAN;
     const PoseEstimate e = est.estimate(in);
-    CHECK(e.status == PoseStatus::kNoSolution);
+    CHECK(e.status == PoseStatus::NoSolution);
     CHECK(e.selected == -1);
     CHECK(std::string(e.reason).find("undistort") != std::string::npos);
   }
@@ -364,7 +364,7 @@ TEST_CASE("bad input: no solution with a reason, never a guess", "[pose][estimat
     for (auto& m : in.markers)
       m.radius_px *= 3;
     const PoseEstimate e = est.estimate(in);
-    CHECK(e.status == PoseStatus::kNoSolution);
+    CHECK(e.status == PoseStatus::NoSolution);
     CHECK(e.candidate_count > 0);  // solved, then rejected: listed for debugging
     for (int k = 0; k < e.candidate_count; ++k)
       CHECK_FALSE(e.candidates[k].radius_ok);
@@ -376,7 +376,7 @@ TEST_CASE("bad input: no solution with a reason, never a guess", "[pose][estimat
     for (auto& m : in.markers)
       m.radius_px = 0;  // unknown
     const PoseEstimate e = est.estimate(in);
-    CHECK(e.status == PoseStatus::kNoSolution);
+    CHECK(e.status == PoseStatus::NoSolution);
     REQUIRE(e.candidate_count > 0);
     for (int k = 0; k < e.candidate_count; ++k)
       CHECK_FALSE(e.candidates[k].plausibility.in_range);
@@ -405,6 +405,6 @@ TEST_CASE("bad input: no solution with a reason, never a guess", "[pose][estimat
     if (e.selected >= 0)
       CHECK(e.pose.camera_from_pattern.translation() != t.camera_from_pattern.translation());
     tin.gravity_cam.reset();  // without gravity, relative to the follower body: fine
-    CHECK(est.estimate(tin).status == PoseStatus::kOk);
+    CHECK(est.estimate(tin).status == PoseStatus::Ok);
   }
 }

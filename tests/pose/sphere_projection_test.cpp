@@ -54,8 +54,8 @@ TEST_CASE("blob centre through the distorted lens: 32 rays against 20 000", "[po
         Eigen::Vector3d(u(rng), 0.75 * u(rng), 1.0).normalized() * dist(rng);
     Eigen::Vector2d projected;
     REQUIRE(cam.project(centre, &projected));
-    const Eigen::Vector2d bbox = blob_centre_px(cam, centre, 0.02, BlobCentre::kBoundingBox);
-    const Eigen::Vector2d centroid = blob_centre_px(cam, centre, 0.02, BlobCentre::kCentroid);
+    const Eigen::Vector2d bbox = blob_centre_px(cam, centre, 0.02, BlobCentre::BoundingBox);
+    const Eigen::Vector2d centroid = blob_centre_px(cam, centre, 0.02, BlobCentre::Centroid);
     worst_bbox =
         std::max(worst_bbox, (bbox - synthetic::blob_centre_px(cam, centre, 0.02, 20000)).norm());
     worst_centroid = std::max(

@@ -205,7 +205,7 @@ TEST_CASE("sensor: mean and noise of a flat field follow the photon + read noise
   Scene s = bare_scene({0, 0, -1}, {0, 0, -1}, {0, 0, -1});  // balls behind the camera
   s.show_pattern = false;
   render::ClutterObject wall;  // a grey card filling the view
-  wall.shape = render::ClutterShape::rectangle;
+  wall.shape = render::ClutterShape::Rectangle;
   wall.centre_world = {0, 0, 2.0};
   wall.normal_world = {0, 0, -1};
   wall.u_world = {1, 0, 0};
@@ -268,15 +268,15 @@ TEST_CASE("Bayer phases: each mosaic samples the right channel, YUYV is 2 bytes 
   Scene s = bare_scene({0, 0, -1}, {0, 0, -1}, {0, 0, -1});
   s.show_pattern = false;
   render::ClutterObject card;
-  card.shape = render::ClutterShape::rectangle;
+  card.shape = render::ClutterShape::Rectangle;
   card.centre_world = {0, 0, 1.0};
   card.normal_world = {0, 0, -1};
   card.u_world = {1, 0, 0};
   card.size_u_m = card.size_v_m = 3.0;
   card.albedo = {0.9, 0.05, 0.30};  // R bright, G dark, B in between
   s.extra_clutter = {card};
-  for (auto f : {vision::PixelFormat::bayer_rggb, vision::PixelFormat::bayer_grbg,
-                 vision::PixelFormat::bayer_gbrg, vision::PixelFormat::bayer_bggr}) {
+  for (auto f : {vision::PixelFormat::BayerRggb, vision::PixelFormat::BayerGrbg,
+                 vision::PixelFormat::BayerGbrg, vision::PixelFormat::BayerBggr}) {
     s.sensor.format = f;
     const auto frame = Renderer().render(s, nullptr);
     INFO(vision::to_string(f));
@@ -297,7 +297,7 @@ TEST_CASE("Bayer phases: each mosaic samples the right channel, YUYV is 2 bytes 
       }
     }
   }
-  s.sensor.format = vision::PixelFormat::yuyv;
+  s.sensor.format = vision::PixelFormat::Yuyv;
   CHECK(Renderer::frame_bytes(s) == 640u * 480u * 2u);
   const auto yuyv = Renderer().render(s, nullptr);
   CHECK(yuyv.size() == 640u * 480u * 2u);

@@ -227,8 +227,8 @@ void controller(Sink& out) {
     e.yaw = leader::angle_from_mrad(r.range(-3142, 3141));
     e.alt = Millimetres16::from_raw(r.range(0, 3000));
     if (k % 100u == 0) {
-      set(p, ParamId::PosKp, r.range(0, 10000));
-      set(p, ParamId::PosKd, r.range(0, 10000));
+      set(p, ParamId::PosKpMmS2PerM, r.range(0, 10000));
+      set(p, ParamId::PosKdMmS2PerMS, r.range(0, 10000));
       set(p, ParamId::TiltLimitPct, r.range(5, 100));
     }
     const leader::ControlOutput c = leader::control(s, e, leader::control_scale(p));

@@ -44,7 +44,7 @@ TEST_CASE("no heap allocation per frame, full scan or tracking, Bayer or YUYV", 
   const render::HoverSequence seq(5, o);
   for (int k = 0; k < 20; ++k)
     bayer.push_back(r.render(seq.frame(k), nullptr));
-  o.format = vision::PixelFormat::yuyv;
+  o.format = vision::PixelFormat::Yuyv;
   for (uint64_t s = 1; s <= 5; ++s)
     yuyv.push_back(r.render(render::hover_scene(s, o), nullptr));
   vision::Detector det(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
@@ -52,14 +52,14 @@ TEST_CASE("no heap allocation per frame, full scan or tracking, Bayer or YUYV", 
   int found = 0;
   g_counting = true;
   for (const auto& f : bayer) {
-    found += det.detect({f.data(), 640, 480, 640, vision::PixelFormat::bayer_rggb}).count;
+    found += det.detect({f.data(), 640, 480, 640, vision::PixelFormat::BayerRggb}).count;
     const vision::Detection& t =
-        det.track({f.data(), 640, 480, 640, vision::PixelFormat::bayer_rggb}, prev);
+        det.track({f.data(), 640, 480, 640, vision::PixelFormat::BayerRggb}, prev);
     found += t.count;
     prev = t;
   }
   for (const auto& f : yuyv)
-    found += det.detect({f.data(), 640, 480, 1280, vision::PixelFormat::yuyv}).count;
+    found += det.detect({f.data(), 640, 480, 1280, vision::PixelFormat::Yuyv}).count;
   g_counting = false;
   CHECK(g_allocations == 0);
   CHECK(found == 3 * (2 * 20 + 5));  // and it did find the balls meanwhile

@@ -49,7 +49,7 @@ namespace {
 constexpr int kW = 640, kH = 480;
 
 vision::ImageView bayer_view(const std::vector<uint8_t>& f) {
-  return {f.data(), kW, kH, kW, vision::PixelFormat::bayer_rggb};
+  return {f.data(), kW, kH, kW, vision::PixelFormat::BayerRggb};
 }
 
 struct Quantiles {
@@ -279,7 +279,7 @@ int main(int argc, char** argv) {
       ++bn->frames;
       if (!sc.detected) continue;
       ++bn->detected;
-      bn->ambiguous += d.status == vision::DetectionStatus::ambiguous;
+      bn->ambiguous += d.status == vision::DetectionStatus::Ambiguous;
       for (int k = 0; k < 3; ++k) {
         const auto& m = d.markers[size_t(k)];
         bn->sub.add(sc.sub_px[k]);
@@ -353,7 +353,7 @@ int main(int argc, char** argv) {
       const vision::Detection* d = nullptr;
       c_full.push_back(cold_us(frame, [&] { d = &full.detect(bayer_view(frame)); }));
       t_full.push_back(best_of_3_us([&] { d = &full.detect(bayer_view(frame)); }));
-      our_found += d->status == vision::DetectionStatus::ok;
+      our_found += d->status == vision::DetectionStatus::Ok;
       const vision::Detection* tr = nullptr;
       // Tracking: every call starts from the same previous result.
       const vision::Detection start = prev;

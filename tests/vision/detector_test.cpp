@@ -57,19 +57,19 @@ TEST_CASE("all four Bayer phases and YUYV: the same three balls", "[vision]") {
     render::HoverOptions o;
     o.distance_m = d;
     double ref_y[3] = {0, 0, 0};
-    for (auto fmt : {PixelFormat::bayer_rggb, PixelFormat::bayer_grbg, PixelFormat::bayer_gbrg,
-                     PixelFormat::bayer_bggr, PixelFormat::yuyv}) {
+    for (auto fmt : {PixelFormat::BayerRggb, PixelFormat::BayerGrbg, PixelFormat::BayerGbrg,
+                     PixelFormat::BayerBggr, PixelFormat::Yuyv}) {
       o.format = fmt;
       render::GroundTruth t;
       const auto frame = r.render(render::hover_scene(11, o), &t);
       const auto& det_result = det.detect(view(frame, fmt));
       INFO(vision::to_string(fmt) << " at " << d << " m");
-      REQUIRE(det_result.status == DetectionStatus::ok);
+      REQUIRE(det_result.status == DetectionStatus::Ok);
       for (int i = 0; i < 3; ++i) {
         const auto& m = det_result.markers[size_t(i)];
         CHECK(miss_px(m, t) < 1.0);
         CHECK(m.radius_px == Approx(t.balls[1].radius_px).epsilon(0.25));
-        if (fmt == PixelFormat::bayer_rggb) ref_y[i] = m.y_px;
+        if (fmt == PixelFormat::BayerRggb) ref_y[i] = m.y_px;
         CHECK(m.y_px == Approx(ref_y[i]).margin(0.8));  // phases agree within noise
       }
       CHECK(det_result.markers[0].y_px < det_result.markers[1].y_px);  // sorted by image y
@@ -91,14 +91,14 @@ TEST_CASE("shapes: orange discs pass, squares and triangles do not, ellipses by 
   };
   // At 2 m, 0.02 m is 12 px across: 0.03-0.08 m radius is 18-48 px.
   const Case cases[] = {
-      {render::ClutterShape::disc, 0.03, 1.0, true},
-      {render::ClutterShape::disc, 0.06, 1.0, true},
-      {render::ClutterShape::disc, 0.06, 1.3, true},
-      {render::ClutterShape::disc, 0.06, 2.0, false},
-      {render::ClutterShape::rectangle, 0.03, 1.0, false},
-      {render::ClutterShape::rectangle, 0.06, 1.0, false},
-      {render::ClutterShape::triangle, 0.05, 1.0, false},
-      {render::ClutterShape::triangle, 0.08, 1.0, false},
+      {render::ClutterShape::Disc, 0.03, 1.0, true},
+      {render::ClutterShape::Disc, 0.06, 1.0, true},
+      {render::ClutterShape::Disc, 0.06, 1.3, true},
+      {render::ClutterShape::Disc, 0.06, 2.0, false},
+      {render::ClutterShape::Rectangle, 0.03, 1.0, false},
+      {render::ClutterShape::Rectangle, 0.06, 1.0, false},
+      {render::ClutterShape::Triangle, 0.05, 1.0, false},
+      {render::ClutterShape::Triangle, 0.08, 1.0, false},
   };
   for (const Case& c : cases) {
     for (int k = 0; k < 4; ++k) {  // four in-plane angles
@@ -118,11 +118,11 @@ TEST_CASE("shapes: orange discs pass, squares and triangles do not, ellipses by 
       o.normal_world = Eigen::Vector3d(-std::cos(tilt), std::sin(tilt), 0);
       o.u_world = Eigen::AngleAxisd(0.4 * k, o.normal_world) * Eigen::Vector3d(0, 0, 1);
       o.size_u_m = c.size_m;
-      o.size_v_m = c.shape == render::ClutterShape::triangle ? c.size_m * 0.9 : c.size_m;
+      o.size_v_m = c.shape == render::ClutterShape::Triangle ? c.size_m * 0.9 : c.size_m;
       o.albedo = s.ball_albedo;
       s.extra_clutter = {o};
       const auto frame = r.render(s, nullptr);
-      const auto& d = det.detect(view(frame, PixelFormat::bayer_rggb));
+      const auto& d = det.detect(view(frame, PixelFormat::BayerRggb));
       INFO("shape " << int(c.shape) << " size " << c.size_m << " aspect " << c.aspect << " angle "
                     << k);
       CHECK(d.counters.round_regions == (c.round ? 1u : 0u));
@@ -141,10 +141,10 @@ TEST_CASE("tracking mode gives the full scan's result, and falls back to it", "[
   int tracked = 0, equal_sets = 0;
   for (int k = 0; k < 90; ++k) {
     const auto frame = r.render(seq.frame(k), nullptr);
-    const vision::Detection a = full.detect(view(frame, PixelFormat::bayer_rggb));
-    const vision::Detection& b = trk.track(view(frame, PixelFormat::bayer_rggb), prev);
+    const vision::Detection a = full.detect(view(frame, PixelFormat::BayerRggb));
+    const vision::Detection& b = trk.track(view(frame, PixelFormat::BayerRggb), prev);
     INFO("frame " << k);
-    REQUIRE(a.status == DetectionStatus::ok);
+    REQUIRE(a.status == DetectionStatus::Ok);
     if (k == 0) CHECK(b.full_scan);  // nothing to track yet
     if (b.tracked) {
       ++tracked;
@@ -168,11 +168,11 @@ TEST_CASE("tracking mode gives the full scan's result, and falls back to it", "[
   CHECK(equal_sets >= 10);  // frames where the clutter had no round region of its own
   // Markers from somewhere else entirely: the windows find nothing, the full scan runs.
   const auto frame = r.render(seq.frame(5), nullptr);
-  vision::Detection far = full.detect(view(frame, PixelFormat::bayer_rggb));
+  vision::Detection far = full.detect(view(frame, PixelFormat::BayerRggb));
   for (auto& m : far.markers)
     m.x_px = 40;
-  const vision::Detection fresh = full.detect(view(frame, PixelFormat::bayer_rggb));
-  const vision::Detection& fb = trk.track(view(frame, PixelFormat::bayer_rggb), far);
+  const vision::Detection fresh = full.detect(view(frame, PixelFormat::BayerRggb));
+  const vision::Detection& fb = trk.track(view(frame, PixelFormat::BayerRggb), far);
   CHECK_FALSE(fb.tracked);
   CHECK(fb.full_scan);
   CHECK(same(fresh, fb));
@@ -181,16 +181,16 @@ TEST_CASE("tracking mode gives the full scan's result, and falls back to it", "[
 TEST_CASE("invalid frames and a frame with nothing in it", "[vision]") {
   Detector det(640, 480, model_lut());
   std::vector<uint8_t> grey(640 * 480, 90);
-  CHECK(det.detect({nullptr, 640, 480, 640, PixelFormat::bayer_rggb}).status ==
-        DetectionStatus::invalid_frame);
-  CHECK(det.detect({grey.data(), 320, 240, 320, PixelFormat::bayer_rggb}).status ==
-        DetectionStatus::invalid_frame);
-  CHECK(det.detect({grey.data(), 640, 480, 639, PixelFormat::bayer_rggb}).status ==
-        DetectionStatus::invalid_frame);
-  CHECK(det.detect({grey.data(), 640, 480, 640, PixelFormat::yuyv}).status ==
-        DetectionStatus::invalid_frame);
-  const auto& d = det.detect({grey.data(), 640, 480, 640, PixelFormat::bayer_rggb});
-  CHECK(d.status == DetectionStatus::too_few);
+  CHECK(det.detect({nullptr, 640, 480, 640, PixelFormat::BayerRggb}).status ==
+        DetectionStatus::InvalidFrame);
+  CHECK(det.detect({grey.data(), 320, 240, 320, PixelFormat::BayerRggb}).status ==
+        DetectionStatus::InvalidFrame);
+  CHECK(det.detect({grey.data(), 640, 480, 639, PixelFormat::BayerRggb}).status ==
+        DetectionStatus::InvalidFrame);
+  CHECK(det.detect({grey.data(), 640, 480, 640, PixelFormat::Yuyv}).status ==
+        DetectionStatus::InvalidFrame);
+  const auto& d = det.detect({grey.data(), 640, 480, 640, PixelFormat::BayerRggb});
+  CHECK(d.status == DetectionStatus::TooFew);
   CHECK(d.count == 0);
   CHECK(d.counters.probes == 160u * 120u);  // the 4x4 grid
   CHECK(d.counters.cells_classified == d.counters.probes);
@@ -208,7 +208,7 @@ TEST_CASE("counters account for every region", "[vision]") {
   o.clutter = 20;
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     const auto frame = r.render(render::hover_scene(seed, o), nullptr);
-    const auto& c = det.detect(view(frame, PixelFormat::bayer_rggb)).counters;
+    const auto& c = det.detect(view(frame, PixelFormat::BayerRggb)).counters;
     CHECK(c.regions == c.rejected_border + c.rejected_size + c.rejected_aspect + c.rejected_fill +
                            c.rejected_contrast + c.rejected_roundness + c.round_regions);
     CHECK(c.cells_classified >= c.probes);

@@ -12,7 +12,7 @@ using namespace tandem::vision;
 
 namespace {
 
-enum class Shape { disc, square, triangle, ellipse };
+enum class Shape { Disc, Square, Triangle, Ellipse };
 
 // Boundary pixels of a rasterised shape of diameter `d` px (random sub-pixel centre and
 // rotation), each moved by uniform noise of +-`jitter` px: a lattice contour like the
@@ -26,11 +26,11 @@ std::vector<EdgePoint> contour(Shape s, double d, double aspect, std::mt19937* r
     const double a = std::cos(rot) * dx + std::sin(rot) * dy,
                  b = -std::sin(rot) * dx + std::cos(rot) * dy;
     switch (s) {
-      case Shape::disc:
+      case Shape::Disc:
         return a * a + b * b <= r * r;
-      case Shape::square:
+      case Shape::Square:
         return std::fabs(a) <= r * 0.886 && std::fabs(b) <= r * 0.886;  // same area
-      case Shape::triangle: {
+      case Shape::Triangle: {
         // Equilateral, same area as the disc: circumradius 1.555 r, inradius half that;
         // inside where the point is within the inradius along all three edge normals.
         const double in = 0.5 * 1.555 * r;
@@ -39,7 +39,7 @@ std::vector<EdgePoint> contour(Shape s, double d, double aspect, std::mt19937* r
         }
         return true;
       }
-      case Shape::ellipse: {
+      case Shape::Ellipse: {
         const double ra = r * std::sqrt(aspect), rb = r / std::sqrt(aspect);
         return a * a / (ra * ra) + b * b / (rb * rb) <= 1;
       }
@@ -84,10 +84,10 @@ TEST_CASE("RHT on plain contours: discs pass, squares, triangles and ellipses fa
       "RHT acceptance (400 trials, 0.3 px jitter), plain contours:\n"
       "  diameter  disc  square  triangle  ellipse1.5\n");
   for (double d : {8.0, 12.0, 16.0, 24.0, 40.0}) {
-    const double disc = accepted(Shape::disc, d, 1, false),
-                 sq = accepted(Shape::square, d, 1, false),
-                 tri = accepted(Shape::triangle, d, 1, false),
-                 el = accepted(Shape::ellipse, d, 1.5, false);
+    const double disc = accepted(Shape::Disc, d, 1, false),
+                 sq = accepted(Shape::Square, d, 1, false),
+                 tri = accepted(Shape::Triangle, d, 1, false),
+                 el = accepted(Shape::Ellipse, d, 1.5, false);
     std::printf("  %6.0f px  %4.0f%%  %5.0f%%  %7.0f%%  %9.0f%%\n", d, 100 * disc, 100 * sq,
                 100 * tri, 100 * el);
     CHECK(disc >= 0.97);
@@ -105,9 +105,9 @@ TEST_CASE("RHT after moment normalisation: ellipses pass (motion blur), corners 
       "RHT acceptance after moment normalisation:\n"
       "  diameter  disc  square  triangle  ellipse1.5\n");
   for (double d : {8.0, 12.0, 16.0, 24.0, 40.0}) {
-    const double disc = accepted(Shape::disc, d, 1, true), sq = accepted(Shape::square, d, 1, true),
-                 tri = accepted(Shape::triangle, d, 1, true),
-                 el = accepted(Shape::ellipse, d, 1.5, true);
+    const double disc = accepted(Shape::Disc, d, 1, true), sq = accepted(Shape::Square, d, 1, true),
+                 tri = accepted(Shape::Triangle, d, 1, true),
+                 el = accepted(Shape::Ellipse, d, 1.5, true);
     std::printf("  %6.0f px  %4.0f%%  %5.0f%%  %7.0f%%  %9.0f%%\n", d, 100 * disc, 100 * sq,
                 100 * tri, 100 * el);
     CHECK(disc >= 0.97);
@@ -137,7 +137,7 @@ TEST_CASE("normalize_moments: an ellipse becomes a circle of the same area", "[v
 
 TEST_CASE("RHT is deterministic per seed and needs three points", "[vision]") {
   std::mt19937 rng(1);
-  const auto p = contour(Shape::disc, 20, 1, &rng, 0.3);
+  const auto p = contour(Shape::Disc, 20, 1, &rng, 0.3);
   const RhtResult a = rht_circle_test(p.data(), int(p.size()), 0.5f, 0.5f, 10, 42, RhtConfig{});
   const RhtResult b = rht_circle_test(p.data(), int(p.size()), 0.5f, 0.5f, 10, 42, RhtConfig{});
   CHECK(a.cx == b.cx);

@@ -22,8 +22,8 @@ struct FrameScore {
 
 inline FrameScore score(const vision::Detection& d, const render::GroundTruth& t) {
   FrameScore s;
-  s.claimed = d.count == 3 && (d.status == vision::DetectionStatus::ok ||
-                               d.status == vision::DetectionStatus::ambiguous);
+  s.claimed = d.count == 3 && (d.status == vision::DetectionStatus::Ok ||
+                               d.status == vision::DetectionStatus::Ambiguous);
   if (!s.claimed || !t.pattern_present) return s;
   bool used[3] = {false, false, false};
   for (int i = 0; i < 3; ++i) {

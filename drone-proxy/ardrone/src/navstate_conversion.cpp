@@ -1,11 +1,12 @@
 #include "tandem/ardrone/navstate_conversion.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace tandem::ardrone {
 
 namespace {
-constexpr double kMradPerMdeg = 3.14159265358979323846 / 180.0;
+constexpr double kMradPerMdeg = std::numbers::pi / 180.0;
 
 int16_t saturate_round(double v) {
   if (v >= 32767.0) return 32767;
@@ -17,8 +18,8 @@ int16_t saturate_round(double v) {
 int16_t angle_mrad(float mdeg, bool wrap) {
   double r = mdeg * kMradPerMdeg;
   if (wrap) {
-    r = std::remainder(r, 2000.0 * 3.14159265358979323846);
-    if (r >= 3141.5) r -= 2000.0 * 3.14159265358979323846;
+    r = std::remainder(r, 2000.0 * std::numbers::pi);
+    if (r >= 3141.5) r -= 2000.0 * std::numbers::pi;
   }
   return saturate_round(r);
 }

@@ -13,12 +13,17 @@ namespace {
 // drone's full tilt); the bounds keep the Q10 sums and Q14 rotations within 2^29.
 constexpr int32_t kErrorLimitMm = 3000;
 constexpr int32_t kAccelLimitMmS2 = 16000;
+// Q-format fraction bits: positions are Q8 mm (MillimetresQ8), gains Q10, the command
+// scale per[] makes Q15 from value * per >> kPerFrac.
+constexpr uint8_t kPosFrac = 8;
+constexpr uint8_t kGainFrac = 10;
+constexpr uint8_t kPerFrac = 8;
 
 // The parameters each ControlScale entry comes from, in its order.
 const uint8_t kGainParams[ControlScale::kGains] TANDEM_FLASH = {
-    static_cast<uint8_t>(ParamId::PosKp), static_cast<uint8_t>(ParamId::PosKd),
-    static_cast<uint8_t>(ParamId::FfDrag), static_cast<uint8_t>(ParamId::YawKp),
-    static_cast<uint8_t>(ParamId::AltKp)};
+    static_cast<uint8_t>(ParamId::PosKpMmS2PerM), static_cast<uint8_t>(ParamId::PosKdMmS2PerMS),
+    static_cast<uint8_t>(ParamId::FfDragMmS2PerMS), static_cast<uint8_t>(ParamId::YawKpMradSPerRad),
+    static_cast<uint8_t>(ParamId::AltKpMmSPerM)};
 const uint8_t kFullScaleParams[ControlScale::kAxes] TANDEM_FLASH = {
     static_cast<uint8_t>(ParamId::EulerAngleMaxMrad),
     static_cast<uint8_t>(ParamId::YawRateMaxMradS), static_cast<uint8_t>(ParamId::VzMaxMmS)};
@@ -26,23 +31,26 @@ const uint8_t kLimitParams[ControlScale::kAxes] TANDEM_FLASH = {
     static_cast<uint8_t>(ParamId::TiltLimitPct), static_cast<uint8_t>(ParamId::YawLimitPct),
     static_cast<uint8_t>(ParamId::GazLimitPct)};
 
-// A Q15 command for `axis`: value * per >> 8, clamped to its limit (|value| <= 2^15 and
+// A Q15 command for `axis`: value * per >> kPerFrac, clamped to its limit (|value| <= 2^15 and
 // per <= 2^16 keep the product within 32 bits).
 CmdFraction command(int32_t value, const ControlScale& k, uint8_t axis) {
   return CmdFraction::from_raw(static_cast<int16_t>(
-      clamp_abs(rshift(clamp_abs(value, 32767) * k.per[axis], 8), k.limit_q15[axis])));
+      clamp_abs(rshift(clamp_abs(value, 32767) * k.per[axis], kPerFrac), k.limit_q15[axis])));
 }
 
 // World-frame acceleration command for one axis, mm/s^2.
-int32_t axis(int32_t error_q8, int16_t v_sp, int16_t v, int16_t a_sp, const ControlScale& k) {
-  const int16_t e = static_cast<int16_t>(clamp_abs(rshift(error_q8, 8), kErrorLimitMm));  // mm
-  const int16_t ev = static_cast<int16_t>(clamp_abs(static_cast<int32_t>(v_sp) - v, kErrorLimitMm));
-  const int16_t vf = static_cast<int16_t>(clamp_abs(v_sp, kErrorLimitMm));
+int32_t axis(int32_t error_mm_q8, int16_t v_sp_mm_s, int16_t v_mm_s, int16_t a_sp_mm_s2,
+             const ControlScale& k) {
+  const int16_t e_mm =
+      static_cast<int16_t>(clamp_abs(rshift(error_mm_q8, kPosFrac), kErrorLimitMm));
+  const int16_t ev_mm_s =
+      static_cast<int16_t>(clamp_abs(static_cast<int32_t>(v_sp_mm_s) - v_mm_s, kErrorLimitMm));
+  const int16_t vf_mm_s = static_cast<int16_t>(clamp_abs(v_sp_mm_s, kErrorLimitMm));
   // PD + drag feed-forward (Q10 gains: 16 x 16-bit products) + accel feed-forward.
-  const int32_t sum = static_cast<int32_t>(k.gain_q10[ControlScale::kKp]) * e +
-                      static_cast<int32_t>(k.gain_q10[ControlScale::kKd]) * ev +
-                      static_cast<int32_t>(k.gain_q10[ControlScale::kFf]) * vf;
-  return clamp_abs(rshift(sum, 10) + a_sp, kAccelLimitMmS2);
+  const int32_t sum = static_cast<int32_t>(k.gain_q10[ControlScale::kKp]) * e_mm +
+                      static_cast<int32_t>(k.gain_q10[ControlScale::kKd]) * ev_mm_s +
+                      static_cast<int32_t>(k.gain_q10[ControlScale::kFf]) * vf_mm_s;
+  return clamp_abs(rshift(sum, kGainFrac) + a_sp_mm_s2, kAccelLimitMmS2);
 }
 
 uint32_t param_u32(const Params& p, const uint8_t* table, uint8_t i) {
@@ -79,15 +87,16 @@ ControlOutput control(const Setpoint& sp, const Estimate& est, const ControlScal
   out.roll = command(q14(ay * c - ax * s), k, ControlScale::kTilt);
   // Yaw: the shortest turn to the setpoint (|error| <= 3142 mrad).
   const int16_t yaw_err_mrad = steps_to_mrad(shortest_turn(est.yaw, sp.yaw));
-  out.yaw_rate =
-      command(sp.yaw_rate.raw() +
-                  rshift(static_cast<int32_t>(k.gain_q10[ControlScale::kYaw]) * yaw_err_mrad, 10),
-              k, ControlScale::kYawRate);
+  out.yaw_rate = command(
+      sp.yaw_rate.raw() +
+          rshift(static_cast<int32_t>(k.gain_q10[ControlScale::kYaw]) * yaw_err_mrad, kGainFrac),
+      k, ControlScale::kYawRate);
   // Altitude hold: a vertical-speed command.
-  const int16_t alt_err = static_cast<int16_t>(
+  const int16_t alt_err_mm = static_cast<int16_t>(
       clamp_abs(static_cast<int32_t>(sp.alt.raw()) - est.alt.raw(), kErrorLimitMm));
-  out.gaz = command(rshift(static_cast<int32_t>(k.gain_q10[ControlScale::kAlt]) * alt_err, 10), k,
-                    ControlScale::kGaz);
+  out.gaz =
+      command(rshift(static_cast<int32_t>(k.gain_q10[ControlScale::kAlt]) * alt_err_mm, kGainFrac),
+              k, ControlScale::kGaz);
   return out;
 }
 

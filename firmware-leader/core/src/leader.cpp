@@ -11,14 +11,35 @@ namespace {
 
 using msg::MissionState;
 
-// Log text, in flash. Indexed by MissionState / FailsafeCause / ResetCause values.
-const char kStateNames[12][9] TANDEM_FLASH = {"boot",    "wait",   "ready",    "trim",
-                                              "takeoff", "settle", "fly",      "settled",
-                                              "land",    "done",   "fs-hover", "fs-land"};
-const char kCauseNames[8][12] TANDEM_FLASH = {
+// Log text, in flash. Indexed by MissionState / FailsafeCause / ResetCause values: the
+// short log names are the firmware's own, tied to the schema's lists by the asserts below.
+const char kStateNames[][9] TANDEM_FLASH = {"boot",    "wait",   "ready",    "trim",
+                                            "takeoff", "settle", "fly",      "settled",
+                                            "land",    "done",   "fs-hover", "fs-land"};
+const char kCauseNames[][12] TANDEM_FLASH = {
     "", ": serial", ": nav-stale", ": emergency", ": low-batt", ": com-lost", ": reset", ": abort"};
-const char kResetNames[4][10] TANDEM_FLASH = {"power-on", "external", "watchdog", "brown-out"};
-const char kTextState[] TANDEM_FLASH = "state ";
+#define TANDEM_X_RESET_NAME(name, text) text,
+const char kResetNames[][10] TANDEM_FLASH = {TANDEM_LEADER_RESET_CAUSES(TANDEM_X_RESET_NAME)};
+#undef TANDEM_X_RESET_NAME
+
+// Enumerators in a list (values 0..n-1: the schema's values are distinct, see is_valid).
+#define TANDEM_X_ONE(...) +1
+constexpr unsigned kMissionStates = 0 TANDEM_ENUM_MissionState(TANDEM_X_ONE);
+constexpr unsigned kFailsafeCauses = 0 TANDEM_ENUM_FailsafeCause(TANDEM_X_ONE);
+#undef TANDEM_X_ONE
+static_assert(sizeof(kStateNames) / sizeof(kStateNames[0]) == kMissionStates,
+              "one log name per MissionState");
+static_assert(sizeof(kCauseNames) / sizeof(kCauseNames[0]) == kFailsafeCauses,
+              "one log name per FailsafeCause");
+#define TANDEM_X_VALUE_BELOW(name, value, doc) \
+  static_assert(value < kMissionStates, "MissionState values index kStateNames");
+TANDEM_ENUM_MissionState(TANDEM_X_VALUE_BELOW)
+#undef TANDEM_X_VALUE_BELOW
+#define TANDEM_X_VALUE_BELOW(name, value, doc) \
+  static_assert(value < kFailsafeCauses, "FailsafeCause values index kCauseNames");
+    TANDEM_ENUM_FailsafeCause(TANDEM_X_VALUE_BELOW)
+#undef TANDEM_X_VALUE_BELOW
+        const char kTextState[] TANDEM_FLASH = "state ";
 const char kTextBoot[] TANDEM_FLASH = "boot: reset ";
 const char kTextParams[] TANDEM_FLASH = "params: ";
 const char kTextParamsStored[] TANDEM_FLASH = "eeprom";

@@ -7,11 +7,11 @@ namespace tandem::pose {
 
 std::string_view to_string(P3PSolver solver) {
   switch (solver) {
-    case P3PSolver::kInscribedAngle:
+    case P3PSolver::InscribedAngle:
       return "inscribed-angle";
-    case P3PSolver::kInscribedAngleSampled:
+    case P3PSolver::InscribedAngleSampled:
       return "inscribed-angle-sampled";
-    case P3PSolver::kLambdaTwist:
+    case P3PSolver::LambdaTwist:
       return "lambda-twist";
   }
   return "?";
@@ -20,11 +20,11 @@ std::string_view to_string(P3PSolver solver) {
 int solve_p3p(P3PSolver solver, const P3PBearings& bearings, const P3PPoints& points,
               P3PSolutions& out) {
   switch (solver) {
-    case P3PSolver::kInscribedAngle:
+    case P3PSolver::InscribedAngle:
       return solve_inscribed_angle(bearings, points, out);
-    case P3PSolver::kInscribedAngleSampled:
+    case P3PSolver::InscribedAngleSampled:
       return solve_inscribed_angle_sampled(bearings, points, out);
-    case P3PSolver::kLambdaTwist:
+    case P3PSolver::LambdaTwist:
       return solve_lambda_twist(bearings, points, out);
   }
   return 0;

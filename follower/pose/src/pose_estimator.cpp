@@ -28,11 +28,11 @@ Eigen::Vector3d bearing(const Eigen::Vector2d& normalised) {
 
 std::string_view to_string(PoseStatus status) {
   switch (status) {
-    case PoseStatus::kOk:
+    case PoseStatus::Ok:
       return "ok";
-    case PoseStatus::kAmbiguous:
+    case PoseStatus::Ambiguous:
       return "ambiguous";
-    case PoseStatus::kNoSolution:
+    case PoseStatus::NoSolution:
       return "no_solution";
   }
   return "?";
@@ -186,7 +186,7 @@ void PoseEstimator::select(const PoseInput& input,
   }
   est.plausible_poses = nrep;
   if (nrep == 0) {
-    est.status = PoseStatus::kNoSolution;
+    est.status = PoseStatus::NoSolution;
     est.reason = est.candidate_count == 0 ? "P3P has no solution" : "no plausible solution";
     return;
   }
@@ -200,7 +200,7 @@ void PoseEstimator::select(const PoseInput& input,
     return c.continuity_m / gate_m + c.continuity_rad / gate_rad;
   };
   if (nrep == 1) {
-    est.status = PoseStatus::kOk;
+    est.status = PoseStatus::Ok;
     est.selected = rep[0];
   } else if (input.previous_camera_from_pattern) {
     // The best continuation wins if it is inside the gate and clearly better than the
@@ -217,9 +217,9 @@ void PoseEstimator::select(const PoseInput& input,
     const PoseCandidate& b = est.candidates[best];
     const PoseCandidate& s = est.candidates[second];
     if (within_gate(b) && (!within_gate(s) || cost(s) >= config_.continuity_margin * cost(b))) {
-      est.status = PoseStatus::kOk;
+      est.status = PoseStatus::Ok;
     } else {
-      est.status = PoseStatus::kAmbiguous;
+      est.status = PoseStatus::Ambiguous;
       est.reason = !within_gate(b) ? "several plausible poses, none continues the previous one"
                                    : "several plausible poses continue the previous one";
     }
@@ -232,7 +232,7 @@ void PoseEstimator::select(const PoseInput& input,
       }
     }
     est.selected = best;
-    est.status = PoseStatus::kAmbiguous;
+    est.status = PoseStatus::Ambiguous;
     est.reason = "several plausible poses and no previous pose";
   }
   if (input.previous_camera_from_pattern && est.selected >= 0) {
@@ -340,7 +340,7 @@ PoseEstimate PoseEstimator::estimate(const PoseInput& input) const {
       // Without a previous pose to continue, a pose beyond the sort's range or from
       // another correspondence is a guess.
       if (!(input.previous_camera_from_pattern && !est.continuity_break)) {
-        est.status = PoseStatus::kAmbiguous;
+        est.status = PoseStatus::Ambiguous;
         est.reason = c.sorted_assignment
                          ? "correspondence uncertain: the middle ball may have left the middle"
                          : "only a correspondence other than the sort by y is plausible";
@@ -348,12 +348,12 @@ PoseEstimate PoseEstimator::estimate(const PoseInput& input) const {
     }
   }
   // Overlapping blobs: their centres, and so the correspondence, are unreliable.
-  for (int a = 0; a < 3 && est.status == PoseStatus::kOk; ++a) {
+  for (int a = 0; a < 3 && est.status == PoseStatus::Ok; ++a) {
     for (int b = a + 1; b < 3; ++b) {
       const double ra = input.markers[a].radius_px, rb = input.markers[b].radius_px;
       if (ra > 0 && rb > 0 &&
           (input.markers[a].centre_px - input.markers[b].centre_px).norm() < ra + rb) {
-        est.status = PoseStatus::kAmbiguous;
+        est.status = PoseStatus::Ambiguous;
         est.reason = "markers overlap";
       }
     }

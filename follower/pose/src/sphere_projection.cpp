@@ -66,7 +66,7 @@ Eigen::Vector2d blob_centre_px(const camera::CameraModel& camera, const Eigen::V
     if (!camera.project(ray, &px)) return Eigen::Vector2d(NAN, NAN);  // cone behind the lens
     x[k] = px.x(), y[k] = px.y(), nx[k] = -px.x(), ny[k] = -px.y();
   }
-  if (kind == BlobCentre::kBoundingBox) {
+  if (kind == BlobCentre::BoundingBox) {
     return {0.5 * (refined_max(x) - refined_max(nx)), 0.5 * (refined_max(y) - refined_max(ny))};
   }
   // Area centroid of the 32-gon (shoelace); the boundary is smooth and nearly

@@ -5,17 +5,20 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "cells.hpp"
+#include "line_edges.hpp"
+
 namespace tandem::vision {
 
 const char* to_string(DetectionStatus s) {
   switch (s) {
-    case DetectionStatus::ok:
+    case DetectionStatus::Ok:
       return "ok";
-    case DetectionStatus::too_few:
+    case DetectionStatus::TooFew:
       return "too_few";
-    case DetectionStatus::ambiguous:
+    case DetectionStatus::Ambiguous:
       return "ambiguous";
-    case DetectionStatus::invalid_frame:
+    case DetectionStatus::InvalidFrame:
       return "invalid_frame";
   }
   return "?";
@@ -23,80 +26,12 @@ const char* to_string(DetectionStatus s) {
 
 namespace {
 
+using detail::bayer_cells;
+using detail::line_edges;
+using detail::YuyvCells;
+
 constexpr uint16_t kBg = 1, kFg = 2;
 constexpr uint16_t kMaxTag = 16383;  // tags 1..16383 in the top 14 bits of a mark
-
-// One Bayer quad per cell: key from (R, (G1+G2)/2, B); colour (2R, G1+G2, 2B).
-struct BayerCells {
-  static constexpr int kCellBytes = 2;
-  static constexpr bool kHasPre = true;
-  const uint8_t* data;
-  int stride;
-  int o_r, o_g1, o_g2, o_b;  // byte offsets inside the quad
-  const uint8_t* cell(int qx, int qy) const { return data + 2 * qy * stride + 2 * qx; }
-  int row_step() const { return 2 * stride; }
-  int key(const uint8_t* c) const {
-    return ColorLut::kIndexR[c[o_r]] | ColorLut::kIndexGSum[c[o_g1] + c[o_g2]] |
-           ColorLut::kBin[c[o_b]];
-  }
-  void colour(const uint8_t* c, int out[3]) const {
-    out[0] = 2 * c[o_r];
-    out[1] = c[o_g1] + c[o_g2];
-    out[2] = 2 * c[o_b];
-  }
-  // Index into the (R, B) pre-test table: if that says no, no green makes the quad the
-  // marker's colour (most backgrounds: the marker needs B well below R).
-  int pre_key(const uint8_t* c) const {
-    return (ColorLut::kBin[c[o_r]] << 5) | ColorLut::kBin[c[o_b]];
-  }
-};
-
-// Two YUYV pixel pairs (a 2x2 block) per cell: key from the block means of (Y, U, V);
-// colour (sum Y, 2 sum U, 2 sum V) on the same 0..1020 scale.
-struct YuyvCells {
-  static constexpr int kCellBytes = 4;
-  static constexpr bool kHasPre = false;
-  int pre_key(const uint8_t*) const { return 0; }
-  const uint8_t* data;
-  int stride;
-  const uint8_t* cell(int qx, int qy) const { return data + 2 * qy * stride + 4 * qx; }
-  int row_step() const { return 2 * stride; }
-  int key(const uint8_t* c) const {
-    const uint8_t* d = c + stride;
-    const int y = (c[0] + c[2] + d[0] + d[2] + 2) >> 2;
-    const int u = (c[1] + d[1] + 1) >> 1;
-    const int v = (c[3] + d[3] + 1) >> 1;
-    return ColorLut::yuv_index(y, u, v);
-  }
-  void colour(const uint8_t* c, int out[3]) const {
-    const uint8_t* d = c + stride;
-    out[0] = c[0] + c[2] + d[0] + d[2];
-    out[1] = 2 * (c[1] + d[1]);
-    out[2] = 2 * (c[3] + d[3]);
-  }
-};
-
-BayerCells bayer_cells(const ImageView& f) {
-  BayerCells b{f.data, f.stride, 0, 0, 0, 0};
-  bool first_green = true;
-  for (int dy = 0; dy < 2; ++dy) {
-    for (int dx = 0; dx < 2; ++dx) {
-      const int off = dy * f.stride + dx;
-      switch (bayer_channel(f.format, dx, dy)) {
-        case 0:
-          b.o_r = off;
-          break;
-        case 2:
-          b.o_b = off;
-          break;
-        default:
-          (first_green ? b.o_g1 : b.o_g2) = off;
-          first_green = false;
-      }
-    }
-  }
-  return b;
-}
 
 uint32_t region_seed(int x0, int y0, int x1, int y1, int area) {
   uint32_t h = 2166136261u;
@@ -105,41 +40,6 @@ uint32_t region_seed(int x0, int y0, int x1, int y1, int area) {
     h *= 16777619u;
   }
   return h;
-}
-
-// Crossing of level h going outwards from index `in` (s[in] >= h) towards `stop`
-// (exclusive bound, step -1 or +1). Returns NaN if none.
-float crossing(const float* s, int in, int stop, int dir, float h) {
-  int k = in + dir;
-  while (k != stop && s[k] >= h)
-    k += dir;
-  if (k == stop) return NAN;
-  const int inner = k - dir;  // s[inner] >= h > s[k]
-  const float t = (s[inner] - h) / (s[inner] - s[k]);
-  return float(inner) + float(dir) * t;
-}
-
-// Edges of one line of projections s[0..n) around the region's extreme cells `a` and `b`
-// (its first and last LUT member on this line). Each edge is where s crosses the half
-// level between the inside peak next to it and the background two to three cells out,
-// so neither shading nor a different neighbour on each side moves it. NaN where the
-// step is lower than `min_step`.
-void line_edges(const float* s, int n, int a, int b, float min_step, float* left, float* right) {
-  *left = *right = NAN;
-  if (a - 2 >= 0) {
-    const float in = std::max(s[a], s[std::min(a + 1, b)]);
-    const float out = a - 3 >= 0 ? std::min(s[a - 2], s[a - 3]) : s[a - 2];
-    const float h = 0.5f * (in + out);
-    const int start = s[a] >= h ? a : a + 1;
-    if (in - out >= min_step && start <= b) *left = crossing(s, start, -1, -1, h);
-  }
-  if (b + 2 < n) {
-    const float in = std::max(s[b], s[std::max(b - 1, a)]);
-    const float out = b + 3 < n ? std::min(s[b + 2], s[b + 3]) : s[b + 2];
-    const float h = 0.5f * (in + out);
-    const int start = s[b] >= h ? b : b - 1;
-    if (in - out >= min_step && start >= a) *right = crossing(s, start, n, +1, h);
-  }
 }
 
 }  // namespace
@@ -186,7 +86,7 @@ bool Detector::begin_frame(const ImageView& f) {
   n_regions_ = 0;
   if (f.data == nullptr || f.width != width_ || f.height != height_ ||
       f.stride < f.width * bytes_per_pixel(f.format)) {
-    result_.status = DetectionStatus::invalid_frame;
+    result_.status = DetectionStatus::InvalidFrame;
     return false;
   }
   uint16_t tag = static_cast<uint16_t>(tag_ >> 2);
@@ -291,140 +191,121 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
 
 template <class Cells>
 void Detector::fill(const Cells& cells, const uint8_t* lut, int sx, int sy) {
-  Region& g = regions_[size_t(n_regions_)];
+  const uint32_t serial = next_serial();
+  Flood f{marks_.data(),
+          stack_.data(),
+          0,
+          0,
+          tag_,
+          static_cast<uint16_t>(tag_ | kFg),
+          static_cast<uint16_t>(tag_ | kBg)};
+  Growth g{sx, sy, sx, sy};
+  f.marks[size_t(sy) * size_t(cw_) + size_t(sx)] = f.fg;
+  f.stack[f.sp++] = (uint32_t(sy) << 16) | uint32_t(sx);
+  while (f.sp > 0) {
+    const uint32_t v = f.stack[--f.sp];
+    const int x = int(v & 0xFFFF), y = int(v >> 16);
+    ++g.cells;
+    g.x0 = std::min(g.x0, x);
+    g.x1 = std::max(g.x1, x);
+    g.y0 = std::min(g.y0, y);
+    g.y1 = std::max(g.y1, y);
+    note_extremes(x, y, serial);
+    const uint8_t* c = cells.cell(x, y);
+    int col[3];
+    cells.colour(c, col);
+    g.sum[0] += uint32_t(col[0]);
+    g.sum[1] += uint32_t(col[1]);
+    g.sum[2] += uint32_t(col[2]);
+    g.border |= visit_neighbours(cells, lut, f, c, x, y);
+  }
+  result_.counters.cells_classified += f.classified;
+  ++result_.counters.regions;
+  Region& r = regions_[size_t(n_regions_)];
+  r.x0 = static_cast<int16_t>(g.x0);
+  r.x1 = static_cast<int16_t>(g.x1);
+  r.y0 = static_cast<int16_t>(g.y0);
+  r.y1 = static_cast<int16_t>(g.y1);
+  r.cells = g.cells;
+  std::copy(g.sum, g.sum + 3, r.sum);
+  r.border = g.border;
+  evaluate(cells, lut, r);
+}
+
+uint32_t Detector::next_serial() {
   if (++serial_ == 0) {  // wrapped: forget every stale row/column stamp
     std::fill(row_seen_.begin(), row_seen_.end(), 0u);
     std::fill(col_seen_.begin(), col_seen_.end(), 0u);
     serial_ = 1;
   }
-  const uint32_t serial = serial_;
-  const uint16_t tag = tag_, fg = static_cast<uint16_t>(tag_ | kFg),
-                 bg = static_cast<uint16_t>(tag_ | kBg);
-  const int cw = cw_, ch = ch_;
-  const int row_step = cells.row_step();
-  uint16_t* marks = marks_.data();
-  uint32_t* stack = stack_.data();
-  int16_t *row_lo = row_lo_.data(), *row_hi = row_hi_.data();
-  int16_t *col_lo = col_lo_.data(), *col_hi = col_hi_.data();
-  uint32_t *row_seen = row_seen_.data(), *col_seen = col_seen_.data();
-  uint32_t classified = 0;
-  int x0 = sx, x1 = sx, y0 = sy, y1 = sy;
-  int32_t area = 0;
-  uint32_t s0 = 0, s1 = 0, s2 = 0;
-  bool border = false;
+  return serial_;
+}
 
-  marks[size_t(sy) * size_t(cw) + size_t(sx)] = fg;
-  int sp = 0;
-  stack[sp++] = (uint32_t(sy) << 16) | uint32_t(sx);
-  while (sp > 0) {
-    const uint32_t v = stack[--sp];
-    const int x = int(v & 0xFFFF), y = int(v >> 16);
-    ++area;
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-    if (row_seen[y] != serial) {
-      row_seen[y] = serial;
-      row_lo[y] = row_hi[y] = static_cast<int16_t>(x);
-    } else {
-      row_lo[y] = std::min<int16_t>(row_lo[y], static_cast<int16_t>(x));
-      row_hi[y] = std::max<int16_t>(row_hi[y], static_cast<int16_t>(x));
-    }
-    if (col_seen[x] != serial) {
-      col_seen[x] = serial;
-      col_lo[x] = col_hi[x] = static_cast<int16_t>(y);
-    } else {
-      col_lo[x] = std::min<int16_t>(col_lo[x], static_cast<int16_t>(y));
-      col_hi[x] = std::max<int16_t>(col_hi[x], static_cast<int16_t>(y));
-    }
-    const uint8_t* c = cells.cell(x, y);
-    int col[3];
-    cells.colour(c, col);
-    s0 += uint32_t(col[0]);
-    s1 += uint32_t(col[1]);
-    s2 += uint32_t(col[2]);
-    const size_t idx = size_t(y) * size_t(cw) + size_t(x);
-    // 4-neighbours: classify on first touch, remember the verdict for this frame.
-    auto visit = [&](size_t n_idx, const uint8_t* nc, int nx, int ny) {
-      uint16_t& m = marks[n_idx];
-      if ((m & ~uint16_t{3}) == tag) return;  // known: background, or already in this region
-      ++classified;
-      if (lut[cells.key(nc)]) {
-        m = fg;
-        stack[sp++] = (uint32_t(ny) << 16) | uint32_t(nx);
-      } else {
-        m = bg;
-      }
-    };
-    if (x > 0) {
-      visit(idx - 1, c - Cells::kCellBytes, x - 1, y);
-    } else {
-      border = true;
-    }
-    if (x < cw - 1) {
-      visit(idx + 1, c + Cells::kCellBytes, x + 1, y);
-    } else {
-      border = true;
-    }
-    if (y > 0) {
-      visit(idx - size_t(cw), c - row_step, x, y - 1);
-    } else {
-      border = true;
-    }
-    if (y < ch - 1) {
-      visit(idx + size_t(cw), c + row_step, x, y + 1);
-    } else {
-      border = true;
-    }
+// Extreme cells of row y and column x of the region being grown (stamped `serial`).
+inline void Detector::note_extremes(int x, int y, uint32_t serial) {
+  const auto sx = static_cast<int16_t>(x), sy = static_cast<int16_t>(y);
+  if (row_seen_[size_t(y)] != serial) {
+    row_seen_[size_t(y)] = serial;
+    row_lo_[size_t(y)] = row_hi_[size_t(y)] = sx;
+  } else {
+    row_lo_[size_t(y)] = std::min(row_lo_[size_t(y)], sx);
+    row_hi_[size_t(y)] = std::max(row_hi_[size_t(y)], sx);
   }
-  g.x0 = static_cast<int16_t>(x0);
-  g.x1 = static_cast<int16_t>(x1);
-  g.y0 = static_cast<int16_t>(y0);
-  g.y1 = static_cast<int16_t>(y1);
-  g.cells = area;
-  g.sum[0] = s0;
-  g.sum[1] = s1;
-  g.sum[2] = s2;
-  g.border = border;
-  result_.counters.cells_classified += classified;
-  ++result_.counters.regions;
-  evaluate(cells, lut, g);
+  if (col_seen_[size_t(x)] != serial) {
+    col_seen_[size_t(x)] = serial;
+    col_lo_[size_t(x)] = col_hi_[size_t(x)] = sy;
+  } else {
+    col_lo_[size_t(x)] = std::min(col_lo_[size_t(x)], sy);
+    col_hi_[size_t(x)] = std::max(col_hi_[size_t(x)], sy);
+  }
+}
+
+// The 4-neighbours of cell (x, y) at `c`: each is classified on first touch and the
+// verdict kept for this frame; members are pushed. True if (x, y) is on the image border.
+template <class Cells>
+inline bool Detector::visit_neighbours(const Cells& cells, const uint8_t* lut, Flood& f,
+                                       const uint8_t* c, int x, int y) {
+  const int cw = cw_, ch = ch_;  // locals: the stack stores below may alias members
+  const size_t idx = size_t(y) * size_t(cw) + size_t(x);
+  auto visit = [&](size_t n_idx, const uint8_t* nc, int nx, int ny) {
+    uint16_t& m = f.marks[n_idx];
+    if ((m & ~uint16_t{3}) == f.tag) return;  // known: background, or already in this region
+    ++f.classified;
+    if (lut[cells.key(nc)]) {
+      m = f.fg;
+      f.stack[f.sp++] = (uint32_t(ny) << 16) | uint32_t(nx);
+    } else {
+      m = f.bg;
+    }
+  };
+  bool border = false;
+  if (x > 0) {
+    visit(idx - 1, c - Cells::kCellBytes, x - 1, y);
+  } else {
+    border = true;
+  }
+  if (x < cw - 1) {
+    visit(idx + 1, c + Cells::kCellBytes, x + 1, y);
+  } else {
+    border = true;
+  }
+  if (y > 0) {
+    visit(idx - size_t(cw), c - cells.row_step(), x, y - 1);
+  } else {
+    border = true;
+  }
+  if (y < ch - 1) {
+    visit(idx + size_t(cw), c + cells.row_step(), x, y + 1);
+  } else {
+    border = true;
+  }
+  return border;
 }
 
 template <class Cells>
 void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   auto& c = result_.counters;
-  const int wc = g.x1 - g.x0 + 1, hc = g.y1 - g.y0 + 1;
-  const int w = 2 * wc, h = 2 * hc;
-  if (g.border && cfg_.reject_border) {
-    ++c.rejected_border;
-    return;
-  }
-  if (std::max(w, h) > cfg_.max_bbox_px || std::min(w, h) < cfg_.min_bbox_px) {
-    ++c.rejected_size;
-    return;
-  }
-  // One cell of slack: a small blob's bbox is quantised to 2 px.
-  if (double(std::max(w, h)) > cfg_.max_aspect * double(std::min(w, h)) + 2.0) {
-    ++c.rejected_aspect;
-    return;
-  }
-  // Every row of a connected region between y0 and y1 holds at least one of its cells.
-  int32_t solid = 0;
-  for (int y = g.y0; y <= g.y1; ++y)
-    solid += row_hi_[size_t(y)] - row_lo_[size_t(y)] + 1;
-  g.solid = solid;
-  if (4 * solid < cfg_.min_area_px) {
-    ++c.rejected_size;
-    return;
-  }
-  const double fill = double(solid) / (double(wc) * double(hc));
-  const bool big = std::min(w, h) >= cfg_.fill_check_min_px;
-  if (fill < cfg_.min_fill || (big && fill > cfg_.max_fill)) {
-    ++c.rejected_fill;
-    return;
-  }
+  if (!passes_shape(g)) return;
   int n = 0;
   if (!measure(cells, lut, g, &n)) {
     ++c.rejected_contrast;
@@ -455,11 +336,66 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   ++n_regions_;
 }
 
+// Border contact, bbox size and aspect, area and fill ratio (holes filled: g.solid).
+bool Detector::passes_shape(Region& g) {
+  auto& c = result_.counters;
+  const int wc = g.x1 - g.x0 + 1, hc = g.y1 - g.y0 + 1;
+  const int w = 2 * wc, h = 2 * hc;
+  if (g.border && cfg_.reject_border) {
+    ++c.rejected_border;
+    return false;
+  }
+  if (std::max(w, h) > cfg_.max_bbox_px || std::min(w, h) < cfg_.min_bbox_px) {
+    ++c.rejected_size;
+    return false;
+  }
+  // One cell of slack: a small blob's bbox is quantised to 2 px.
+  if (double(std::max(w, h)) > cfg_.max_aspect * double(std::min(w, h)) + 2.0) {
+    ++c.rejected_aspect;
+    return false;
+  }
+  // Every row of a connected region between y0 and y1 holds at least one of its cells.
+  int32_t solid = 0;
+  for (int y = g.y0; y <= g.y1; ++y)
+    solid += row_hi_[size_t(y)] - row_lo_[size_t(y)] + 1;
+  g.solid = solid;
+  if (4 * solid < cfg_.min_area_px) {
+    ++c.rejected_size;
+    return false;
+  }
+  const double fill = double(solid) / (double(wc) * double(hc));
+  const bool big = std::min(w, h) >= cfg_.fill_check_min_px;
+  if (fill < cfg_.min_fill || (big && fill > cfg_.max_fill)) {
+    ++c.rejected_fill;
+    return false;
+  }
+  return true;
+}
+
 void Detector::finish() {
   const int n = n_regions_;
+  constexpr int kTop = 8;
+  const int top = std::min(n, kTop);
+  rank_regions(n, top);
+  int pick[3] = {0, 1, 2};
+  const bool found = top < 3 || pick_triple(top, pick);  // fewer than three: nothing to choose
+  const int count = std::min(n, 3);
+  const int32_t smallest = report_markers(pick, count);
+  result_.count = count;
+  result_.status = count < 3 ? DetectionStatus::TooFew : DetectionStatus::Ok;
+  if (count < 3) return;
+  if (!found) {  // three round regions, but no three of them can be the pattern
+    result_.status = DetectionStatus::TooFew;
+    return;
+  }
+  if (is_ambiguous(top, pick, smallest)) result_.status = DetectionStatus::Ambiguous;
+}
+
+// order_[0..top): the `top` largest round regions, largest first; ties broken by
+// position so the choice does not depend on scan order.
+void Detector::rank_regions(int n, int top) {
   for (int i = 0; i < n; ++i)
     order_[size_t(i)] = i;
-  // Largest first; ties broken by position so the choice does not depend on scan order.
   auto before = [&](int a, int b) {
     const Region& p = regions_[size_t(a)];
     const Region& q = regions_[size_t(b)];
@@ -467,53 +403,57 @@ void Detector::finish() {
     if (p.y0 != q.y0) return p.y0 < q.y0;
     return p.x0 < q.x0;
   };
-  constexpr int kTop = 8;
-  const int top = std::min(n, kTop);
   std::partial_sort(order_.begin(), order_.begin() + top, order_.begin() + n, before);
-  // The largest consistent triple (by total area) among the largest eight.
-  auto consistent = [&](int i, int j, int k) {
-    const Region* t[3] = {&regions_[size_t(order_[size_t(i)])],
-                          &regions_[size_t(order_[size_t(j)])],
-                          &regions_[size_t(order_[size_t(k)])]};
-    const float rmax = std::max({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
-    const float rmin = std::min({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
-    if (cfg_.max_radius_ratio > 0 && rmax > float(cfg_.max_radius_ratio) * rmin) return false;
-    if (cfg_.max_spread_radii > 0) {
-      const float lim = float(cfg_.max_spread_radii) *
-                        (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
-      for (int a = 0; a < 3; ++a) {
-        const Region* p = t[a];
-        const Region* q = t[(a + 1) % 3];
-        const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
-        if (dx * dx + dy * dy > lim * lim) return false;
-      }
+}
+
+const Detector::Region& Detector::ranked(int i) const {
+  return regions_[size_t(order_[size_t(i)])];
+}
+
+// Whether ranked regions i, j, k can be the one rigid pattern (size ratio and spread).
+bool Detector::consistent(int i, int j, int k) const {
+  const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
+  const float rmax = std::max({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+  const float rmin = std::min({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+  if (cfg_.max_radius_ratio > 0 && rmax > float(cfg_.max_radius_ratio) * rmin) return false;
+  if (cfg_.max_spread_radii > 0) {
+    const float lim =
+        float(cfg_.max_spread_radii) * (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
+    for (int a = 0; a < 3; ++a) {
+      const Region* p = t[a];
+      const Region* q = t[(a + 1) % 3];
+      const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
+      if (dx * dx + dy * dy > lim * lim) return false;
     }
-    return true;
-  };
-  int pick[3] = {0, 1, 2};
-  bool found = top < 3;  // fewer than three: nothing to choose
-  if (top >= 3) {
-    int32_t best = -1;
-    for (int i = 0; i < top; ++i) {
-      for (int j = i + 1; j < top; ++j) {
-        for (int k = j + 1; k < top; ++k) {
-          const int32_t area = regions_[size_t(order_[size_t(i)])].solid +
-                               regions_[size_t(order_[size_t(j)])].solid +
-                               regions_[size_t(order_[size_t(k)])].solid;
-          if (area <= best || !consistent(i, j, k)) continue;
-          best = area;
-          pick[0] = i;
-          pick[1] = j;
-          pick[2] = k;
-          found = true;
-        }
+  }
+  return true;
+}
+
+// The largest consistent triple (by total area) among the `top` largest; false if none.
+bool Detector::pick_triple(int top, int pick[3]) const {
+  bool found = false;
+  int32_t best = -1;
+  for (int i = 0; i < top; ++i) {
+    for (int j = i + 1; j < top; ++j) {
+      for (int k = j + 1; k < top; ++k) {
+        const int32_t area = ranked(i).solid + ranked(j).solid + ranked(k).solid;
+        if (area <= best || !consistent(i, j, k)) continue;
+        best = area;
+        pick[0] = i;
+        pick[1] = j;
+        pick[2] = k;
+        found = true;
       }
     }
   }
-  const int count = std::min(n, 3);
+  return found;
+}
+
+// The picked regions as markers, top to bottom; returns the smallest one's area (cells).
+int32_t Detector::report_markers(const int pick[3], int count) {
   int32_t smallest = 0;
   for (int i = 0; i < count; ++i) {
-    const Region& g = regions_[size_t(order_[size_t(pick[i])])];
+    const Region& g = ranked(pick[i]);
     smallest = i == 0 ? g.solid : std::min(smallest, g.solid);
     Marker& m = result_.markers[size_t(i)];
     m.x_px = g.cx_px;
@@ -531,27 +471,21 @@ void Detector::finish() {
   }
   std::sort(result_.markers.begin(), result_.markers.begin() + count,
             [](const Marker& a, const Marker& b) { return a.y_px < b.y_px; });
-  result_.count = count;
-  result_.status = count < 3 ? DetectionStatus::too_few : DetectionStatus::ok;
-  if (count < 3) return;
-  if (!found) {  // three round regions, but no three of them can be the pattern
-    result_.status = DetectionStatus::too_few;
-    return;
-  }
-  // Ambiguous: another round region, nearly as large as the smallest chosen one, that
-  // could stand in for one of the three.
+  return smallest;
+}
+
+// Another round region, nearly as large as the smallest picked one, that could stand in
+// for one of the three.
+bool Detector::is_ambiguous(int top, const int pick[3], int32_t smallest) const {
   for (int i = 0; i < top; ++i) {
     if (i == pick[0] || i == pick[1] || i == pick[2]) continue;
-    if (double(regions_[size_t(order_[size_t(i)])].solid) <
-        cfg_.ambiguity_area_ratio * double(smallest)) {
-      continue;
-    }
+    if (double(ranked(i).solid) < cfg_.ambiguity_area_ratio * double(smallest)) continue;
     if (consistent(i, pick[1], pick[2]) || consistent(pick[0], i, pick[2]) ||
         consistent(pick[0], pick[1], i)) {
-      result_.status = DetectionStatus::ambiguous;
-      break;
+      return true;
     }
   }
+  return false;
 }
 
 template <class Cells>
@@ -559,8 +493,23 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
   // Window: bbox plus 3 cells, clipped to the image.
   const int X0 = std::max(0, g.x0 - 3), X1 = std::min(cw_ - 1, g.x1 + 3);
   const int Y0 = std::max(0, g.y0 - 3), Y1 = std::min(ch_ - 1, g.y1 + 3);
-  const int W = X1 - X0 + 1, H = Y1 - Y0 + 1;
-  // Background: mean colour of the window's outer ring, LUT members left out.
+  const Window win{X0, Y0, X1, Y1, X1 - X0 + 1, Y1 - Y0 + 1};
+  if (!project(cells, lut, g, win)) return false;
+  float max_row = 0, max_col = 0;
+  line_edges_of(g, win, &max_row, &max_col);
+  const int n = chord_centre(g, win, max_row, max_col);
+  if (n < 0) return false;
+  if (cfg_.subpixel == SubpixelMethod::Centroid) centroid_centre(g, win);
+  *n_points = n;
+  return true;
+}
+
+// scratch_ (win.w x win.h): each cell's colour projected onto the line from the
+// background mean (0; the window's outer ring, LUT members left out) to the region's
+// mean colour (1); linear in the ball's coverage of a cell, as colours mix linearly at an
+// edge. False if there is no background or no colour contrast to measure with.
+template <class Cells>
+bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, const Window& win) {
   double bg[3] = {0, 0, 0};
   int n_bg = 0;
   auto add_bg = [&](int x, int y) {
@@ -573,13 +522,13 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
     bg[2] += col[2];
     ++n_bg;
   };
-  for (int x = X0; x <= X1; ++x) {
-    add_bg(x, Y0);
-    add_bg(x, Y1);
+  for (int x = win.x0; x <= win.x1; ++x) {
+    add_bg(x, win.y0);
+    add_bg(x, win.y1);
   }
-  for (int y = Y0 + 1; y < Y1; ++y) {
-    add_bg(X0, y);
-    add_bg(X1, y);
+  for (int y = win.y0 + 1; y < win.y1; ++y) {
+    add_bg(win.x0, y);
+    add_bg(win.x1, y);
   }
   if (n_bg == 0) return false;
   float mg[3], d[3];
@@ -588,25 +537,29 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
     d[k] = float(g.sum[k]) / float(g.cells) - mg[k];
   }
   const float dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-  if (dd < 16.0f) return false;  // no colour contrast to measure with
-  // s = 0 on the background mean, 1 on the region mean; linear in the ball's coverage of
-  // a cell, because colours mix linearly at an edge.
+  if (dd < 16.0f) return false;
   const float k0 = d[0] / dd, k1 = d[1] / dd, k2 = d[2] / dd;
   const float off = k0 * mg[0] + k1 * mg[1] + k2 * mg[2];
   float* s = scratch_.data();
-  for (int y = Y0; y <= Y1; ++y) {
-    float* out = s + (y - Y0) * W;
-    const uint8_t* c = cells.cell(X0, y);
-    for (int x = 0; x < W; ++x, c += Cells::kCellBytes) {
+  for (int y = win.y0; y <= win.y1; ++y) {
+    float* out = s + (y - win.y0) * win.w;
+    const uint8_t* c = cells.cell(win.x0, y);
+    for (int x = 0; x < win.w; ++x, c += Cells::kCellBytes) {
       int col[3];
       cells.colour(c, col);
       out[x] = k0 * float(col[0]) + k1 * float(col[1]) + k2 * float(col[2]) - off;
     }
   }
-  // Edges of every row (lo_/hi_[0..H)) and column (lo_/hi_[H..H+W)) of the region,
-  // anchored on its extreme cells from the fill; NaN where there is none.
+  return true;
+}
+
+// Edges of every row (lo_/hi_[0..h)) and column (lo_/hi_[h..h+w)) of the region in
+// scratch_, anchored on its extreme cells from the fill; NaN where there is none. The
+// longest row and column chords (cells) go to *max_row, *max_col.
+void Detector::line_edges_of(const Region& g, const Window& win, float* max_row, float* max_col) {
   constexpr float kMinStep = 0.25f;
-  float max_row = 0, max_col = 0;
+  const int W = win.w, H = win.h, X0 = win.x0, Y0 = win.y0;
+  const float* s = scratch_.data();
   for (int y = 0; y < H; ++y) {
     const int ay = Y0 + y;
     float l = NAN, r = NAN;
@@ -616,7 +569,7 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
     }
     lo_[size_t(y)] = l;
     hi_[size_t(y)] = r;
-    if (r - l > max_row) max_row = r - l;
+    if (r - l > *max_row) *max_row = r - l;
   }
   float* col = line_.data();
   for (int x = 0; x < W; ++x) {
@@ -629,13 +582,18 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
     }
     lo_[size_t(H + x)] = t;
     hi_[size_t(H + x)] = b;
-    if (b - t > max_col) max_col = b - t;
+    if (b - t > *max_col) *max_col = b - t;
   }
-  // Chord midpoints: each row's lies on the vertical line through the centre (for a
-  // circle or an axis-aligned ellipse; nearly so for any near-circular one). Short chords
-  // cross the edge at a grazing angle: leave them out and weight the rest by length.
-  // Every edge of a line that is not much shorter than the longest is a contour point
-  // for the roundness test.
+}
+
+// Chord midpoints: each row's lies on the vertical line through the centre (for a circle
+// or an axis-aligned ellipse; nearly so for any near-circular one). Short chords cross the
+// edge at a grazing angle: leave them out and weight the rest by length. Every edge of a
+// line that is not much shorter than the longest is a contour point (points_) for the
+// roundness test. Sets g's centre and radius; returns the number of points, or -1 if the
+// edges could be measured on too few lines for a clean blob.
+int Detector::chord_centre(Region& g, const Window& win, float max_row, float max_col) {
+  const int W = win.w, H = win.h, X0 = win.x0, Y0 = win.y0;
   double sw_x = 0, sm_x = 0, sw_y = 0, sm_y = 0;
   EdgePoint* pts = points_.data();
   int n = 0;
@@ -663,27 +621,28 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
     (row ? sw_x : sw_y) += len;
     (row ? sm_x : sm_y) += double(len) * (2.0 * (base + 0.5 * (l + r)) + 0.5);
   }
-  // A region whose edges could be measured on few of its lines is not a clean blob.
-  if (n < std::max(6, (g.x1 - g.x0 + 1) + (g.y1 - g.y0 + 1))) return false;
-  if (sw_x <= 0 || sw_y <= 0) return false;
+  if (n < std::max(6, (g.x1 - g.x0 + 1) + (g.y1 - g.y0 + 1))) return -1;
+  if (sw_x <= 0 || sw_y <= 0) return -1;
   g.cx_px = float(sm_x / sw_x);
   g.cy_px = float(sm_y / sw_y);
   g.radius_px = 0.5f * (max_row + max_col);  // chord lengths in cells = diameters / 2 px
-  if (cfg_.subpixel == SubpixelMethod::centroid) {
-    double sw = 0, sx = 0, sy = 0;
-    for (int y = 0; y < H; ++y) {
-      for (int x = 0; x < W; ++x) {
-        const float w = std::clamp(s[y * W + x], 0.0f, 1.0f);
-        sw += w;
-        sx += w * x;
-        sy += w * y;
-      }
+  return n;
+}
+
+// SubpixelMethod::Centroid: the centroid of scratch_'s weights clamped to [0, 1].
+void Detector::centroid_centre(Region& g, const Window& win) {
+  const float* s = scratch_.data();
+  double sw = 0, sx = 0, sy = 0;
+  for (int y = 0; y < win.h; ++y) {
+    for (int x = 0; x < win.w; ++x) {
+      const float w = std::clamp(s[y * win.w + x], 0.0f, 1.0f);
+      sw += w;
+      sx += w * x;
+      sy += w * y;
     }
-    g.cx_px = float(2.0 * (X0 + sx / sw) + 0.5);
-    g.cy_px = float(2.0 * (Y0 + sy / sw) + 0.5);
   }
-  *n_points = n;
-  return true;
+  g.cx_px = float(2.0 * (win.x0 + sx / sw) + 0.5);
+  g.cy_px = float(2.0 * (win.y0 + sy / sw) + 0.5);
 }
 
 }  // namespace tandem::vision

@@ -4,15 +4,15 @@ namespace tandem::vision {
 
 const char* to_string(PixelFormat f) {
   switch (f) {
-    case PixelFormat::bayer_rggb:
+    case PixelFormat::BayerRggb:
       return "RGGB";
-    case PixelFormat::bayer_grbg:
+    case PixelFormat::BayerGrbg:
       return "GRBG";
-    case PixelFormat::bayer_gbrg:
+    case PixelFormat::BayerGbrg:
       return "GBRG";
-    case PixelFormat::bayer_bggr:
+    case PixelFormat::BayerBggr:
       return "BGGR";
-    case PixelFormat::yuyv:
+    case PixelFormat::Yuyv:
       return "YUYV";
   }
   return "?";
@@ -26,8 +26,8 @@ bool parse_pixel_format(std::string_view name, PixelFormat* out) {
     up[i] = (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
   }
   const std::string_view u(up, 4);
-  for (auto f : {PixelFormat::bayer_rggb, PixelFormat::bayer_grbg, PixelFormat::bayer_gbrg,
-                 PixelFormat::bayer_bggr, PixelFormat::yuyv}) {
+  for (auto f : {PixelFormat::BayerRggb, PixelFormat::BayerGrbg, PixelFormat::BayerGbrg,
+                 PixelFormat::BayerBggr, PixelFormat::Yuyv}) {
     if (u == to_string(f)) {
       *out = f;
       return true;

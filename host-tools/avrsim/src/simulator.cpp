@@ -304,7 +304,7 @@ VerdictResult run_verdict(const std::string& elf_path, double max_simulated_s,
           result.output.find('\n', start) == result.output.size() - 1) {
         have_verdict = true;
         const std::string verdict = result.output.substr(start + std::strlen(kMarker));
-        result.exit_code = verdict.rfind("PASS", 0) == 0 ? kVerdictPass : kVerdictFail;
+        result.verdict = verdict.rfind("PASS", 0) == 0 ? Verdict::Pass : Verdict::Fail;
       }
     }
   });
@@ -315,9 +315,9 @@ VerdictResult run_verdict(const std::string& elf_path, double max_simulated_s,
     sim.run_cycles(sim.frequency() / 100);
   result.simulated_s = sim.time_s();
   if (sim.state() == RunState::Crashed) {
-    result.exit_code = kVerdictCrashed;
+    result.verdict = Verdict::Crashed;
   } else if (!have_verdict) {
-    result.exit_code = st == RunState::Done ? kVerdictNoVerdict : kVerdictTimeout;
+    result.verdict = st == RunState::Done ? Verdict::NoVerdict : Verdict::Timeout;
   }
   return result;
 }

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace tandem::sim {
 
 namespace {
 constexpr double kG = 9.80665;  // m/s^2
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kMaxSubstep = 0.001;  // s
 
 double wrap_pi(double a) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <numbers>
 
 #include "tandem/ardrone/navdata_options.hpp"
 #include "tandem/ardrone/navdata_writer.hpp"
@@ -13,7 +14,7 @@ namespace st = ardrone::state;
 namespace tg = ardrone::tag;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kDegPerRad = 180.0 / kPi;
 
 // Keys of the SDK's common category: no CONFIG_IDS needed on the 2.0.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace tandem::leader_fil {
@@ -9,7 +10,7 @@ namespace tandem::leader_fil {
 namespace {
 // A NavState frame (32 bytes at 115200 8N1) is on the wire for 2.78 ms.
 constexpr double kNavFrameS = 32 * 10 / 115200.0 + 1e-4;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 }  // namespace
 
 TrackingStats tracking(const Rig& rig) {

@@ -45,7 +45,7 @@ PixelFormat phase_of(const Image& img, const FrameOptions& o) {
       return f;
     }
   }
-  return PixelFormat::bayer_rggb;
+  return PixelFormat::BayerRggb;
 }
 }  // namespace
 
@@ -78,7 +78,7 @@ Frame load_frame(const std::string& path, const FrameOptions& o) {
     f.bytes = img.channels == 3 ? mosaic(img.pixels.data(), img.width, img.height, f.format)
                                 : std::move(img.pixels);
   } else if (ext == "yuyv" || ext == "yuv") {
-    f.format = PixelFormat::yuyv;
+    f.format = PixelFormat::Yuyv;
     f.width = o.width;
     f.height = o.height;
     f.bytes = read_raw(path, size_t(o.width) * size_t(o.height) * 2);
@@ -92,7 +92,7 @@ Frame load_frame(const std::string& path, const FrameOptions& o) {
 }
 
 std::vector<uint8_t> frame_rgb(const Frame& f) {
-  if (f.format == PixelFormat::yuyv) return yuyv_to_rgb(f.bytes.data(), f.width, f.height);
+  if (f.format == PixelFormat::Yuyv) return yuyv_to_rgb(f.bytes.data(), f.width, f.height);
   return demosaic(f.bytes.data(), f.width, f.height, f.format);
 }
 

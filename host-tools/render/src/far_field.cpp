@@ -146,7 +146,7 @@ void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
     const Vec3f u = (rcw * obj->u_world).normalized().cast<float>();
     const Vec3f v = n.cross(u);
     const float su = float(obj->size_u_m), sv = float(obj->size_v_m);
-    const double bound = obj->shape == ClutterShape::sphere
+    const double bound = obj->shape == ClutterShape::Sphere
                              ? obj->size_u_m
                              : std::hypot(obj->size_u_m, obj->size_v_m);
     int x0, y0, x1, y1;
@@ -159,7 +159,7 @@ void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
         for (int q = 0; q < 4; ++q) {
           const Vec3f bd = b->bearing_at(x, y, (q & 1) ? 0.25f : -0.25f, (q & 2) ? 0.25f : -0.25f);
           Vec3f normal;
-          if (obj->shape == ClutterShape::sphere) {
+          if (obj->shape == ClutterShape::Sphere) {
             const float tb = bd.dot(c);
             const float disc = tb * tb - c.squaredNorm() + su * su;
             if (disc < 0) continue;
@@ -174,9 +174,9 @@ void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
             const Vec3f qv = t * bd - c;
             const float a = qv.dot(u), bb = qv.dot(v);
             bool inside;
-            if (obj->shape == ClutterShape::disc) {
+            if (obj->shape == ClutterShape::Disc) {
               inside = a * a + bb * bb <= su * su;
-            } else if (obj->shape == ClutterShape::rectangle) {
+            } else if (obj->shape == ClutterShape::Rectangle) {
               inside = std::fabs(a) <= su && std::fabs(bb) <= sv;
             } else {  // isosceles triangle, apex at +v
               inside = bb >= -sv && bb <= sv && std::fabs(a) <= su * (sv - bb) / (2 * sv);
@@ -222,23 +222,23 @@ std::vector<ClutterObject> place_clutter(const Scene& s, Rng* rng, const Eigen::
       const double dist =
           rng->uniform(min_distance_m, std::max(min_distance_m + 0.1, s.clutter.max_distance_m));
       const double shape_draw = rng->uniform();
-      o.shape = shape_draw < 0.25   ? ClutterShape::sphere
-                : shape_draw < 0.45 ? ClutterShape::disc
-                : shape_draw < 0.80 ? ClutterShape::rectangle
-                                    : ClutterShape::triangle;
-      const bool round = o.shape == ClutterShape::sphere || o.shape == ClutterShape::disc;
+      o.shape = shape_draw < 0.25   ? ClutterShape::Sphere
+                : shape_draw < 0.45 ? ClutterShape::Disc
+                : shape_draw < 0.80 ? ClutterShape::Rectangle
+                                    : ClutterShape::Triangle;
+      const bool round = o.shape == ClutterShape::Sphere || o.shape == ClutterShape::Disc;
       switch (o.shape) {
-        case ClutterShape::sphere:
+        case ClutterShape::Sphere:
           o.size_u_m = o.size_v_m = rng->uniform(0.02, 0.15);
           break;
-        case ClutterShape::disc:
+        case ClutterShape::Disc:
           o.size_u_m = o.size_v_m = rng->uniform(0.02, 0.20);
           break;
-        case ClutterShape::rectangle:
+        case ClutterShape::Rectangle:
           o.size_u_m = rng->uniform(0.02, 0.30);
           o.size_v_m = o.size_u_m * rng->uniform(0.1, 1.0);
           break;
-        case ClutterShape::triangle:
+        case ClutterShape::Triangle:
           o.size_u_m = rng->uniform(0.04, 0.20);
           o.size_v_m = rng->uniform(0.04, 0.25);
           break;
@@ -250,7 +250,7 @@ std::vector<ClutterObject> place_clutter(const Scene& s, Rng* rng, const Eigen::
         if (own_orange) {
           o.albedo = s.ball_albedo;
           // Elongated: strips of tape, cables, the side of a box.
-          if (o.shape == ClutterShape::rectangle) o.size_v_m = o.size_u_m * rng->uniform(0.1, 0.4);
+          if (o.shape == ClutterShape::Rectangle) o.size_v_m = o.size_u_m * rng->uniform(0.1, 0.4);
         } else {
           o.albedo = kOrangeish[rng->below(8)];
         }
@@ -261,7 +261,7 @@ std::vector<ClutterObject> place_clutter(const Scene& s, Rng* rng, const Eigen::
       const Eigen::Vector3d c_cam = bearing * dist;
       o.centre_world = wc * c_cam;
       const Eigen::Vector3d& p = o.centre_world;
-      const double r_in = o.shape == ClutterShape::sphere ? o.size_u_m : 0.02;
+      const double r_in = o.shape == ClutterShape::Sphere ? o.size_u_m : 0.02;
       if (p.x() < -6 + r_in || p.x() > 6 - r_in || p.y() < -5 + r_in || p.y() > 5 - r_in ||
           p.z() < -3 + r_in || p.z() > -r_in) {
         continue;  // outside the room
@@ -276,7 +276,7 @@ std::vector<ClutterObject> place_clutter(const Scene& s, Rng* rng, const Eigen::
       if (keep_out) {
         int x0, y0, x1, y1;
         const double bound =
-            o.shape == ClutterShape::sphere ? o.size_u_m : std::hypot(o.size_u_m, o.size_v_m);
+            o.shape == ClutterShape::Sphere ? o.size_u_m : std::hypot(o.size_u_m, o.size_v_m);
         if (sphere_rect(s.camera, c_cam, bound, &x0, &y0, &x1, &y1) && x1 >= keep[0] - m &&
             x0 <= keep[2] + m && y1 >= keep[1] - m && y0 <= keep[3] + m) {
           continue;

@@ -9,7 +9,7 @@ namespace tandem::render::detail {
 
 namespace {
 
-enum class Kind : uint8_t { ball, ellipsoid, tube };
+enum class Kind : uint8_t { Ball, Ellipsoid, Tube };
 
 // A primitive in the leader body frame (FRD). Ellipsoid: semi-axes; tube (open
 // cylinder wall along the local z axis): (radius, radius, half height).
@@ -22,7 +22,7 @@ struct Prim {
   int ball = -1;
   bool mast = false;  // a rod holding a ball: part of the marker, not an occluder
   double bound() const {
-    return kind == Kind::tube ? std::hypot(semi.x(), semi.z()) : semi.maxCoeff();
+    return kind == Kind::Tube ? std::hypot(semi.x(), semi.z()) : semi.maxCoeff();
   }
 };
 
@@ -33,7 +33,7 @@ std::vector<Prim> leader_prims(const Scene& s) {
   if (s.show_pattern) {
     const Eigen::Vector3d balls[3] = {s.pattern.left, s.pattern.middle, s.pattern.right};
     for (int i = 0; i < 3; ++i) {
-      Prim b{Kind::ball,
+      Prim b{Kind::Ball,
              s.pattern.leader_from_pattern * balls[i],
              Eigen::Matrix3d::Identity(),
              Eigen::Vector3d::Constant(s.pattern.ball_radius_m),
@@ -47,7 +47,7 @@ std::vector<Prim> leader_prims(const Scene& s) {
         const Eigen::Vector3d c = p[size_t(i)].centre;
         const double top = c.z() + 0.5 * s.pattern.ball_radius_m, bottom = -0.045;
         if (top >= bottom) continue;
-        p.push_back({Kind::tube, Eigen::Vector3d(c.x(), c.y(), 0.5 * (top + bottom)),
+        p.push_back({Kind::Tube, Eigen::Vector3d(c.x(), c.y(), 0.5 * (top + bottom)),
                      Eigen::Matrix3d::Identity(),
                      Eigen::Vector3d(0.004, 0.004, 0.5 * (bottom - top)), black, -1, true});
       }
@@ -55,12 +55,12 @@ std::vector<Prim> leader_prims(const Scene& s) {
   }
   if (s.show_hull) {
     p.push_back(
-        {Kind::ellipsoid, {0, 0, -0.01}, Eigen::Matrix3d::Identity(), {0.20, 0.075, 0.05}, foam});
+        {Kind::Ellipsoid, {0, 0, -0.01}, Eigen::Matrix3d::Identity(), {0.20, 0.075, 0.05}, foam});
     p.push_back(
-        {Kind::ellipsoid, {0, 0, 0.03}, Eigen::Matrix3d::Identity(), {0.16, 0.06, 0.035}, dark});
+        {Kind::Ellipsoid, {0, 0, 0.03}, Eigen::Matrix3d::Identity(), {0.16, 0.06, 0.035}, dark});
     for (int sx = -1; sx <= 1; sx += 2) {
       for (int sy = -1; sy <= 1; sy += 2) {
-        p.push_back({Kind::tube,
+        p.push_back({Kind::Tube,
                      {0.135 * sx, 0.135 * sy, 0.0},
                      Eigen::Matrix3d::Identity(),
                      {0.10, 0.10, 0.02},
@@ -69,7 +69,7 @@ std::vector<Prim> leader_prims(const Scene& s) {
             Eigen::AngleAxisd(std::atan2(double(sy), double(sx)), Eigen::Vector3d::UnitZ())
                 .toRotationMatrix();
         p.push_back(
-            {Kind::ellipsoid, {0.0675 * sx, 0.0675 * sy, 0.0}, arm, {0.10, 0.012, 0.008}, grey});
+            {Kind::Ellipsoid, {0.0675 * sx, 0.0675 * sy, 0.0}, arm, {0.10, 0.012, 0.008}, grey});
       }
     }
   }
@@ -102,13 +102,13 @@ inline Vec3f mul(const Eigen::Matrix3f& m, const Vec3f& v) {
 bool prim_rect(const camera::CameraModel& cam, const Eigen::Isometry3d& cl, const Prim& p,
                Eigen::Vector4i* r) {
   int x0, y0, x1, y1;
-  if (p.kind == Kind::ball) {
+  if (p.kind == Kind::Ball) {
     if (!sphere_rect(cam, cl * p.centre, p.bound(), &x0, &y0, &x1, &y1)) return false;
     *r = Eigen::Vector4i(x0, y0, x1, y1);
     return true;
   }
   const Eigen::Vector3d half =
-      p.kind == Kind::tube ? Eigen::Vector3d(p.semi.x(), p.semi.x(), p.semi.z()) : p.semi;
+      p.kind == Kind::Tube ? Eigen::Vector3d(p.semi.x(), p.semi.x(), p.semi.z()) : p.semi;
   const int w = cam.intrinsics().width, h = cam.intrinsics().height;
   double bx0 = 1e30, by0 = 1e30, bx1 = -1e30, by1 = -1e30;
   for (int i = -1; i <= 1; ++i) {
@@ -184,7 +184,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
                               std::max(r[3], q2[3]));
         }
       }
-      if (p.kind == Kind::ball) {
+      if (p.kind == Kind::Ball) {
         const double r = p.semi.x(), d = cc.norm();
         q.c = cc.cast<float>();
         q.r = float(r);
@@ -195,7 +195,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         q.cos_lo = float(std::cos(std::min(M_PI, alpha + band)));
         q.cos_hi = float(std::cos(std::max(0.0, alpha - band)));
       } else {
-        const Eigen::Vector3d inv_semi = p.kind == Kind::ellipsoid
+        const Eigen::Vector3d inv_semi = p.kind == Kind::Ellipsoid
                                              ? Eigen::Vector3d(p.semi.cwiseInverse())
                                              : Eigen::Vector3d::Ones();
         const Eigen::Matrix3d to_local = inv_semi.asDiagonal() * p.rot.transpose();
@@ -250,7 +250,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         const auto& r = rects[size_t(i)];
         if (x < r[0] || x > r[2] || nc >= 64) continue;
         cands[nc++] = i;
-        if (prims[size_t(i)].kind != Kind::ball) {
+        if (prims[size_t(i)].kind != Kind::Ball) {
           hull = true;
           continue;
         }
@@ -292,14 +292,14 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
           const Prim& p = prims[size_t(i)];
           const Posed& q = posed[size_t(i)][size_t(t)];
           float tt;
-          if (p.kind == Kind::ball) {
+          if (p.kind == Kind::Ball) {
             const float tb = bd.dot(q.c);
             const float disc = tb * tb - q.c2mr2;
             if (disc < 0) continue;
             tt = tb - std::sqrt(disc);
             if (tt <= 0) continue;
             res.hit[size_t(p.ball)] += wgt;
-          } else if (p.kind == Kind::ellipsoid) {
+          } else if (p.kind == Kind::Ellipsoid) {
             const Vec3f d = mul(q.m, bd);
             const float a = d.squaredNorm(), hb = q.o.dot(d);
             const float disc = hb * hb - a * q.oo1;
@@ -335,7 +335,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         }
         // Visibility: a ball behind its own mast rod counts as seen (the rod is part of
         // the marker); behind another ball or the hull it does not.
-        if (win_solid >= 0 && prims[size_t(win_solid)].kind == Kind::ball) {
+        if (win_solid >= 0 && prims[size_t(win_solid)].kind == Kind::Ball) {
           res.front[size_t(prims[size_t(win_solid)].ball)] += wgt;
         }
         if (win < 0) {
@@ -345,12 +345,12 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         const Prim& p = prims[size_t(win)];
         const Posed& q = posed[size_t(win)][size_t(t)];
         Vec3f nrm;
-        if (p.kind == Kind::ball) {
+        if (p.kind == Kind::Ball) {
           nrm = (win_aux * bd - q.c) / q.r;
         } else {
           const Vec3f d = mul(q.m, bd);
           Vec3f lp = q.o + win_aux * d;
-          if (p.kind == Kind::tube) {
+          if (p.kind == Kind::Tube) {
             lp.z() = 0;
             if (lp.dot(d) > 0) lp = -lp;  // the inner wall faces the other way
           }
@@ -359,7 +359,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         const float nl = nrm.dot(light[t]);
         float shade = amb + dif * std::max(0.0f, nl);
         Vec3f col = kk.cwiseProduct(p.albedo.cast<float>()) * shade;
-        if (p.kind == Kind::ball && spec > 0 && nl > 0) {
+        if (p.kind == Kind::Ball && spec > 0 && nl > 0) {
           const Vec3f refl = 2.0f * nl * nrm - light[t];
           const float rv = -refl.dot(bd);
           if (rv > 0) col += kk * (spec * std::pow(rv, shin));

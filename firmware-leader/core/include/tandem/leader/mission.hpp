@@ -26,7 +26,16 @@
 namespace tandem {
 namespace leader {
 
-enum class ResetCause : uint8_t { PowerOn, External, Watchdog, BrownOut };
+// X(enumerator, log name): why the MCU (re)started, as the reset flags tell.
+#define TANDEM_LEADER_RESET_CAUSES(X) \
+  X(PowerOn, "power-on")              \
+  X(External, "external")             \
+  X(Watchdog, "watchdog")             \
+  X(BrownOut, "brown-out")
+
+#define TANDEM_X_RESET_CAUSE(name, text) name,
+enum class ResetCause : uint8_t { TANDEM_LEADER_RESET_CAUSES(TANDEM_X_RESET_CAUSE) };
+#undef TANDEM_X_RESET_CAUSE
 
 struct Transition {
   msg::MissionState to = msg::MissionState::Boot;

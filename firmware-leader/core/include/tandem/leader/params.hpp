@@ -17,50 +17,56 @@
 namespace tandem {
 namespace leader {
 
+// The shape parameter takes the schema's TrajectoryShape values: its range and description
+// come from that list ("figure: 0=Hover 1=Line ...").
+#define TANDEM_X_SHAPE_TEXT(name, value, doc) " " #value "=" #name
+#define TANDEM_X_SHAPE_ONE(name, value, doc) +1
+#define TANDEM_LEADER_SHAPE_MAX ((0 TANDEM_ENUM_TrajectoryShape(TANDEM_X_SHAPE_ONE)) - 1)
+#define TANDEM_LEADER_SHAPE_DOC "figure:" TANDEM_ENUM_TrajectoryShape(TANDEM_X_SHAPE_TEXT)
+
 // X(Id, name, unit, min, max, default, description)
-#define TANDEM_LEADER_PARAMS(X)                                                                 \
-  X(Shape, shape, "enum", 0, 4, 1,                                                              \
-    "figure: 0 hover, 1 line, 2 circle, 3 figure-eight, 4 waypoints")                           \
-  X(SpeedMmS, speed_mm_s, "mm/s", 50, 2000, 500, "cruise speed along the figure")               \
-  X(AccelMmS2, accel_mm_s2, "mm/s^2", 50, 2000, 400, "peak acceleration of start/brake ramps")  \
-  X(LineLengthMm, line_length_mm, "mm", 100, 10000, 1500, "line: length L (paper: 1.5 m)")      \
-  X(LineCycles, line_cycles, "1", 1, 50, 6, "line: back-and-forth cycles N (paper: 6)")         \
-  X(CircleDiameterMm, circle_diameter_mm, "mm", 200, 10000, 2000, "circle: diameter D (2 m)")   \
-  X(CircleRounds, circle_rounds, "1", 1, 50, 5, "circle: rounds N (paper: 5)")                  \
-  X(EightLengthMm, eight_length_mm, "mm", 200, 10000, 2000, "figure-eight: extent along y")     \
-  X(EightWidthMm, eight_width_mm, "mm", 100, 10000, 1000, "figure-eight: extent along x")       \
-  X(EightRounds, eight_rounds, "1", 1, 50, 3, "figure-eight: rounds")                           \
-  X(HoverTimeS, hover_time_s, "s", 0, 600, 10, "hover: time at the point")                      \
-  X(AltitudeMm, altitude_mm, "mm", 300, 2500, 1000, "flight height above ground")               \
-  X(SettleTimeMs, settle_time_ms, "ms", 0, 30000, 3000, "hover before and after the figure")    \
-  X(AutoStartDelayS, auto_start_delay_s, "s", 0, 600, 0,                                        \
-    "start after this long on the ground with link up; 0 = wait for MissionControl Start")      \
-  X(TakeoffTimeoutMs, takeoff_timeout_ms, "ms", 2000, 30000, 10000,                             \
-    "take-off must be reported done within this")                                               \
-  X(FlatTrimTimeMs, flat_trim_time_ms, "ms", 0, 5000, 300, "send flat trim this long (ground)") \
-  X(StaleHoverMs, stale_hover_ms, "ms", 50, 1000, 200, "NavState older than this: hover")       \
-  X(StaleLandMs, stale_land_ms, "ms", 200, 5000, 1000, "NavState older than this: land")        \
-  X(BatteryMinPct, battery_min_pct, "%", 0, 100, 20, "land below this charge; no start below")  \
-  X(FailsafeHoverMs, failsafe_hover_ms, "ms", 0, 10000, 2000,                                   \
-    "hover this long before landing (abort, reset in flight)")                                  \
-  X(PosKp, pos_kp_mm_s2_per_m, "mm/s^2 per m", 0, 10000, 1500, "position P gain")               \
-  X(PosKd, pos_kd_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 10000, 2000, "velocity (D) gain")         \
-  X(FfDrag, ff_drag_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 5000, 500,                              \
-    "velocity feed-forward (drag compensation)")                                                \
-  X(EulerAngleMaxMrad, euler_angle_max_mrad, "mrad", 52, 524, 209,                              \
-    "the drone's control:euler_angle_max (full-scale roll/pitch)")                              \
-  X(TiltLimitPct, tilt_limit_pct, "%", 5, 100, 60, "roll/pitch command limit")                  \
-  X(YawKp, yaw_kp_mrad_s_per_rad, "mrad/s per rad", 0, 10000, 1500, "yaw P gain")               \
-  X(YawRateMaxMradS, yaw_rate_max_mrad_s, "mrad/s", 500, 6110, 1745,                            \
-    "the drone's control:control_yaw (full-scale yaw rate)")                                    \
-  X(YawLimitPct, yaw_limit_pct, "%", 5, 100, 60, "yaw-rate command limit")                      \
-  X(AltKp, alt_kp_mm_s_per_m, "mm/s per m", 0, 5000, 1000, "altitude P gain")                   \
-  X(VzMaxMmS, vz_max_mm_s, "mm/s", 200, 2000, 700,                                              \
-    "the drone's control:control_vz_max (full-scale gaz)")                                      \
-  X(GazLimitPct, gaz_limit_pct, "%", 5, 100, 60, "gaz command limit")                           \
-  X(StatusPeriodMs, status_period_ms, "ms", 20, 10000, 100, "TrajectoryStatus period")          \
-  X(HeartbeatPeriodMs, heartbeat_period_ms, "ms", 100, 10000, 1000, "Heartbeat period")         \
-  X(CommandPeriodMs, command_period_ms, "ms", 20, 200, 50,                                      \
+#define TANDEM_LEADER_PARAMS(X)                                                                  \
+  X(Shape, shape, "enum", 0, TANDEM_LEADER_SHAPE_MAX, 1, TANDEM_LEADER_SHAPE_DOC)                \
+  X(SpeedMmS, speed_mm_s, "mm/s", 50, 2000, 500, "cruise speed along the figure")                \
+  X(AccelMmS2, accel_mm_s2, "mm/s^2", 50, 2000, 400, "peak acceleration of start/brake ramps")   \
+  X(LineLengthMm, line_length_mm, "mm", 100, 10000, 1500, "line: length L (paper: 1.5 m)")       \
+  X(LineCycles, line_cycles, "1", 1, 50, 6, "line: back-and-forth cycles N (paper: 6)")          \
+  X(CircleDiameterMm, circle_diameter_mm, "mm", 200, 10000, 2000, "circle: diameter D (2 m)")    \
+  X(CircleRounds, circle_rounds, "1", 1, 50, 5, "circle: rounds N (paper: 5)")                   \
+  X(EightLengthMm, eight_length_mm, "mm", 200, 10000, 2000, "figure-eight: extent along y")      \
+  X(EightWidthMm, eight_width_mm, "mm", 100, 10000, 1000, "figure-eight: extent along x")        \
+  X(EightRounds, eight_rounds, "1", 1, 50, 3, "figure-eight: rounds")                            \
+  X(HoverTimeS, hover_time_s, "s", 0, 600, 10, "hover: time at the point")                       \
+  X(AltitudeMm, altitude_mm, "mm", 300, 2500, 1000, "flight height above ground")                \
+  X(SettleTimeMs, settle_time_ms, "ms", 0, 30000, 3000, "hover before and after the figure")     \
+  X(AutoStartDelayS, auto_start_delay_s, "s", 0, 600, 0,                                         \
+    "start after this long on the ground with link up; 0 = wait for MissionControl Start")       \
+  X(TakeoffTimeoutMs, takeoff_timeout_ms, "ms", 2000, 30000, 10000,                              \
+    "take-off must be reported done within this")                                                \
+  X(FlatTrimTimeMs, flat_trim_time_ms, "ms", 0, 5000, 300, "send flat trim this long (ground)")  \
+  X(StaleHoverMs, stale_hover_ms, "ms", 50, 1000, 200, "NavState older than this: hover")        \
+  X(StaleLandMs, stale_land_ms, "ms", 200, 5000, 1000, "NavState older than this: land")         \
+  X(BatteryMinPct, battery_min_pct, "%", 0, 100, 20, "land below this charge; no start below")   \
+  X(FailsafeHoverMs, failsafe_hover_ms, "ms", 0, 10000, 2000,                                    \
+    "hover this long before landing (abort, reset in flight)")                                   \
+  X(PosKpMmS2PerM, pos_kp_mm_s2_per_m, "mm/s^2 per m", 0, 10000, 1500, "position P gain")        \
+  X(PosKdMmS2PerMS, pos_kd_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 10000, 2000, "velocity (D) gain") \
+  X(FfDragMmS2PerMS, ff_drag_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 5000, 500,                      \
+    "velocity feed-forward (drag compensation)")                                                 \
+  X(EulerAngleMaxMrad, euler_angle_max_mrad, "mrad", 52, 524, 209,                               \
+    "the drone's control:euler_angle_max (full-scale roll/pitch)")                               \
+  X(TiltLimitPct, tilt_limit_pct, "%", 5, 100, 60, "roll/pitch command limit")                   \
+  X(YawKpMradSPerRad, yaw_kp_mrad_s_per_rad, "mrad/s per rad", 0, 10000, 1500, "yaw P gain")     \
+  X(YawRateMaxMradS, yaw_rate_max_mrad_s, "mrad/s", 500, 6110, 1745,                             \
+    "the drone's control:control_yaw (full-scale yaw rate)")                                     \
+  X(YawLimitPct, yaw_limit_pct, "%", 5, 100, 60, "yaw-rate command limit")                       \
+  X(AltKpMmSPerM, alt_kp_mm_s_per_m, "mm/s per m", 0, 5000, 1000, "altitude P gain")             \
+  X(VzMaxMmS, vz_max_mm_s, "mm/s", 200, 2000, 700,                                               \
+    "the drone's control:control_vz_max (full-scale gaz)")                                       \
+  X(GazLimitPct, gaz_limit_pct, "%", 5, 100, 60, "gaz command limit")                            \
+  X(StatusPeriodMs, status_period_ms, "ms", 20, 10000, 100, "TrajectoryStatus period")           \
+  X(HeartbeatPeriodMs, heartbeat_period_ms, "ms", 100, 10000, 1000, "Heartbeat period")          \
+  X(CommandPeriodMs, command_period_ms, "ms", 20, 200, 50,                                       \
     "resend the command this often while no NavState arrives")
 
 enum class ParamId : uint8_t {

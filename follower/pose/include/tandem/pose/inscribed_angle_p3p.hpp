@@ -31,7 +31,7 @@ struct FeasibleSet {
 };
 FeasibleSet inscribed_angle_feasible_set(const P3PBearings& bearings, const P3PPoints& points);
 
-// The primary solver (P3PSolver::kInscribedAngle).
+// The primary solver (P3PSolver::InscribedAngle).
 int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, P3PSolutions& out);
 
 // Tracking (solve_p3p_tracking): the previous frame's root k0 = d_j / d_i and branch
@@ -40,7 +40,7 @@ int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, 
 TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
                                      const P3PSolution& previous, P3PSolutions& out);
 
-// The reference search (P3PSolver::kInscribedAngleSampled): on each feasible interval of
+// The reference search (P3PSolver::InscribedAngleSampled): on each feasible interval of
 // the arc angle theta, `samples` + 1 cosine-clustered samples of F- (ascending) then F+
 // (descending), every sign change refined by Illinois to 1e-14 rad.
 int solve_inscribed_angle_sampled(const P3PBearings& bearings, const P3PPoints& points,

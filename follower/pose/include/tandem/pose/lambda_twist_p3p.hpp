@@ -10,7 +10,7 @@
 
 namespace tandem::pose {
 
-// P3PSolver::kLambdaTwist.
+// P3PSolver::LambdaTwist.
 int solve_lambda_twist(const P3PBearings& bearings, const P3PPoints& points, P3PSolutions& out);
 
 }  // namespace tandem::pose

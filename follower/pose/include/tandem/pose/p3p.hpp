@@ -1,12 +1,12 @@
 // Perspective-three-point: the camera pose from three bearings of three known points.
 // One interface over the solvers (docs/pose.md):
-//   kInscribedAngle         the primary solver: inscribed-angle circle, one unknown on
+//   InscribedAngle          the primary solver: inscribed-angle circle, one unknown on
 //                           its closed-form feasible set, the joined-branch residual as
 //                           a quartic (Ferrari + Newton); no trigonometry.
-//   kInscribedAngleSampled  the same geometry solved by the sampled search of the
+//   InscribedAngleSampled   the same geometry solved by the sampled search of the
 //                           reference (cosine-clustered samples, joined-branch path,
 //                           Illinois); slow, kept as an independent cross-check.
-//   kLambdaTwist            Persson & Nordberg, ECCV 2018, implemented from the paper.
+//   LambdaTwist             Persson & Nordberg, ECCV 2018, implemented from the paper.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,7 +25,7 @@ using P3PBearings = std::array<Eigen::Vector3d, 3>;  // camera frame; normalised
 using P3PPoints = std::array<Eigen::Vector3d, 3>;    // pattern frame, metres
 using P3PSolutions = std::array<P3PSolution, 4>;     // at most four real solutions
 
-enum class P3PSolver { kInscribedAngle, kInscribedAngleSampled, kLambdaTwist };
+enum class P3PSolver { InscribedAngle, InscribedAngleSampled, LambdaTwist };
 
 std::string_view to_string(P3PSolver solver);
 

@@ -26,16 +26,16 @@ struct MarkerObservation {
   double radius_px = 0;                                 // apparent radius; <= 0: unknown
 };
 
-enum class PoseStatus { kOk, kAmbiguous, kNoSolution };
+enum class PoseStatus { Ok, Ambiguous, NoSolution };
 std::string_view to_string(PoseStatus status);
 
 struct PoseEstimatorConfig {
-  P3PSolver solver = P3PSolver::kInscribedAngle;
+  P3PSolver solver = P3PSolver::InscribedAngle;
   PlausibilityConfig plausibility;
   // Take the offset of a ball's blob centre from its centre's projection off the
   // measurements, modelled through the lens for the detector's kind of centre.
   bool correct_sphere_bias = true;
-  BlobCentre blob_centre = BlobCentre::kBoundingBox;
+  BlobCentre blob_centre = BlobCentre::BoundingBox;
   // Re-projected ball centres must land within this of the (corrected) measurements:
   // exact for P3P, so this catches numerical failures and lens-edge undistortion.
   double max_reprojection_px = 0.5;
@@ -90,7 +90,7 @@ struct PoseCandidate {
 };
 
 struct PoseEstimate {
-  PoseStatus status = PoseStatus::kNoSolution;
+  PoseStatus status = PoseStatus::NoSolution;
   // Index into candidates of the chosen pose: set when ok, and when ambiguous as the
   // best guess (closest to the previous pose, else most upright) for diagnostics only.
   int selected = -1;

@@ -31,8 +31,8 @@ Eigen::Vector2d sphere_centre_from_image_centre(const Eigen::Vector2d& image_cen
 
 // Which centre the detector reports for a blob.
 enum class BlobCentre {
-  kBoundingBox,  // the centre of its bounding box (the paper's)
-  kCentroid,     // its area centroid
+  BoundingBox,  // the centre of its bounding box (the paper's)
+  Centroid,     // its area centroid
 };
 
 // The pixel a detector reports for a ball of radius `radius_m` centred at `centre_cam`

@@ -8,12 +8,12 @@
 namespace tandem::vision {
 
 enum class DetectionStatus : uint8_t {
-  ok,             // three round regions consistent with the pattern, clearly the largest
-  too_few,        // fewer than three round regions that can form the pattern (the largest
-                  // round regions found, up to three, are still reported)
-  ambiguous,      // another round region could stand in for one of the three: the largest
-                  // consistent triple is reported, but which three are the balls is in doubt
-  invalid_frame,  // null data, wrong size or stride for this detector
+  Ok,            // three round regions consistent with the pattern, clearly the largest
+  TooFew,        // fewer than three round regions that can form the pattern (the largest
+                 // round regions found, up to three, are still reported)
+  Ambiguous,     // another round region could stand in for one of the three: the largest
+                 // consistent triple is reported, but which three are the balls is in doubt
+  InvalidFrame,  // null data, wrong size or stride for this detector
 };
 const char* to_string(DetectionStatus s);
 
@@ -44,7 +44,7 @@ struct DetectionCounters {
 struct Detection {
   std::array<Marker, 3> markers{};  // the first `count`, sorted by image y (top first)
   int count = 0;
-  DetectionStatus status = DetectionStatus::too_few;
+  DetectionStatus status = DetectionStatus::TooFew;
   DetectionCounters counters{};
   bool tracked = false;    // tracking windows alone found three round regions
   bool full_scan = false;  // the full-frame scan ran

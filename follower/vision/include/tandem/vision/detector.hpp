@@ -22,8 +22,8 @@
 namespace tandem::vision {
 
 enum class SubpixelMethod : uint8_t {
-  chords,    // midpoints of rows/columns between local half-level edge crossings
-  centroid,  // centroid of the colour-projection weights clamped to [0, 1]
+  Chords,    // midpoints of rows/columns between local half-level edge crossings
+  Centroid,  // centroid of the colour-projection weights clamped to [0, 1]
 };
 
 struct DetectorConfig {
@@ -43,12 +43,12 @@ struct DetectorConfig {
   // separation over the ball radius (0.22 m / 0.02 m = 11 for the paper's triangle) times
   // the mean image radius. The largest triple of round regions (by area, among the eight
   // largest) that is consistent in both is chosen; if none is, the three largest are
-  // reported with status too_few. 0 disables a test.
+  // reported with status TooFew. 0 disables a test.
   double max_radius_ratio = 1.6;
   double max_spread_radii = 14.0;     // 11 plus margin for lens distortion and noise
   double ambiguity_area_ratio = 0.5;  // another round region >= ratio * the smallest chosen
                                       // one that could stand in for one of them -> ambiguous
-  SubpixelMethod subpixel = SubpixelMethod::chords;
+  SubpixelMethod subpixel = SubpixelMethod::Chords;
   // Tracking: search a window of +-(track_radius_scale * radius + track_margin_px)
   // around each previous marker, then fall back to the full scan.
   double track_radius_scale = 2.0;
@@ -82,18 +82,57 @@ class Detector {
     float roundness, votes;         // RHT
   };
 
+  struct Flood {  // the flood fill's working state (fill, visit_neighbours)
+    uint16_t* marks;
+    uint32_t* stack;
+    int sp;
+    uint32_t classified;
+    uint16_t tag, fg, bg;  // this frame's tag, and the tag with the member/background state
+  };
+  struct Growth {  // a region while it is grown: bbox (cells), members, colour sums
+    int x0, y0, x1, y1;
+    int32_t cells = 0;
+    uint32_t sum[3] = {0, 0, 0};
+    bool border = false;
+  };
+  struct Window {  // cells measured around a region: bbox plus 3 cells, clipped; w x h
+    int x0, y0, x1, y1, w, h;
+  };
+
+  // Per frame: scan the probe grid (near the previous markers first), grow, evaluate and
+  // measure each region found, then choose the three (finish).
   bool begin_frame(const ImageView& frame);
   template <class Cells>
   void run(const Cells& cells, const uint8_t* lut, const Marker* prev, int n_prev);
   template <class Cells>
   void scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1);
+  // Growing one region.
   template <class Cells>
   void fill(const Cells& cells, const uint8_t* lut, int sx, int sy);
+  uint32_t next_serial();
+  void note_extremes(int x, int y, uint32_t serial);
+  template <class Cells>
+  bool visit_neighbours(const Cells& cells, const uint8_t* lut, Flood& f, const uint8_t* c, int x,
+                        int y);
+  // Filtering and measuring it.
   template <class Cells>
   void evaluate(const Cells& cells, const uint8_t* lut, Region& r);
+  bool passes_shape(Region& r);
   template <class Cells>
   bool measure(const Cells& cells, const uint8_t* lut, Region& r, int* n_points);
+  template <class Cells>
+  bool project(const Cells& cells, const uint8_t* lut, const Region& r, const Window& win);
+  void line_edges_of(const Region& r, const Window& win, float* max_row, float* max_col);
+  int chord_centre(Region& r, const Window& win, float max_row, float max_col);
+  void centroid_centre(Region& r, const Window& win);
+  // Choosing the three markers among the round regions.
   void finish();
+  void rank_regions(int n, int top);
+  const Region& ranked(int i) const;
+  bool consistent(int i, int j, int k) const;
+  bool pick_triple(int top, int pick[3]) const;
+  int32_t report_markers(const int pick[3], int count);
+  bool is_ambiguous(int top, const int pick[3], int32_t smallest) const;
 
   DetectorConfig cfg_;
   int width_, height_, cw_, ch_, step_;

@@ -10,10 +10,10 @@ namespace tandem::vision {
 
 // Raw Bayer mosaics, named by the colours of the top-left 2x2 quad read row by row, and
 // packed YUYV 4:2:2 (Y0 U Y1 V per pixel pair) as ordinary V4L2 webcams deliver.
-enum class PixelFormat : uint8_t { bayer_rggb, bayer_grbg, bayer_gbrg, bayer_bggr, yuyv };
+enum class PixelFormat : uint8_t { BayerRggb, BayerGrbg, BayerGbrg, BayerBggr, Yuyv };
 
 constexpr bool is_bayer(PixelFormat f) {
-  return f != PixelFormat::yuyv;
+  return f != PixelFormat::Yuyv;
 }
 
 // Colour channel (0 red, 1 green, 2 blue) of raw pixel (x, y) of a Bayer mosaic.
@@ -37,7 +37,7 @@ struct ImageView {
   int width = 0;   // px, even
   int height = 0;  // px, even
   int stride = 0;  // bytes from one row to the next
-  PixelFormat format = PixelFormat::bayer_rggb;
+  PixelFormat format = PixelFormat::BayerRggb;
 };
 
 }  // namespace tandem::vision

@@ -123,16 +123,10 @@ class Simulator {
 
 // Verdict protocol for test firmware: the firmware prints a line
 //   "@@TANDEM-VERDICT PASS" or "@@TANDEM-VERDICT FAIL <details>"
-// and then stops (cli + sleep). run_verdict() turns that into an exit code.
-enum VerdictExit : int {
-  kVerdictPass = 0,
-  kVerdictFail = 1,
-  kVerdictCrashed = 3,
-  kVerdictTimeout = 4,
-  kVerdictNoVerdict = 5,
-};
+// and then stops (cli + sleep). run_verdict() reports which of these happened.
+enum class Verdict { Pass, Fail, Crashed, Timeout, NoVerdict };
 struct VerdictResult {
-  int exit_code = kVerdictNoVerdict;
+  Verdict verdict = Verdict::NoVerdict;
   std::string output;  // everything the firmware printed on UART0
   double simulated_s = 0;
 };

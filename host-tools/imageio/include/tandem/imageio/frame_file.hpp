@@ -22,7 +22,7 @@ struct FrameOptions {
 
 struct Frame {
   std::string path;
-  vision::PixelFormat format = vision::PixelFormat::bayer_rggb;
+  vision::PixelFormat format = vision::PixelFormat::BayerRggb;
   int width = 0, height = 0;
   std::vector<uint8_t> bytes;
   vision::ImageView view() const {

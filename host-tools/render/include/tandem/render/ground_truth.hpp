@@ -33,7 +33,7 @@ struct BallTruth {
 
 struct GroundTruth {
   int width = 0, height = 0;
-  vision::PixelFormat format = vision::PixelFormat::bayer_rggb;
+  vision::PixelFormat format = vision::PixelFormat::BayerRggb;
   uint64_t seed = 0;
   bool pattern_present = false;
   std::array<BallTruth, 3> balls;  // left, middle, right

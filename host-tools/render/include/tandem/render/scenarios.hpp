@@ -26,7 +26,7 @@ struct HoverOptions {
   double read_noise_dn8 = 0.5;
   int clutter = 8;
   bool pattern = true;  // false: leader without the balls, clutter anywhere
-  vision::PixelFormat format = vision::PixelFormat::bayer_rggb;
+  vision::PixelFormat format = vision::PixelFormat::BayerRggb;
   int edge_margin_px = 6;  // every ball's silhouette at least this far inside the image
   camera::CameraModel camera = camera::CameraModel::reference();
   geometry::CameraMount mount = geometry::CameraMount::paper_vertical();

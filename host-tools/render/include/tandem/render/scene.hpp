@@ -40,7 +40,7 @@ struct Lighting {
 // Sensor model (vision.md 5.3): DN10 = clip(g N_e / K + N(0, g^2 N_e / K^2 + sigma_r^2)
 // + dark + fpn_column, 0, 1023), then the top 8 bits. N_e = radiance * exposure.
 struct Sensor {
-  vision::PixelFormat format = vision::PixelFormat::bayer_rggb;  // or yuyv
+  vision::PixelFormat format = vision::PixelFormat::BayerRggb;  // or yuyv
   Eigen::Vector3d channel_gain{0.75, 1.0, 0.65};  // relative response of R, G, B filters
   double electrons_per_s = 1.2e6;  // a white surface with shading 1 on the green filter
   double exposure_s = 0.005;
@@ -54,11 +54,11 @@ struct Sensor {
   uint64_t sensor_seed = 1;   // the fixed-pattern noise of this sensor unit
 };
 
-enum class ClutterShape : uint8_t { sphere, disc, rectangle, triangle };
+enum class ClutterShape : uint8_t { Sphere, Disc, Rectangle, Triangle };
 
 // A background object: a sphere, or a flat disc/rectangle/triangle facing `normal`.
 struct ClutterObject {
-  ClutterShape shape = ClutterShape::rectangle;
+  ClutterShape shape = ClutterShape::Rectangle;
   Eigen::Vector3d centre_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal_world = Eigen::Vector3d::UnitX();  // flat shapes
   Eigen::Vector3d u_world = Eigen::Vector3d::UnitY();       // in-plane axis

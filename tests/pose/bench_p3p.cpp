@@ -321,10 +321,10 @@ void estimator_accuracy() {
       }
       in.gravity_cam = s.gravity_cam;
       const PoseEstimate e = est.estimate(in);
-      ok += e.status == PoseStatus::kOk;
-      amb += e.status == PoseStatus::kAmbiguous;
-      none += e.status == PoseStatus::kNoSolution;
-      if (e.status != PoseStatus::kOk) continue;
+      ok += e.status == PoseStatus::Ok;
+      amb += e.status == PoseStatus::Ambiguous;
+      none += e.status == PoseStatus::NoSolution;
+      if (e.status != PoseStatus::Ok) continue;
       const Eigen::Matrix3d d =
           e.pose.camera_from_pattern.linear().transpose() * s.camera_from_pattern.linear();
       const double rot = std::acos(std::clamp(0.5 * (d.trace() - 1), -1.0, 1.0)) * 180 / M_PI;
@@ -364,7 +364,7 @@ void estimator_accuracy() {
       }
       in.gravity_cam = s.gravity_cam;
       const PoseEstimate e = est.estimate(in);
-      if (e.status != PoseStatus::kOk) continue;
+      if (e.status != PoseStatus::Ok) continue;
       const Eigen::Isometry3d truth =
           s.camera_from_pattern.inverse() * mount.body_from_camera.inverse();
       const Eigen::Vector3d err =
@@ -421,7 +421,7 @@ void design_figures(int n) {
     for (int c = 0; c < n; ++c) {
       const synthetic::Scene s = gen.next();
       P3PSolutions sols;
-      const int m = solve_p3p(P3PSolver::kInscribedAngle,
+      const int m = solve_p3p(P3PSolver::InscribedAngle,
                               {s.bearings[0], s.bearings[1], s.bearings[2]}, pts, sols);
       for (int k = 0; k < m; ++k) {
         const bool truth = (sols[k].R - s.camera_from_pattern.linear()).norm() +
@@ -462,7 +462,7 @@ void design_figures(int n) {
       for (int i = 0; i < 3; ++i)
         in.markers[i] = {s.pixels[i], s.radius_px[i]};
       const PoseEstimate e = est.estimate(in);
-      if (e.status != PoseStatus::kOk) continue;
+      if (e.status != PoseStatus::Ok) continue;
       const Eigen::Vector3d centre = e.pose.camera_in_pattern_m;
       const int bin = std::min(
           7, static_cast<int>(std::fabs(std::atan2(centre.y(), centre.x())) * 180 / M_PI / 10));
@@ -497,8 +497,8 @@ void design_figures(int n) {
           600 * (sphere_image_centre(Eigen::Vector2d(std::tan(th), 0), std::asin(0.02 / d)).x() -
                  std::tan(th));
       std::printf("| %.1f m | %+.3f | %+.3f | %+.3f |\n", d,
-                  (blob_centre_px(pinhole, c, 0.02, BlobCentre::kBoundingBox) - pp).x(), closed,
-                  (blob_centre_px(cam, c, 0.02, BlobCentre::kBoundingBox) - pr).x());
+                  (blob_centre_px(pinhole, c, 0.02, BlobCentre::BoundingBox) - pp).x(), closed,
+                  (blob_centre_px(cam, c, 0.02, BlobCentre::BoundingBox) - pr).x());
     }
   }
 }
@@ -536,11 +536,11 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, Solve>> solvers = {
       {"inscribed-angle",
        [](const Problem& p, P3PSolutions& o) {
-         return solve_p3p(P3PSolver::kInscribedAngle, p.bearings, p.points, o);
+         return solve_p3p(P3PSolver::InscribedAngle, p.bearings, p.points, o);
        }},
       {"lambda-twist",
        [](const Problem& p, P3PSolutions& o) {
-         return solve_p3p(P3PSolver::kLambdaTwist, p.bearings, p.points, o);
+         return solve_p3p(P3PSolver::LambdaTwist, p.bearings, p.points, o);
        }},
       {"inscribed-angle tracking",
        [](const Problem& p, P3PSolutions& o) {
@@ -550,7 +550,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, Solve>> slow = {
       {"inscribed-angle sampled (reference)",
        [](const Problem& p, P3PSolutions& o) {
-         return solve_p3p(P3PSolver::kInscribedAngleSampled, p.bearings, p.points, o);
+         return solve_p3p(P3PSolver::InscribedAngleSampled, p.bearings, p.points, o);
        }},
 #ifdef TANDEM_HAVE_OPENCV
       {"OpenCV SOLVEPNP_P3P (cv::solveP3P)",

@@ -137,9 +137,9 @@ follower::PipelineConfig pipeline_config(const PoseArgs& a, imageio::FrameOption
     throw Failure("--centre: expected subpixel or bbox, got '" + a.centre + "'");
   }
   if (a.solver == "inscribed-angle") {
-    c.pose.solver = pose::P3PSolver::kInscribedAngle;
+    c.pose.solver = pose::P3PSolver::InscribedAngle;
   } else if (a.solver == "lambda-twist") {
-    c.pose.solver = pose::P3PSolver::kLambdaTwist;
+    c.pose.solver = pose::P3PSolver::LambdaTwist;
   } else {
     throw Failure("--solver: expected inscribed-angle or lambda-twist, got '" + a.solver + "'");
   }
@@ -178,7 +178,7 @@ StatusText status_text(const follower::FramePipelineResult& r) {
               "detector: " + std::to_string(d.count) + " of 3 markers"};
     case follower::FrameStatus::AmbiguousMarkers: {
       std::string reason = "detector: another round region could stand in for a ball";
-      if (est.status != pose::PoseStatus::kOk) {
+      if (est.status != pose::PoseStatus::Ok) {
         reason += std::string("; pose: ") + std::string(pose::to_string(est.status)) +
                   (*est.reason ? std::string(", ") + est.reason : "");
       }

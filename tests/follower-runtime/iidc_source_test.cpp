@@ -11,7 +11,7 @@ namespace {
 struct FakeIidc final : IidcApi {
   struct State {
     std::vector<uint64_t> guids = {0x00b09d01006f1234ull};
-    IidcFormat7Info info{752, 480, true, PixelFormat::bayer_gbrg, 4, 4095};
+    IidcFormat7Info info{752, 480, true, PixelFormat::BayerGbrg, 4, 4095};
     bool has_rate = true;
     double rate_reported = 60;
     int set_w = 0, set_h = 0;
@@ -70,14 +70,14 @@ TEST_CASE("iidc: Format7 RAW8 640x480, packet size for 60 fps, the camera's Baye
   FakeIidc::State st;
   {
     IidcSource src(std::make_unique<FakeIidc>(&st), 0, CameraRequest{});
-    CHECK(src.format() == PixelFormat::bayer_gbrg);
+    CHECK(src.format() == PixelFormat::BayerGbrg);
     CHECK(st.set_w == 640);
     CHECK(st.set_h == 480);
     CHECK(st.set_packet == 2304);  // 640 * 480 * 60 / 8000 B per 125 µs cycle
     CHECK(st.started);
     CameraFrame f;
     REQUIRE(src.read(50'000'000, &f) == ReadStatus::Frame);
-    CHECK(f.view.format == PixelFormat::bayer_gbrg);
+    CHECK(f.view.format == PixelFormat::BayerGbrg);
     CHECK(f.capture_us == 50'000'000);  // no timestamp from the camera: arrival time
     CHECK(src.read(50'000'000, &f) == ReadStatus::Frame);  // the first one went back first
     CHECK(st.enqueued == 1);

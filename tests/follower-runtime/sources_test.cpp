@@ -54,14 +54,14 @@ TEST_CASE("replay: frames in name order at the given rate, stamped with their sl
   CHECK(src.next_due_us() == 1'000'000);
   REQUIRE(src.read(1'000'000, &f) == ReadStatus::Frame);
   CHECK(f.view.data[0] == 1);
-  CHECK(f.view.format == PixelFormat::bayer_gbrg);  // from the PGM comment
+  CHECK(f.view.format == PixelFormat::BayerGbrg);  // from the PGM comment
   CHECK(f.capture_us == 1'000'000);
   CHECK(src.read(1'019'999, &f) == ReadStatus::NotYet);
   CHECK(src.next_due_us() == 1'020'000);
   REQUIRE(src.read(1'030'000, &f) == ReadStatus::Frame);
   CHECK(f.capture_us == 1'020'000);  // its slot, not when the program got to it
   REQUIRE(src.read(1'040'000, &f) == ReadStatus::Frame);
-  CHECK(f.view.format == PixelFormat::yuyv);
+  CHECK(f.view.format == PixelFormat::Yuyv);
   CHECK(f.view.stride == 16);
   CHECK(src.read(1'060'000, &f) == ReadStatus::Finished);
 }
@@ -104,7 +104,7 @@ TEST_CASE("camera URIs: the four kinds, rates, formats and their errors", "[uri]
   CHECK(u.kind == CameraKind::V4l2);
   CHECK(u.target == "/dev/video0");
   CHECK(*u.rate_hz == 30);
-  CHECK(*u.format == PixelFormat::yuyv);
+  CHECK(*u.format == PixelFormat::Yuyv);
   u = parse_camera_uri("iidc:00b09d0100a1b2c3@60");
   CHECK(u.kind == CameraKind::Iidc);
   CHECK(u.guid == 0x00b09d0100a1b2c3ull);
@@ -150,7 +150,7 @@ TEST_CASE("sim: frames from the writer process side arrive whole with their stam
       for (size_t k = 0; k < px.size(); ++k)
         px[k] = uint8_t(i + int(k));
       REQUIRE(
-          w.write({px.data(), 8, 4, 8, PixelFormat::bayer_bggr}, i == 3 ? 0 : 1000u + uint64_t(i)));
+          w.write({px.data(), 8, 4, 8, PixelFormat::BayerBggr}, i == 3 ? 0 : 1000u + uint64_t(i)));
     }
   });
   int got = 0;
@@ -161,7 +161,7 @@ TEST_CASE("sim: frames from the writer process side arrive whole with their stam
           if (s != ReadStatus::Frame) return s == ReadStatus::Finished;
           CHECK(f.sequence == uint32_t(got));
           CHECK(f.view.data[31] == uint8_t(got + 31));
-          CHECK(f.view.format == PixelFormat::bayer_bggr);
+          CHECK(f.view.format == PixelFormat::BayerBggr);
           CHECK(f.capture_us == (got == 3 ? 999u : 1000u + uint64_t(got)));
           ++got;
         }
@@ -180,7 +180,7 @@ TEST_CASE("sim: a malformed stream or a wrong frame size makes the source Lost",
   {
     std::vector<uint8_t> px(64 * 4);
     tandem::sim::SimFrameWriter w(path, 5);
-    REQUIRE(w.write({px.data(), 64, 4, 64, PixelFormat::bayer_rggb}, 1));
+    REQUIRE(w.write({px.data(), 64, 4, 64, PixelFormat::BayerRggb}, 1));
   }
   CHECK(tandem::test::wait_until([&] { return src.read(0, &f) == ReadStatus::Lost; }, 5));
   CHECK(src.error() == "camera sim:" + path + ": frame of 64x4, 8x4 expected");

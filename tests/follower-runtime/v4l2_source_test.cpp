@@ -29,7 +29,7 @@ std::string open_error(FakeV4l2Device& dev, V4l2Options o = {}, CameraRequest r 
 TEST_CASE("v4l2: negotiates 640x480 at 60 fps in the camera's Bayer format", "[v4l2]") {
   FakeV4l2Device dev;
   V4l2Source src(dev, options_for(dev), CameraRequest{});
-  CHECK(src.format() == PixelFormat::bayer_grbg);  // Bayer before YUYV
+  CHECK(src.format() == PixelFormat::BayerGrbg);  // Bayer before YUYV
   CHECK(dev.pix.width == 640);
   CHECK(dev.pix.height == 480);
   CHECK(dev.cur_fps == 60);
@@ -43,15 +43,15 @@ TEST_CASE("v4l2: negotiates 640x480 at 60 fps in the camera's Bayer format", "[v
 TEST_CASE("v4l2: YUYV when asked for, or when the camera has no Bayer format", "[v4l2]") {
   FakeV4l2Device dev;
   V4l2Options o = options_for(dev);
-  o.format = PixelFormat::yuyv;
+  o.format = PixelFormat::Yuyv;
   {
     V4l2Source src(dev, o, CameraRequest{});
-    CHECK(src.format() == PixelFormat::yuyv);
+    CHECK(src.format() == PixelFormat::Yuyv);
     CHECK(src.stride() == 1280);
   }
   dev.formats = {V4L2_PIX_FMT_MJPEG, V4L2_PIX_FMT_YUYV};
   V4l2Source src(dev, options_for(dev), CameraRequest{});
-  CHECK(src.format() == PixelFormat::yuyv);
+  CHECK(src.format() == PixelFormat::Yuyv);
 }
 
 TEST_CASE("v4l2: negotiation failures name the device and what it offers", "[v4l2]") {
@@ -69,7 +69,7 @@ TEST_CASE("v4l2: negotiation failures name the device and what it offers", "[v4l
   dev.formats = {V4L2_PIX_FMT_YUYV};
   V4l2Options bggr;
   bggr.device = dev.path;
-  bggr.format = PixelFormat::bayer_bggr;
+  bggr.format = PixelFormat::BayerBggr;
   CHECK(open_error(dev, bggr) ==
         "camera /dev/video7: does not offer BA81 (it offers: YUYV); drop ?format= or pick one of "
         "those");
@@ -116,7 +116,7 @@ TEST_CASE("v4l2: frames cycle through the mmap buffers with their timestamps", "
     CHECK(f.view.data[703 + 479 * 704] == uint8_t(i));
     CHECK(f.view.stride == 704);
     CHECK(f.view.width == 640);
-    CHECK(f.view.format == PixelFormat::bayer_grbg);
+    CHECK(f.view.format == PixelFormat::BayerGrbg);
     CHECK(f.capture_us == 5'000'000 + uint64_t(i) * 16'667);
     CHECK(f.sequence == uint32_t(i));
     // The frame being looked at stays the program's; the rest are back with the driver.

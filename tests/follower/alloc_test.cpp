@@ -69,7 +69,7 @@ TEST_CASE("follower: no heap allocation per frame, following or lost, paper or i
     for (const auto& px : frames) {
       f.on_navstate(nav, t);
       const follower::FrameRecord& rec =
-          f.on_frame({px.data(), 640, 480, 640, vision::PixelFormat::bayer_rggb}, t, t + 3000);
+          f.on_frame({px.data(), 640, 480, 640, vision::PixelFormat::BayerRggb}, t, t + 3000);
       poses += rec.pose_valid;
       moves += f.command(t + 10000)->mode == msg::CommandMode::Move;
       csv.clear();

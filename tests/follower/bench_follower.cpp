@@ -40,7 +40,7 @@ constexpr int kW = 640, kH = 480;
 constexpr int kCallgrindFrames = 60;
 
 vision::ImageView view(const std::vector<uint8_t>& f) {
-  return {f.data(), kW, kH, kW, vision::PixelFormat::bayer_rggb};
+  return {f.data(), kW, kH, kW, vision::PixelFormat::BayerRggb};
 }
 
 uint64_t capture_us(int i) {

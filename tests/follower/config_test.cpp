@@ -69,7 +69,7 @@ pipeline: {centre: bbox, solver: lambda-twist, track: false}
   CHECK(c.supervisor.lost_hover_ms == 150);
   CHECK(c.supervisor.lost_land_ms == 3000);
   CHECK(c.pipeline.centre == CentreKind::BoundingBox);
-  CHECK(c.pipeline.pose.solver == tandem::pose::P3PSolver::kLambdaTwist);
+  CHECK(c.pipeline.pose.solver == tandem::pose::P3PSolver::LambdaTwist);
   CHECK_FALSE(c.pipeline.track);
   CHECK(parse_follower_yaml("").controller.lateral.kp == ControllerConfig{}.lateral.kp);
 }

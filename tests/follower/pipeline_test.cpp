@@ -70,7 +70,7 @@ TEST_CASE("pipeline: statuses without a pose", "[follower][pipeline]") {
   empty.clutter = 0;
   CHECK(pipeline.process(f.render(render::hover_scene(3, empty)), 0).status ==
         FrameStatus::NoMarkers);
-  const vision::ImageView wrong{f.pixels.data(), 320, 240, 320, vision::PixelFormat::bayer_rggb};
+  const vision::ImageView wrong{f.pixels.data(), 320, 240, 320, vision::PixelFormat::BayerRggb};
   const FramePipelineResult& inv = pipeline.process(wrong, 1);
   CHECK(inv.status == FrameStatus::InvalidFrame);
   CHECK_FALSE(inv.pose_ran);
@@ -78,17 +78,17 @@ TEST_CASE("pipeline: statuses without a pose", "[follower][pipeline]") {
   vision::Detection two = pipeline.detect(f.render(render::hover_scene(4, render::HoverOptions{})));
   REQUIRE(two.count == 3);
   two.count = 2;
-  two.status = vision::DetectionStatus::too_few;
+  two.status = vision::DetectionStatus::TooFew;
   CHECK(pipeline.solve(two, 2).status == FrameStatus::TooFewMarkers);
   vision::Detection doubt = two;  // the same three balls, but in doubt
   doubt.count = 3;
-  doubt.status = vision::DetectionStatus::ambiguous;
+  doubt.status = vision::DetectionStatus::Ambiguous;
   const FramePipelineResult& amb = pipeline.solve(doubt, 3);
   CHECK(amb.pose_ran);
   CHECK(amb.status == FrameStatus::AmbiguousMarkers);
   // Three markers no rigid pattern can produce: no pose.
   vision::Detection bad = doubt;
-  bad.status = vision::DetectionStatus::ok;
+  bad.status = vision::DetectionStatus::Ok;
   bad.markers[0].x_px = bad.markers[2].x_px;
   bad.markers[0].y_px = bad.markers[2].y_px - 1;
   bad.markers[1].x_px = bad.markers[2].x_px + 200;

@@ -65,17 +65,17 @@ inline void score_pose(const follower::FramePipelineResult& r, const render::Gro
   const pose::PoseEstimate& est = r.estimate;
   out->pose_us.push_back(pose_us);
   switch (est.status) {
-    case pose::PoseStatus::kOk:
+    case pose::PoseStatus::Ok:
       ++out->ok;
       break;
-    case pose::PoseStatus::kAmbiguous:
+    case pose::PoseStatus::Ambiguous:
       ++out->ambiguous;
       break;
-    case pose::PoseStatus::kNoSolution:
+    case pose::PoseStatus::NoSolution:
       ++out->no_solution;
       break;
   }
-  if (est.status != pose::PoseStatus::kOk) return;
+  if (est.status != pose::PoseStatus::Ok) return;
   const Eigen::Vector3d err =
       est.pose.follower_in_paper_m - geometry::pattern_to_paper(truth.follower_in_pattern_m);
   for (int a = 0; a < 3; ++a)

@@ -79,8 +79,8 @@ Schema make_schema(FollowerConfig* c) {
   s.choice<CentreKind>("pipeline.centre", &p.centre,
                        {{"subpixel", CentreKind::Subpixel}, {"bbox", CentreKind::BoundingBox}});
   s.choice<pose::P3PSolver>("pipeline.solver", &p.pose.solver,
-                            {{"inscribed-angle", pose::P3PSolver::kInscribedAngle},
-                             {"lambda-twist", pose::P3PSolver::kLambdaTwist}});
+                            {{"inscribed-angle", pose::P3PSolver::InscribedAngle},
+                             {"lambda-twist", pose::P3PSolver::LambdaTwist}});
   FilterConfig& f = c->filter;
   s.choice<FilterKind>("filter.kind", &f.kind,
                        {{"low-pass", FilterKind::LowPass}, {"alpha-beta", FilterKind::AlphaBeta}});

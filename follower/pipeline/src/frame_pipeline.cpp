@@ -10,8 +10,8 @@ namespace {
 
 // The estimator is told which kind of blob centre it gets (it models its bias).
 PipelineConfig normalised(PipelineConfig c) {
-  c.pose.blob_centre = c.centre == CentreKind::Subpixel ? pose::BlobCentre::kCentroid
-                                                        : pose::BlobCentre::kBoundingBox;
+  c.pose.blob_centre = c.centre == CentreKind::Subpixel ? pose::BlobCentre::Centroid
+                                                        : pose::BlobCentre::BoundingBox;
   const camera::Intrinsics& k = c.camera.intrinsics();
   if (k.width <= 0 || k.height <= 0 || (k.width & 1) || (k.height & 1)) {
     throw std::invalid_argument("image size " + std::to_string(k.width) + "x" +
@@ -99,13 +99,13 @@ const FramePipelineResult& FramePipeline::solve(const vision::Detection& detecti
   r.capture_us = capture_us;
   // Three markers (detector ok, ambiguous or an inconsistent triple): the estimator runs.
   r.pose_ran =
-      r.detection.count == 3 && r.detection.status != vision::DetectionStatus::invalid_frame;
+      r.detection.count == 3 && r.detection.status != vision::DetectionStatus::InvalidFrame;
   r.had_history = config_.use_history && has_previous_pose_ && capture_us > previous_pose_us_ &&
                   double(capture_us - previous_pose_us_) <= config_.max_history_ms * 1e3;
   if (r.pose_ran) {
     r.estimate = estimator_.estimate(pose_input(r.detection, capture_us, gravity_cam));
   } else {
-    r.estimate.status = pose::PoseStatus::kNoSolution;
+    r.estimate.status = pose::PoseStatus::NoSolution;
     r.estimate.selected = -1;
     r.estimate.candidate_count = 0;
     r.estimate.plausible_poses = 0;
@@ -120,15 +120,15 @@ const FramePipelineResult& FramePipeline::solve(const vision::Detection& detecti
 // pose ambiguous; else the estimator's.
 void FramePipeline::merge_status() {
   FramePipelineResult& r = result_;
-  if (r.detection.status == vision::DetectionStatus::invalid_frame) {
+  if (r.detection.status == vision::DetectionStatus::InvalidFrame) {
     r.status = FrameStatus::InvalidFrame;
   } else if (!r.pose_ran) {
     r.status = r.detection.count == 0 ? FrameStatus::NoMarkers : FrameStatus::TooFewMarkers;
-  } else if (r.detection.status == vision::DetectionStatus::ambiguous) {
+  } else if (r.detection.status == vision::DetectionStatus::Ambiguous) {
     r.status = FrameStatus::AmbiguousMarkers;
-  } else if (r.estimate.status == pose::PoseStatus::kOk) {
+  } else if (r.estimate.status == pose::PoseStatus::Ok) {
     r.status = FrameStatus::Ok;
-  } else if (r.estimate.status == pose::PoseStatus::kAmbiguous) {
+  } else if (r.estimate.status == pose::PoseStatus::Ambiguous) {
     r.status = FrameStatus::AmbiguousPose;
   } else {
     r.status = FrameStatus::NoPose;

@@ -56,7 +56,7 @@ void read_pgm(const std::string& path, int width, int height, FrameFile* frame,
   const std::vector<uint8_t>& b = *buf;
   if (b.size() < 2 || b[0] != 'P' || b[1] != '5') fail(path, "not a binary PGM (P5) file");
   size_t i = 2;
-  frame->format = vision::PixelFormat::bayer_rggb;
+  frame->format = vision::PixelFormat::BayerRggb;
   auto token = [&](const char* what) -> long {
     for (;;) {
       while (i < b.size() && std::isspace(b[i]))
@@ -104,7 +104,7 @@ void read_png(const std::string& path, int width, int height, FrameFile* frame) 
   std::vector<uint8_t> px(PNG_IMAGE_SIZE(im));
   if (!png_image_finish_read(&im, nullptr, px.data(), 0, nullptr))
     fail(path, std::string("cannot decode PNG (") + im.message + ")");
-  frame->format = vision::PixelFormat::bayer_rggb;
+  frame->format = vision::PixelFormat::BayerRggb;
   if (!colour) {
     frame->bytes.swap(px);
     return;
@@ -147,7 +147,7 @@ void read_frame_file(const std::string& path, int width, int height, FrameFile* 
       fail(path, std::to_string(frame->bytes.size()) + " bytes, a " + std::to_string(width) + "x" +
                      std::to_string(height) + " YUYV frame has " + std::to_string(need));
     }
-    frame->format = vision::PixelFormat::yuyv;
+    frame->format = vision::PixelFormat::Yuyv;
   } else {
     fail(path, "unknown frame file type (use .pgm, .png or .yuyv)");
   }

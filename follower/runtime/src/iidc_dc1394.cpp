@@ -54,16 +54,16 @@ class Dc1394Api final : public IidcApi {
     if (dc1394_format7_get_color_filter(cam_, kMode, &filter) == DC1394_SUCCESS) {
       switch (filter) {
         case DC1394_COLOR_FILTER_RGGB:
-          info->bayer = vision::PixelFormat::bayer_rggb;
+          info->bayer = vision::PixelFormat::BayerRggb;
           break;
         case DC1394_COLOR_FILTER_GBRG:
-          info->bayer = vision::PixelFormat::bayer_gbrg;
+          info->bayer = vision::PixelFormat::BayerGbrg;
           break;
         case DC1394_COLOR_FILTER_GRBG:
-          info->bayer = vision::PixelFormat::bayer_grbg;
+          info->bayer = vision::PixelFormat::BayerGrbg;
           break;
         case DC1394_COLOR_FILTER_BGGR:
-          info->bayer = vision::PixelFormat::bayer_bggr;
+          info->bayer = vision::PixelFormat::BayerBggr;
           break;
       }
     }

@@ -34,7 +34,7 @@ std::string decode_sim_frame_header(const uint8_t in[kSimFrameHeaderBytes], SimF
     return "version " + std::to_string(get(in + 4, 2)) + ", this follower reads version " +
            std::to_string(kSimFrameVersion);
   }
-  if (in[6] > uint8_t(vision::PixelFormat::yuyv)) return "unknown format " + std::to_string(in[6]);
+  if (in[6] > uint8_t(vision::PixelFormat::Yuyv)) return "unknown format " + std::to_string(in[6]);
   h->format = vision::PixelFormat(in[6]);
   h->width = uint16_t(get(in + 8, 2));
   h->height = uint16_t(get(in + 10, 2));

@@ -17,9 +17,9 @@ namespace {
 
 using vision::PixelFormat;
 
-constexpr PixelFormat kPreference[] = {PixelFormat::bayer_bggr, PixelFormat::bayer_grbg,
-                                       PixelFormat::bayer_rggb, PixelFormat::bayer_gbrg,
-                                       PixelFormat::yuyv};
+constexpr PixelFormat kPreference[] = {PixelFormat::BayerBggr, PixelFormat::BayerGrbg,
+                                       PixelFormat::BayerRggb, PixelFormat::BayerGbrg,
+                                       PixelFormat::Yuyv};
 
 std::string errno_text() {
   return std::strerror(errno);
@@ -29,15 +29,15 @@ std::string errno_text() {
 
 uint32_t v4l2_fourcc_of(PixelFormat f) {
   switch (f) {
-    case PixelFormat::bayer_bggr:
+    case PixelFormat::BayerBggr:
       return V4L2_PIX_FMT_SBGGR8;
-    case PixelFormat::bayer_grbg:
+    case PixelFormat::BayerGrbg:
       return V4L2_PIX_FMT_SGRBG8;
-    case PixelFormat::bayer_rggb:
+    case PixelFormat::BayerRggb:
       return V4L2_PIX_FMT_SRGGB8;
-    case PixelFormat::bayer_gbrg:
+    case PixelFormat::BayerGbrg:
       return V4L2_PIX_FMT_SGBRG8;
-    case PixelFormat::yuyv:
+    case PixelFormat::Yuyv:
       return V4L2_PIX_FMT_YUYV;
   }
   return 0;

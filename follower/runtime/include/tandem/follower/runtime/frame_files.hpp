@@ -16,7 +16,7 @@
 namespace tandem::follower::runtime {
 
 struct FrameFile {
-  vision::PixelFormat format = vision::PixelFormat::bayer_rggb;
+  vision::PixelFormat format = vision::PixelFormat::BayerRggb;
   int width = 0, height = 0;
   std::vector<uint8_t> bytes;  // width * height * bytes_per_pixel(format), no padding
 };

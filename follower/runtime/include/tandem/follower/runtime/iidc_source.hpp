@@ -78,7 +78,7 @@ class IidcSource final : public FrameSource {
   [[noreturn]] void fail(const std::string& what);
   std::unique_ptr<IidcApi> api_;
   std::string name_;
-  vision::PixelFormat format_ = vision::PixelFormat::bayer_rggb;
+  vision::PixelFormat format_ = vision::PixelFormat::BayerRggb;
   CameraRequest request_;
   uint32_t packet_bytes_ = 0;
   double rate_hz_ = 0;

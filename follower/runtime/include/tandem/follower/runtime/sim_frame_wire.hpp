@@ -24,7 +24,7 @@ constexpr uint16_t kSimFrameVersion = 1;
 constexpr int kSimFrameMaxSide = 4096;  // px
 
 struct SimFrameHeader {
-  vision::PixelFormat format = vision::PixelFormat::bayer_rggb;
+  vision::PixelFormat format = vision::PixelFormat::BayerRggb;
   uint16_t width = 0, height = 0;
   uint32_t payload_bytes = 0;
   uint64_t capture_us = 0;

@@ -53,7 +53,7 @@ class V4l2Source final : public FrameSource {
   V4l2Io& io_;
   V4l2Options options_;
   int fd_ = -1;
-  vision::PixelFormat format_ = vision::PixelFormat::bayer_rggb;
+  vision::PixelFormat format_ = vision::PixelFormat::BayerRggb;
   int width_ = 0, height_ = 0, stride_ = 0;
   double rate_hz_ = 0;
   std::vector<Buffer> buffers_;

@@ -36,12 +36,12 @@ std::string checked_machine(const deploy::FollowerDeployOptions& o) {
   try {
     bytes = imageio::read_file_bytes(o.binary);
   } catch (const std::exception& e) {
-    throw Failure(std::string(e.what()) + " (the follower program to install)", 2);
+    throw Failure(std::string(e.what()) + " (the follower program to install)", Exit::Usage);
   }
   const std::string m = deploy::elf_machine(bytes);
-  if (m.empty()) throw Failure(o.binary + ": not an ELF program (give the built follower)", 2);
+  if (m.empty()) throw Failure(o.binary + ": not an ELF program (give the built follower)", Exit::Usage);
   for (const auto& f : o.files) {
-    if (!std::ifstream(f)) throw Failure(f + ": cannot read (a file to install beside it)", 2);
+    if (!std::ifstream(f)) throw Failure(f + ": cannot read (a file to install beside it)", Exit::Usage);
   }
   return m;
 }
@@ -92,7 +92,7 @@ void add_deploy_follower(CLI::App& app, Context& ctx) {
   verb->add_flag("--dry-run", dry_run, "Print every ssh/scp command, contact nothing");
   verb->callback([&ctx] {
     run(o, dry_run);
-    ctx.exit_code = 0;
+    ctx.exit_code = Exit::Ok;
   });
 }
 

@@ -27,7 +27,7 @@ namespace tandem::cli {
 
 namespace {
 
-constexpr int kUsageError = 2;
+constexpr Exit kUsageError = Exit::Usage;
 constexpr double kDeg = 180.0 / M_PI;
 
 struct PoseArgs {

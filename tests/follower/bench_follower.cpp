@@ -9,7 +9,8 @@
 //   bench_follower --callgrind-child MODE FILE   (run by the bench itself under valgrind)
 //
 // Each timed call starts with the frame evicted from the caches (fresh from the camera's
-// DMA); the follower's own tables stay warm, as in a running loop.
+// DMA); the follower's own tables stay warm, as in a running loop. Time per frame: the
+// fastest of three runs from the same state (see time_path).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -169,16 +170,27 @@ std::vector<double> callgrind_run(const std::string& mode, const std::string& fr
   return per_frame;
 }
 
+// Per frame the fastest of three runs, each from a copy of the state before the frame (the
+// copy is made outside the timing; the machine is shared, so single runs carry other
+// processes' preemptions), the frame evicted before each run.
 template <class Path>
 std::vector<double> time_path(const std::vector<std::vector<uint8_t>>& frames, int* ok) {
   Path path;
   std::vector<double> us;
   *ok = 0;
   for (size_t i = 0; i < frames.size(); ++i) {
-    evict(frames[i]);
-    const auto t0 = Clock::now();
-    *ok += path.run(int(i), frames[i]);
-    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    double best = 1e30;
+    bool pose = false;
+    for (int r = 0; r < 3; ++r) {
+      Path trial = path;
+      evict(frames[i]);
+      const auto t0 = Clock::now();
+      pose = trial.run(int(i), frames[i]);
+      best = std::min(best, std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+      if (r == 2) path = std::move(trial);
+    }
+    *ok += pose;
+    us.push_back(best);
   }
   return us;
 }
@@ -207,7 +219,8 @@ int main(int argc, char** argv) {
     frames.push_back(renderer.render(seq.frame(i), nullptr));
   std::printf(
       "bench_follower: %d rendered 640x480 RGGB frames, hover 1.6 m behind the leader, 60 Hz,\n"
-      "reference camera, 8 clutter objects; frame evicted from the caches before each call\n\n",
+      "reference camera, 8 clutter objects; frame evicted from the caches before each call;\n"
+      "time per frame: fastest of 3 runs from the same state\n\n",
       n_frames);
 
   int ok_f = 0, ok_b = 0;

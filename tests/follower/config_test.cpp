@@ -72,6 +72,8 @@ pipeline: {centre: bbox, solver: lambda-twist, track: false}
   CHECK(c.pipeline.pose.solver == tandem::pose::P3PSolver::kLambdaTwist);
   CHECK_FALSE(c.pipeline.track);
   CHECK(parse_follower_yaml("").controller.lateral.kp == ControllerConfig{}.lateral.kp);
+  CHECK(parse_follower_yaml("control:\n  roll:\n").controller.lateral.kp ==
+        ControllerConfig{}.lateral.kp);  // empty sections keep the defaults
 }
 
 TEST_CASE("config: bad input is a one-line std::invalid_argument naming the key",
@@ -92,7 +94,8 @@ TEST_CASE("config: bad input is a one-line std::invalid_argument naming the key"
       {"pipeline: {track: maybe}", "pipeline.track: expected true or false"},
       {"filter: {position_cutoff_hz: 40}", "filter.position_cutoff_hz = 40 is out of range"},
       {"supervisor: {lost_hover_ms: 500, lost_land_ms: 400}", "lost_land_ms must be longer"},
-      {"control: {roll: [1, 2]}", "control.roll: unknown key"},
+      {"control: {roll: [1, 2]}", "f.yaml: control.roll: expected a mapping"},
+      {"supervisor: 5", "f.yaml: supervisor: expected a mapping"},
       {"control: {roll: {kp_frac_per_m: [1]}}", "control.roll.kp_frac_per_m: expected a number"},
       {"- a\n- b", "f.yaml: expected a mapping of sections"},
       {"control: {roll: {kp_frac_per_m: 1}", "f.yaml: malformed YAML at line"},

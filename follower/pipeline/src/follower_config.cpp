@@ -146,6 +146,12 @@ std::string known_with_other_unit(const Schema& s, const std::string& path) {
   return "";
 }
 
+// "control.roll" is a section: some key starts with "control.roll.".
+bool is_section(const Schema& s, const std::string& path) {
+  const auto it = s.keys.lower_bound(path + ".");
+  return it != s.keys.end() && it->first.compare(0, path.size() + 1, path + ".") == 0;
+}
+
 void walk(const YAML::Node& node, const std::string& prefix, const Schema& s,
           const std::string& source) {
   for (const auto& kv : node) {
@@ -156,6 +162,10 @@ void walk(const YAML::Node& node, const std::string& prefix, const Schema& s,
       it->second(kv.second, source + ": " + path);
     } else if (kv.second.IsMap()) {
       walk(kv.second, path, s, source);
+    } else if (is_section(s, path)) {
+      // An empty section keeps its defaults; anything else in its place is an error.
+      if (!kv.second.IsNull())
+        throw std::invalid_argument(source + ": " + path + ": expected a mapping");
     } else {
       const std::string other = known_with_other_unit(s, path);
       if (!other.empty()) {

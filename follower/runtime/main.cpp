@@ -174,15 +174,21 @@ void Runtime::on_camera() {
 void Runtime::on_serial(short revents) {
   if (!serial_) return;
   const uint64_t now = monotonic_us();
-  serial_->read_available([&](const msg::NavState& n) { follower_.on_navstate(n, now); },
-                          [&](const msg::Heartbeat& h) { follower_.on_heartbeat(h, now); });
-  if (!serial_->lost() && (revents & (POLLHUP | POLLERR | POLLNVAL)) && !(revents & POLLIN))
-    serial_->hung_up();
+  serial_->read_available(
+      [&](const msg::NavState& n) {
+        follower_.on_navstate(n, now);
+        serial_lost_us_ = 0;  // the link works (again)
+      },
+      [&](const msg::Heartbeat& h) { follower_.on_heartbeat(h, now); });
+  if (!serial_->lost() && (revents & (POLLHUP | POLLERR | POLLNVAL))) serial_->hung_up();
   if (serial_->lost()) {
-    log_line(serial_->error() + "; the drone-proxy's failsafe hovers and lands the drone " +
-             "without Commands; retrying every 0.5 s");
+    if (serial_lost_us_ == 0)
+      log_line(serial_->error() + "; the drone-proxy's failsafe hovers and lands the drone " +
+               "without Commands; retrying every 0.5 s");
     serial_.reset();
-    serial_lost_us_ = now;
+    if (serial_lost_us_ == 0)
+      serial_lost_us_ = now;  // a reopened port that fails again
+                              // does not restart the clock
     next_retry_us_ = now + kSerialRetryUs;
   }
 }
@@ -264,7 +270,7 @@ int Runtime::run() {
       exit_code = camera_->error().empty() ? 0 : 1;
       break;
     }
-    if (!serial_ && now - serial_lost_us_ > kSerialGiveUpUs) {
+    if (serial_lost_us_ != 0 && now - serial_lost_us_ > kSerialGiveUpUs) {
       log_line("serial " + args_.serial + " lost for 10 s: giving up (the proxy has landed)");
       exit_code = 1;
       break;

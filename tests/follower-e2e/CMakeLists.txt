@@ -11,7 +11,7 @@ add_dependencies(follower_e2e_tests follower drone-proxy tandem)
 tandem_hosted(follower_e2e_tests)
 tandem_catch_tests(follower_e2e_tests "host:follower:e2e:" TIMEOUT 180)
 if(TANDEM_CROSS)
-  foreach(name "follower flies on replayed frames: rolls after the leader, hovers on loss, lands"
+  foreach(name "follower on replayed frames rolls after the leader then hovers on loss and lands"
                "follower: usage and configuration errors exit 2 with one line")
     add_test(NAME "arm:follower:e2e:${name}" COMMAND follower_e2e_tests -w NoTests "${name}")
     set_tests_properties("arm:follower:e2e:${name}" PROPERTIES LABELS arm TIMEOUT 240

@@ -63,6 +63,9 @@ struct Pty {
     REQUIRE(::openpty(&master, &slave, name, &t, nullptr) == 0);
     path = name;
     ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+    // Children must not inherit the ends: closing the master must hang the line up.
+    ::fcntl(master, F_SETFD, FD_CLOEXEC);
+    ::fcntl(slave, F_SETFD, FD_CLOEXEC);
   }
   ~Pty() {
     if (master >= 0) ::close(master);
@@ -193,7 +196,9 @@ struct Rig {
   std::string nav_port, at_port;
   int stdin_fd = -1;
 
+  uint64_t sim_start_us = 0;  // CLOCK_MONOTONIC when the emulator's clock started (about)
   void start_sim() {
+    sim_start_us = steady_us(Clock::now());
     sim = std::make_unique<Process>(
         std::vector<std::string>{TANDEM_CLI_BIN, "drone-sim", "--navdata-port", "0", "--at-port",
                                  "0", "--seed", "3", "--log", dir + "/truth.csv"},
@@ -245,7 +250,7 @@ struct Rig {
 
 }  // namespace
 
-TEST_CASE("follower flies on replayed frames: rolls after the leader, hovers on loss, lands",
+TEST_CASE("follower on replayed frames rolls after the leader then hovers on loss and lands",
           "[e2e]") {
   Rig rig;
   const std::string frames = rig.dir + "/frames";
@@ -276,10 +281,11 @@ TEST_CASE("follower flies on replayed frames: rolls after the leader, hovers on 
   CHECK(log.find("capture->Command latency p50") != std::string::npos);
 
   const Csv csv(test::read_text(rig.dir + "/run.csv"));
-  const int total = kHoldFrames + kMoveFrames + kSettleFrames + kLossFrames;
-  REQUIRE(csv.rows.size() == size_t(total));
-  // The leader started moving while the follower followed it.
+  // One row per frame until the quit (the replay may not have reached its end).
   const size_t move0 = kHoldFrames, settled = kHoldFrames + kMoveFrames + kSettleFrames - 1;
+  REQUIRE(csv.rows.size() >= settled + 100);
+  REQUIRE(csv.rows.size() <= size_t(kHoldFrames + kMoveFrames + kSettleFrames + kLossFrames));
+  // The leader started moving while the follower followed it.
   REQUIRE(csv.at(move0, "state") == "Follow");
   // Roll right after a leader moving right, its size the lateral gain times the offset.
   const double kp = 1.10, offset_m = kLeaderSpeed_m_s * kMoveFrames / kRateHz;
@@ -316,14 +322,18 @@ TEST_CASE("follower flies on replayed frames: rolls after the leader, hovers on 
       std::istringstream l(line);
       while (std::getline(l, cell, ','))
         c.push_back(cell);
+      // Within the move window (emulator time, 0.3 s for the attitude to respond), up to
+      // the loss: the hover then brakes with a roll to the left, as the real drone does.
+      const double t = std::stod(c.at(0)) + double(rig.sim_start_us) / 1e6;
+      if (t < t_move0 + 0.75 + 0.3 || t > t_settled + 0.1) continue;
       const double roll = std::stod(c.at(8));
       truth_max = std::max(truth_max, roll);
-      if (c.at(1) == "flying") truth_min = std::min(truth_min, roll);
+      truth_min = std::min(truth_min, roll);
     }
   }
   const double euler_max_rad = 12.0 * M_PI / 180.0;
   CHECK(truth_max == Approx(max_roll * euler_max_rad).epsilon(0.35));
-  CHECK(truth_min > -0.3 * truth_max);  // no comparable roll to the left
+  CHECK(truth_min > 0.2 * truth_max);  // rolled right all along
   CHECK(truth.find(",landing,") != std::string::npos);
 
   // Marker loss: Hover within 100 ms of the last good pose (+ one 50 ms frame period and
@@ -349,7 +359,7 @@ TEST_CASE("follower flies on replayed frames: rolls after the leader, hovers on 
   CHECK(hovering_seen);
 }
 
-TEST_CASE("follower: a serial port that vanishes mid-flight is reported, the proxy lands",
+TEST_CASE("follower: a serial port that vanishes mid-flight is reported and the proxy lands",
           "[e2e]") {
   Rig rig;
   const std::string frames = rig.dir + "/frames";
@@ -388,7 +398,9 @@ TEST_CASE("follower: a serial port that vanishes mid-flight is reported, the pro
   CHECK(log.find("serial " + rig.follower_pty.path + ": ") != std::string::npos);
   CHECK(log.find("the drone-proxy's failsafe hovers and lands the drone") != std::string::npos);
   // Given up after 10 s without the port: exit 1, one line saying so.
-  REQUIRE(rig.follower->wait_exit(20));
+  const bool exited = rig.follower->wait_exit(20);
+  CAPTURE(rig.follower->log());
+  REQUIRE(exited);
   CHECK(rig.follower->status() == 1);
   CHECK(rig.follower->log().find("lost for 10 s: giving up") != std::string::npos);
 }

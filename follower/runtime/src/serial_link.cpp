@@ -100,7 +100,8 @@ long SerialLink::read_some(uint8_t* buf, unsigned long cap) {
   const ssize_t n = ::read(fd_, buf, cap);
   if (n > 0) return long(n);
   if (n < 0 && (errno == EAGAIN || errno == EINTR)) return 0;
-  // A pty whose master is gone reads EIO; a vanished USB adapter gives EIO or ENODEV.
+  // With VMIN = VTIME = 0 an empty port reads 0 (not EAGAIN): a hang-up shows in poll()
+  // (hung_up()). A vanished USB adapter reads EIO or ENODEV.
   if (n < 0) close_with(std::string("read failed (") + std::strerror(errno) + ")");
   return n == 0 ? 0 : -1;
 }

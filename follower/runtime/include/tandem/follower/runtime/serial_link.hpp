@@ -41,7 +41,7 @@ class SerialLink {
   void hung_up();
 
  private:
-  long read_some(uint8_t* buf, unsigned long cap);  // > 0 bytes, 0 nothing now, < 0 closed
+  long read_some(uint8_t* buf, unsigned long cap);  // > 0 bytes, 0 nothing now, < 0 closed (lost)
   void close_with(const std::string& why);
   int fd_;
   std::string path_, error_;

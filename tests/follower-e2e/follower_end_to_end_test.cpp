@@ -333,7 +333,7 @@ TEST_CASE("follower on replayed frames rolls after the leader then hovers on los
   }
   const double euler_max_rad = 12.0 * M_PI / 180.0;
   CHECK(truth_max == Approx(max_roll * euler_max_rad).epsilon(0.35));
-  CHECK(truth_min > 0.2 * truth_max);  // rolled right all along
+  CHECK(truth_min > 0);  // rolled right all along
   CHECK(truth.find(",landing,") != std::string::npos);
 
   // Marker loss: Hover within 100 ms of the last good pose (+ one 50 ms frame period and

@@ -35,6 +35,11 @@ endif()
 
 # The follower program (docs/follower.md): host build for tests and the simulation,
 # static armhf for the board (stripped there).
+# On armhf the program (and with it the pipeline) is built when TANDEM_ARMHF_FOLLOWER is on.
+option(TANDEM_ARMHF_FOLLOWER "Build the follower program in the armhf sub-build" OFF)
+if(TANDEM_TARGET STREQUAL "arm" AND NOT TANDEM_ARMHF_FOLLOWER)
+  return()
+endif()
 add_executable(follower main.cpp)
 target_link_libraries(follower PRIVATE tandem_follower_runtime tandem_follower_pipeline)
 tandem_hosted(follower)

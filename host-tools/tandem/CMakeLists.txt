@@ -10,6 +10,7 @@ add_executable(tandem
   verb_monitor.cpp
   verb_deploy.cpp
   verb_deploy_follower.cpp
+  verb_replay_log.cpp
   verb_flash.cpp
   verb_param.cpp
   verb_render.cpp
@@ -27,3 +28,4 @@ target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_a
   tandem_pose tandem_follower_pipeline
   nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)
+target_compile_definitions(tandem PRIVATE TANDEM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -15,6 +15,7 @@ constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_monitor,
     tandem::cli::add_deploy,
     tandem::cli::add_deploy_follower,
+    tandem::cli::add_replay_log,
     tandem::cli::add_flash,
     tandem::cli::add_param,
     tandem::cli::add_render,

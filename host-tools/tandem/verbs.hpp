@@ -29,6 +29,7 @@ void add_send(CLI::App& app, Context& ctx);
 void add_monitor(CLI::App& app, Context& ctx);
 void add_deploy(CLI::App& app, Context& ctx);
 void add_deploy_follower(CLI::App& app, Context& ctx);
+void add_replay_log(CLI::App& app, Context& ctx);
 void add_flash(CLI::App& app, Context& ctx);
 void add_param(CLI::App& app, Context& ctx);
 void add_render(CLI::App& app, Context& ctx);

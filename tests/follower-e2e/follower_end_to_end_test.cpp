@@ -325,7 +325,7 @@ TEST_CASE("follower on replayed frames rolls after the leader then hovers on los
       // Within the move window (emulator time, 0.3 s for the attitude to respond), up to
       // the loss: the hover then brakes with a roll to the left, as the real drone does.
       const double t = std::stod(c.at(0)) + double(rig.sim_start_us) / 1e6;
-      if (t < t_move0 + 0.75 + 0.3 || t > t_settled + 0.1) continue;
+      if (t < t_move0 + 0.75 + 0.3 || t > t_settled) continue;
       const double roll = std::stod(c.at(8));
       truth_max = std::max(truth_max, roll);
       truth_min = std::min(truth_min, roll);

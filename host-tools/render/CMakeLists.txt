@@ -9,6 +9,7 @@ add_library(tandem_render STATIC
   src/renderer.cpp
   src/ground_truth_json.cpp
   src/scenarios.cpp
+  src/scenario_grid.cpp
 )
 target_include_directories(tandem_render PUBLIC include)
 target_link_libraries(tandem_render PUBLIC tandem_camera tandem_geometry tandem_vision

@@ -94,8 +94,10 @@ void render_room(const Scene& s, const Eigen::Isometry3d& wc, Buffers* b) {
   const Eigen::Matrix3f r = wc.linear().cast<float>();
   const Vec3f o = wc.translation().cast<float>();
   const Vec3f l = s.lighting.to_light_world.normalized().cast<float>();
+  const Vec3f lf = s.lighting.fill_to_light_world.normalized().cast<float>();
   const Vec3f k = radiance_scale(s);
   const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
+  const float fill = float(s.lighting.fill);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const float* bp = b->bearing_px(x, y);
@@ -117,7 +119,7 @@ void render_room(const Scene& s, const Eigen::Isometry3d& wc, Buffers* b) {
       }
       Vec3f albedo, n;
       room_surface(face, o + t * d, &albedo, &n);
-      const float shade = amb + dif * std::max(0.0f, n.dot(l));
+      const float shade = amb + dif * std::max(0.0f, n.dot(l)) + fill * std::max(0.0f, n.dot(lf));
       const size_t i = size_t(y) * size_t(w) + size_t(x);
       for (int c = 0; c < 3; ++c)
         b->plane[size_t(c)][i] = k[c] * albedo[c] * shade;
@@ -130,8 +132,10 @@ void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
   const Eigen::Isometry3d cw = wc.inverse();
   const Eigen::Matrix3d rcw = cw.linear();
   const Vec3f l = (rcw * s.lighting.to_light_world.normalized()).cast<float>();
+  const Vec3f lf = (rcw * s.lighting.fill_to_light_world.normalized()).cast<float>();
   const Vec3f k = radiance_scale(s);
   const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
+  const float fill = float(s.lighting.fill);
   // Painter's order: farthest first.
   std::vector<std::pair<double, const ClutterObject*>> order;
   for (const auto& o : objects)
@@ -184,7 +188,8 @@ void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
             if (!inside) continue;
             normal = den > 0 ? Vec3f(-n) : n;
           }
-          const float shade = amb + dif * std::max(0.0f, normal.dot(l));
+          const float shade =
+              amb + dif * std::max(0.0f, normal.dot(l)) + fill * std::max(0.0f, normal.dot(lf));
           acc += col * shade;
           ++hits;
         }

@@ -73,6 +73,13 @@ std::vector<Prim> leader_prims(const Scene& s) {
       }
     }
   }
+  for (const Scene::GuardRing& g : s.extra_guards) {
+    p.push_back({Kind::tube,
+                 g.centre_leader_m,
+                 Eigen::Matrix3d::Identity(),
+                 {g.radius_m, g.radius_m, g.half_height_m},
+                 foam});
+  }
   return p;
 }
 
@@ -162,7 +169,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
   const int np = int(prims.size());
   std::vector<std::array<Posed, kMaxSub>> posed{size_t(np)};
   std::vector<Eigen::Vector4i> rects(size_t(np), Eigen::Vector4i(b->w, b->h, -1, -1));
-  Vec3f light[kMaxSub];
+  Vec3f light[kMaxSub], fill_light[kMaxSub];
   const double f = std::max(s.camera.intrinsics().fx, s.camera.intrinsics().fy);
   const double band = 2.5 / f;  // rad: supersample within ~2.5 px of a ball's silhouette
   for (int k = 0; k < n_sub; ++k) {
@@ -170,6 +177,8 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
     const Eigen::Isometry3d wl = pose_at(s.world_from_leader, s.leader_twist, tau[size_t(k)]);
     const Eigen::Isometry3d cl = wc.inverse() * wl;  // camera_from_leader
     light[k] = (wc.linear().transpose() * s.lighting.to_light_world.normalized()).cast<float>();
+    fill_light[k] =
+        (wc.linear().transpose() * s.lighting.fill_to_light_world.normalized()).cast<float>();
     const Eigen::Matrix3d lc = cl.linear().transpose();  // leader_from_camera rotation
     const Eigen::Vector3d cam_in_leader = -(lc * cl.translation());
     for (int i = 0; i < np; ++i) {
@@ -217,6 +226,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
   res.rect = all;
   const Vec3f kk = radiance_scale(s);
   const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
+  const float fill = float(s.lighting.fill);
   const float spec = float(s.lighting.ball_specular), shin = float(s.lighting.ball_shininess);
   // Sample layouts. Near a ball's edge: a centred g x g grid at every sub-frame (g = 4 for
   // one sub-frame, 3 for two, 2 beyond), so that no sub-frame favours a side of the pixel
@@ -358,6 +368,7 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
         }
         const float nl = nrm.dot(light[t]);
         float shade = amb + dif * std::max(0.0f, nl);
+        if (fill > 0) shade += fill * std::max(0.0f, nrm.dot(fill_light[t]));
         Vec3f col = kk.cwiseProduct(p.albedo.cast<float>()) * shade;
         if (p.kind == Kind::ball && spec > 0 && nl > 0) {
           const Vec3f refl = 2.0f * nl * nrm - light[t];

@@ -33,6 +33,9 @@ struct Lighting {
   double diffuse = 0.75;
   double ball_specular = 0.03;  // Phong highlight on the balls (weak: matte celluloid)
   double ball_shininess = 20;
+  // A second directional light (fill), 0 = off: shading += fill * max(0, n . l_fill).
+  Eigen::Vector3d fill_to_light_world = Eigen::Vector3d(0.3, -0.2, -1.0).normalized();
+  double fill = 0.0;
   Eigen::Vector3d colour = Eigen::Vector3d::Ones();  // light tint per channel
   double scale = 1.0;                                // overall brightness
 };
@@ -93,7 +96,14 @@ struct Scene {
   Sensor sensor;
   ClutterOptions clutter;
   std::vector<ClutterObject> extra_clutter;  // placed explicitly, in addition
-  uint64_t seed = 1;                         // clutter layout and temporal noise
+  // Extra rotor-guard rings on the leader (open cylinders about the body z axis, foam
+  // coloured), e.g. one in front of a ball to occlude part of it (scenario_grid.hpp).
+  struct GuardRing {
+    Eigen::Vector3d centre_leader_m = Eigen::Vector3d::Zero();  // leader body (FRD)
+    double radius_m = 0.10, half_height_m = 0.02;
+  };
+  std::vector<GuardRing> extra_guards;
+  uint64_t seed = 1;  // clutter layout and temporal noise
 };
 
 // The follower relative to the leader, as the pose module reports it.

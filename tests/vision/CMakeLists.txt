@@ -12,7 +12,8 @@ tandem_catch_tests(vision_alloc_tests "host:vision:")
 # The verbs end to end: render, detect, calibrate-color, and their error handling.
 add_executable(vision_cli_tests cli_test.cpp)
 target_link_libraries(vision_cli_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
-target_compile_definitions(vision_cli_tests PRIVATE TANDEM_BIN="$<TARGET_FILE:tandem>")
+target_compile_definitions(vision_cli_tests PRIVATE TANDEM_BIN="$<TARGET_FILE:tandem>"
+                                                   TANDEM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/follower/config")
 add_dependencies(vision_cli_tests tandem)
 tandem_hosted(vision_cli_tests)
 tandem_catch_tests(vision_cli_tests "host:vision:")
@@ -29,3 +30,15 @@ if(OpenCV_FOUND)
 endif()
 tandem_hosted(bench_vision)
 tandem_add_bench(bench_vision)
+
+# bench_vision_grid (make bench): the built-in colour model across the scenario grid.
+add_executable(bench_vision_grid bench_vision_grid.cpp)
+target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render)
+tandem_hosted(bench_vision_grid)
+tandem_add_bench(bench_vision_grid)
+
+# A fixed-seed sample of the scenario grid (bench_vision_grid: more frames per cell).
+add_executable(vision_grid_tests grid_test.cpp)
+target_link_libraries(vision_grid_tests PRIVATE tandem_vision tandem_render Catch2::Catch2WithMain)
+tandem_hosted(vision_grid_tests)
+tandem_catch_tests(vision_grid_tests "host:vision:")

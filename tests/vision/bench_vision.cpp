@@ -252,6 +252,15 @@ int main(int argc, char** argv) {
   render::Renderer renderer;
   const vision::ColorLut lut = vision::ColorLut::from_model(vision::ColorModel{});
   vision::Detector full(kW, kH, lut), trk(kW, kH, lut);
+  // The defaults before the scenario grid (no grow box, RHT inliers 0.75): timed on the
+  // same frames, so the cost of the new defaults is measured in this run.
+  vision::ColorModel before_model;
+  before_model.grow_hue_margin_deg = 0;
+  before_model.grow_min_saturation = before_model.min_saturation;
+  before_model.grow_min_value = before_model.min_value;
+  vision::DetectorConfig before_cfg;
+  before_cfg.rht = vision::RhtConfig{};
+  vision::Detector before(kW, kH, vision::ColorLut::from_model(before_model), before_cfg);
   std::vector<uint8_t> frame(size_t(kW) * kH);
   std::printf(
       "bench_vision: reference camera (f = 600 px, k1 = -0.36), 640x480 RGGB, read noise 0.5 DN,\n"
@@ -334,7 +343,7 @@ int main(int argc, char** argv) {
       n_frames, claimed, 100.0 * claimed / n_frames, any_region);
 
   // ---- 3. Timing: 60 Hz hover sequences, the same frames for every method ---------------
-  std::vector<double> t_full, t_track, t_cv, c_full, c_track, c_cv;
+  std::vector<double> t_full, t_track, t_cv, c_full, c_track, c_cv, t_before, c_before;
   int n_tracked = 0, cv_found = 0, our_found = 0;
   const int per_seq = std::max(2, n_timing / 5);
   std::vector<std::vector<uint8_t>> callgrind_frames;
@@ -354,6 +363,8 @@ int main(int argc, char** argv) {
       c_full.push_back(cold_us(frame, [&] { d = &full.detect(bayer_view(frame)); }));
       t_full.push_back(best_of_3_us([&] { d = &full.detect(bayer_view(frame)); }));
       our_found += d->status == vision::DetectionStatus::ok;
+      c_before.push_back(cold_us(frame, [&] { before.detect(bayer_view(frame)); }));
+      t_before.push_back(best_of_3_us([&] { before.detect(bayer_view(frame)); }));
       const vision::Detection* tr = nullptr;
       // Tracking: every call starts from the same previous result.
       const vision::Detection start = prev;
@@ -381,6 +392,9 @@ int main(int argc, char** argv) {
       "|---|---|---|---|---|---|\n");
   std::printf("| full-frame detection | %.4f | %.4f | %.4f | %.4f | %d |\n", cf.median / 1e3,
               cf.p99 / 1e3, qf.median / 1e3, qf.p99 / 1e3, our_found);
+  const Quantiles qb = quantiles(t_before), cb = quantiles(c_before);
+  std::printf("| full-frame, defaults before the scenario grid | %.4f | %.4f | %.4f | %.4f | |\n",
+              cb.median / 1e3, cb.p99 / 1e3, qb.median / 1e3, qb.p99 / 1e3);
   std::printf("| tracking mode (%d of %zu frames tracked) | %.4f | %.4f | %.4f | %.4f | |\n",
               n_tracked, t_track.size(), ct.median / 1e3, ct.p99 / 1e3, qt.median / 1e3,
               qt.p99 / 1e3);

@@ -20,7 +20,10 @@ struct FrameScore {
   double sub_dx[3] = {0, 0, 0}, sub_dy[3] = {0, 0, 0};
 };
 
-inline FrameScore score(const vision::Detection& d, const render::GroundTruth& t) {
+// `min_unoccluded`: a ball counts as a target when at least this fraction of it is seen
+// (0.99: the ground truth's `visible`; the scenario grid's occlusion cells use 0.5).
+inline FrameScore score(const vision::Detection& d, const render::GroundTruth& t,
+                        double min_unoccluded = 0.99) {
   FrameScore s;
   s.claimed = d.count == 3 && (d.status == vision::DetectionStatus::ok ||
                                d.status == vision::DetectionStatus::ambiguous);
@@ -39,7 +42,10 @@ inline FrameScore score(const vision::Detection& d, const render::GroundTruth& t
       }
     }
     const auto& b = t.balls[size_t(best)];
-    if (!b.visible || bd > std::max(2.0, 0.35 * b.radius_px)) return s;
+    const bool target = min_unoccluded >= 0.99 ? b.visible
+                                               : t.pattern_present && b.in_image &&
+                                                     b.unoccluded_fraction >= min_unoccluded;
+    if (!target || bd > std::max(2.0, 0.35 * b.radius_px)) return s;
     used[best] = true;
     s.sub_px[i] = bd;
     s.sub_dx[i] = m.x_px - b.exposure_centroid_px.x();

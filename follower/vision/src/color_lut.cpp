@@ -50,7 +50,13 @@ ColorLut ColorLut::from_model(const ColorModel& model) {
   for (int r = 0; r < 32; ++r) {
     for (int g = 0; g < 32; ++g) {
       for (int b = 0; b < 32; ++b) {
-        lut.set((r << 10) | (g << 5) | b, model.contains(bin_value(r), bin_value(g), bin_value(b)));
+        const int i = (r << 10) | (g << 5) | b;
+        const double vr = bin_value(r), vg = bin_value(g), vb = bin_value(b);
+        if (model.contains(vr, vg, vb)) {
+          lut.set(i, true);
+        } else if (model.grows(vr, vg, vb)) {
+          lut.set_grow(i);
+        }
       }
     }
   }
@@ -59,7 +65,12 @@ ColorLut ColorLut::from_model(const ColorModel& model) {
 
 int ColorLut::count() const {
   return static_cast<int>(
-      std::count_if(table_.begin(), table_.end(), [](uint8_t v) { return v != 0; }));
+      std::count_if(table_.begin(), table_.end(), [](uint8_t v) { return v == kMarker; }));
+}
+
+int ColorLut::grow_count() const {
+  return static_cast<int>(
+      std::count_if(table_.begin(), table_.end(), [](uint8_t v) { return v == kGrow; }));
 }
 
 ColorLut ColorLut::to_yuv() const {
@@ -69,7 +80,8 @@ ColorLut ColorLut::to_yuv() const {
     for (int u = 0; u < 32; ++u) {
       for (int v = 0; v < 32; ++v) {
         const Rgb c = yuv_to_rgb({bin_value(y), chroma_bin_value(u), chroma_bin_value(v)});
-        out.set((y << 10) | (u << 5) | v, contains(q(c.r), q(c.g), q(c.b)));
+        out.table_[size_t((y << 10) | (u << 5) | v)] =
+            table_[size_t(index(q(c.r), q(c.g), q(c.b)))];
       }
     }
   }

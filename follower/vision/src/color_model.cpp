@@ -1,6 +1,7 @@
 #include "tandem/vision/color_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tandem::vision {
 
@@ -30,6 +31,15 @@ bool ColorModel::contains(double r, double g, double b) const {
   if (v < min_value || v > max_value || s < min_saturation) return false;
   if (hue_min_deg <= hue_max_deg) return h >= hue_min_deg && h <= hue_max_deg;
   return h >= hue_min_deg || h <= hue_max_deg;
+}
+
+bool ColorModel::grows(double r, double g, double b) const {
+  ColorModel loose = *this;
+  loose.hue_min_deg = std::fmod(hue_min_deg - grow_hue_margin_deg + 360.0, 360.0);
+  loose.hue_max_deg = std::fmod(hue_max_deg + grow_hue_margin_deg, 360.0);
+  loose.min_saturation = std::min(min_saturation, grow_min_saturation);
+  loose.min_value = std::min(min_value, grow_min_value);
+  return loose.contains(r, g, b);
 }
 
 }  // namespace tandem::vision

@@ -159,7 +159,7 @@ Detector::Detector(int width, int height, const ColorLut& lut, const DetectorCon
   lut_yuv_ = lut.to_yuv();
   pre_rb_.assign(32 * 32, 0);
   for (int i = 0; i < ColorLut::kSize; ++i) {
-    if (lut[i]) pre_rb_[size_t(((i >> 10) << 5) | (i & 31))] = 1;
+    if (lut[i] == ColorLut::kMarker) pre_rb_[size_t(((i >> 10) << 5) | (i & 31))] = 1;
   }
   const size_t cells = size_t(cw_) * size_t(ch_);
   marks_.assign(cells, 0);
@@ -279,8 +279,8 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
       if constexpr (Cells::kHasPre) {
         if (!pre_rb_[size_t(local.pre_key(c))]) continue;
       }
-      if (!lut[local.key(c)]) continue;
-      if (mrow[qx] == fg) continue;  // already in a region
+      if (lut[local.key(c)] != ColorLut::kMarker) continue;  // kGrow bins seed nothing
+      if (mrow[qx] == fg) continue;                          // already in a region
       fill(cells, lut, qx, qy);
     }
     probes += uint32_t((qx1 - qx0) / step + 1);

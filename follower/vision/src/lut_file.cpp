@@ -31,7 +31,8 @@ std::vector<uint8_t> encode_lut(const ColorLut& lut) {
   out[11] = 1;  // camera RGB, square-root companded bins
   put16(&out[12], ColorLut::kSize & 0xFFFF);
   put16(&out[14], ColorLut::kSize >> 16);
-  std::memcpy(&out[32], lut.data(), ColorLut::kSize);
+  for (int i = 0; i < ColorLut::kSize; ++i)  // kGrow bins are not stored (format v1: 0 / 1)
+    out[size_t(32 + i)] = lut[i] == ColorLut::kMarker ? 1 : 0;
   put16(&out[16], crc16(&out[32], ColorLut::kSize));
   return out;
 }

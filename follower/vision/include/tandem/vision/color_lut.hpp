@@ -87,15 +87,23 @@ class ColorLut {
   static double bin_value(int bin5);
   static double chroma_bin_value(int bin5);
 
+  // Entries: 0 not the marker; kMarker the marker's colour (a probe there seeds a region);
+  // kGrow only near it (a region grows through it, it seeds none: hysteresis, so noise
+  // on a dark or shaded side does not break a ball into fragments).
+  static constexpr uint8_t kMarker = 1, kGrow = 2;
+
   ColorLut() { table_.fill(0); }
-  // Every bin whose representative colour is inside the model.
+  // Every bin whose representative colour is inside the model (kMarker), or only inside
+  // its looser grow box (kGrow).
   static ColorLut from_model(const ColorModel& model);
 
-  bool contains(int r, int g, int b) const { return table_[size_t(index(r, g, b))] != 0; }
+  bool contains(int r, int g, int b) const { return table_[size_t(index(r, g, b))] == kMarker; }
   uint8_t operator[](int bin) const { return table_[static_cast<size_t>(bin)]; }
-  void set(int bin, bool marker) { table_[static_cast<size_t>(bin)] = marker ? 1 : 0; }
+  void set(int bin, bool marker) { table_[static_cast<size_t>(bin)] = marker ? kMarker : 0; }
+  void set_grow(int bin) { table_[static_cast<size_t>(bin)] = kGrow; }
   const uint8_t* data() const { return table_.data(); }
-  int count() const;  // bins marked
+  int count() const;       // bins marked kMarker
+  int grow_count() const;  // bins marked kGrow
 
   // The same classification for YUYV frames, indexed by yuv_index(): each bin's
   // representative colour converted to RGB (BT.601 limited range) and looked up here.
@@ -107,7 +115,8 @@ class ColorLut {
   std::array<uint8_t, kSize> table_;
 };
 
-// lut.bin (docs/vision.md): 32-byte header then the 32 768 entries.
+// lut.bin (docs/vision.md): 32-byte header then the 32 768 entries (0 or 1: kGrow bins
+// are not stored; a calibrated LUT has none).
 //   0  8  magic "TANDMLUT"          12 4  entry count, uint32 LE (32768)
 //   8  2  version, uint16 LE (1)    16 2  CRC-16/CCITT-FALSE of the entries, uint16 LE
 //  10  1  bits per channel (5)      18 14 reserved, zero

@@ -15,8 +15,15 @@ struct ColorModel {
   double min_saturation = 0.55;  // (max - min) / max
   double min_value = 14.0;       // max channel, DN (8-bit): rejects dark noise
   double max_value = 255.0;
+  // The looser box a region grows through once a probe inside the box above seeded it
+  // (ColorLut::kGrow): the hue widened by this margin on both sides, lower saturation
+  // and value. 0 margin and the same limits: no hysteresis.
+  double grow_hue_margin_deg = 4.0;
+  double grow_min_saturation = 0.45;
+  double grow_min_value = 10.0;
 
   bool contains(double r, double g, double b) const;
+  bool grows(double r, double g, double b) const;  // in the grow box (contains() implies it)
 };
 
 // HSV of camera RGB (8-bit): hue in [0, 360) degrees, saturation 0..1, value 0..255.

@@ -1,0 +1,110 @@
+// bench_vision_grid (make bench): the detector with the built-in colour model (no
+// calibration) across the scenario grid (render/scenario_grid.hpp, docs/vision.md
+// "Scenario grid"). Per cell: frames with all three balls found, and frames without the
+// pattern that claim it. Goal: >= 99 % and < 0.1 % in every cell.
+//   bench_vision_grid [--frames N] [--fp-frames N] [--seed-base S] [--cell TEXT] [--seeds]
+//                     [--save DIR]   (every frame as SEED.pgm + SEED.json)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "grid_run.hpp"
+
+using namespace tandem;
+
+int main(int argc, char** argv) {
+  int frames = 300, fp_frames = -1;
+  uint64_t seed_base = 7000000000ull;
+  std::string only, save;
+  bool seeds = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool more = i + 1 < argc;
+    if (a == "--frames" && more) {
+      frames = std::atoi(argv[++i]);
+    } else if (a == "--fp-frames" && more) {
+      fp_frames = std::atoi(argv[++i]);
+    } else if (a == "--seed-base" && more) {
+      seed_base = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--cell" && more) {
+      only = argv[++i];
+    } else if (a == "--save" && more) {
+      save = argv[++i];
+    } else if (a == "--seeds") {
+      seeds = true;
+    } else {
+      std::fprintf(stderr,
+                   "usage: bench_vision_grid [--frames N] [--fp-frames N] [--seed-base S] "
+                   "[--cell TEXT] [--seeds] [--save DIR]\n");
+      return 2;
+    }
+  }
+  if (fp_frames < 0) fp_frames = frames;
+  vision::Detector det(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
+  render::Renderer r;
+  const auto cells = render::scenario_grid_cells();
+  std::printf("scenario grid: %d frames with the pattern and %d without per cell, seed base %llu\n",
+              frames, fp_frames, static_cast<unsigned long long>(seed_base));
+  std::printf("%-22s %9s %8s %5s %9s %7s\n", "cell", "detected", "rate", "amb", "false pos",
+              "rate");
+  const auto t0 = std::chrono::steady_clock::now();
+  double worst_rate = 2, worst_fp = -1;
+  std::string worst_cell, worst_fp_cell;
+  std::vector<double> rates;
+  long all = 0, all_det = 0, all_fp_frames = 0, all_fp = 0;
+  for (size_t c = 0; c < cells.size(); ++c) {
+    if (!only.empty() && cells[c].name.find(only) == std::string::npos) continue;
+    std::string dir;
+    if (!save.empty()) {
+      dir = save + "/cell" + std::to_string(c);
+      std::filesystem::create_directories(dir);
+    }
+    const auto res = vision_scoring::run_grid_cell(cells[c], int(c), frames, fp_frames, seed_base,
+                                                   &det, &r, dir);
+    const double rate = res.frames ? double(res.detected) / res.frames : 0;
+    const double fp = res.fp_frames ? double(res.false_positive) / res.fp_frames : 0;
+    std::printf("%-22s %4d/%-4d %7.2f%% %5d %4d/%-4d %6.2f%%%s\n", cells[c].name.c_str(),
+                res.detected, res.frames, 100 * rate, res.ambiguous, res.false_positive,
+                res.fp_frames, 100 * fp, rate >= 0.99 && fp < 0.001 ? "" : "  <- below goal");
+    if (seeds) {
+      for (uint64_t s : res.missed_seeds)
+        std::printf("    missed seed %llu\n", static_cast<unsigned long long>(s));
+      for (uint64_t s : res.fp_seeds)
+        std::printf("    false-positive seed %llu\n", static_cast<unsigned long long>(s));
+    }
+    std::fflush(stdout);
+    rates.push_back(rate);
+    if (rate < worst_rate) {
+      worst_rate = rate;
+      worst_cell = cells[c].name;
+    }
+    if (fp > worst_fp) {
+      worst_fp = fp;
+      worst_fp_cell = cells[c].name;
+    }
+    all += res.frames;
+    all_det += res.detected;
+    all_fp_frames += res.fp_frames;
+    all_fp += res.false_positive;
+  }
+  if (rates.empty()) {
+    std::fprintf(stderr, "bench_vision_grid: no cell matches '%s'\n", only.c_str());
+    return 2;
+  }
+  std::sort(rates.begin(), rates.end());
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("all cells: %ld/%ld detected (%.2f %%), %ld/%ld false-positive frames (%.3f %%)\n",
+              all_det, all, 100.0 * all_det / std::max(1L, all), all_fp, all_fp_frames,
+              100.0 * all_fp / std::max(1L, all_fp_frames));
+  std::printf(
+      "worst cell: %s %.2f %%; median cell %.2f %%; worst false-positive cell: %s %.2f %%\n",
+      worst_cell.c_str(), 100 * worst_rate, 100 * rates[rates.size() / 2], worst_fp_cell.c_str(),
+      100 * worst_fp);
+  std::printf("%.0f s (%.1f ms per frame, render + detect)\n", secs,
+              1000 * secs / double(std::max(1L, all + all_fp_frames)));
+  return 0;
+}

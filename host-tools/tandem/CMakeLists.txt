@@ -19,9 +19,15 @@ add_executable(tandem
   frame_inputs.cpp
   vision_options.cpp
   detection_json.cpp
+  truth_labels.cpp
+  detection_report.cpp
+  annotate_output.cpp
+  pose_truth.cpp
+  render_outputs.cpp
 )
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
   tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core
   tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision tandem_pose
+  tandem_annotate
   nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)

@@ -5,13 +5,12 @@
 #include <fstream>
 #include <iostream>
 
-#include <nlohmann/json.hpp>
-
 #include "frame_inputs.hpp"
 #include "tandem/imageio/frame_file.hpp"
 #include "tandem/vision/color_calibration.hpp"
 #include "tandem/vision/detector.hpp"
 #include "tandem/vision/yuv.hpp"
+#include "truth_labels.hpp"
 #include "verbs.hpp"
 
 namespace tandem::cli {
@@ -30,40 +29,10 @@ struct Ball {
   bool positive;
 };
 
-std::string json_beside(const std::string& path) {
-  const size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return path + ".json";
-  return path.substr(0, dot) + ".json";
-}
-
-// Labels: {"balls": [{"centre_px" | "exposure_centroid_px": [x, y], "radius_px": r,
-// "visible": bool (optional)}]}. Throws std::runtime_error naming the file.
 std::vector<Ball> read_labels(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": malformed JSON (" + e.what() + ")");
-  }
-  if (!j.is_object() || !j.contains("balls") || !j["balls"].is_array()) {
-    throw std::runtime_error(path + ": expected an object with a \"balls\" array");
-  }
   std::vector<Ball> out;
-  for (const auto& b : j["balls"]) {
-    const char* key = b.contains("exposure_centroid_px") ? "exposure_centroid_px"
-                      : b.contains("centre_px")          ? "centre_px"
-                                                         : "center_px";
-    if (!b.contains(key) || !b[key].is_array() || b[key].size() != 2 || !b.contains("radius_px") ||
-        !b[key][0].is_number() || !b[key][1].is_number() || !b["radius_px"].is_number()) {
-      throw std::runtime_error(path + ": each ball needs centre_px [x, y] and radius_px");
-    }
-    const bool visible = !b.contains("visible") || b["visible"].get<bool>();
-    out.push_back(
-        {b[key][0].get<double>(), b[key][1].get<double>(), b["radius_px"].get<double>(), visible});
-  }
+  for (const LabelledBall& b : read_ball_labels(path))
+    out.push_back({b.x_px, b.y_px, b.radius_px, b.visible});
   return out;
 }
 }  // namespace
@@ -201,7 +170,7 @@ void add_calibrate_color(CLI::App& app, Context& ctx) {
     vision::ColorLut lut = vision::lut_from_histogram(hist, a.opt, &rep);
     if (a.union_model) {
       for (int i = 0; i < vision::ColorLut::kSize; ++i)
-        if (model_lut[i]) lut.set(i, true);
+        if (model_lut[i] == vision::ColorLut::kMarker) lut.set(i, true);
     }
     const std::vector<uint8_t> bytes = vision::encode_lut(lut);
     std::ofstream out(a.out, std::ios::binary);

@@ -11,8 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "annotate_output.hpp"
 #include "detection_json.hpp"
 #include "frame_inputs.hpp"
+#include "pose_truth.hpp"
 #include "tandem/camera/camera_model.hpp"
 #include "tandem/geometry/marker_pattern.hpp"
 #include "tandem/pose/pose_estimator.hpp"
@@ -34,6 +36,8 @@ struct PoseArgs {
   std::string subpixel = "chords", centre = "subpixel", solver = "inscribed-angle";
   double rate_hz = 60;
   bool json = false, track = false, no_history = false;
+  std::string annotate, white_balance;  // --annotate DIR, --white-balance
+  bool truth = false;                   // --truth: RMSE table against FRAME.json
 };
 
 nlohmann::json v3(const Eigen::Vector3d& v) {
@@ -112,6 +116,9 @@ void add_pose(CLI::App& app, Context& ctx) {
   v->add_flag("--no-history", a.no_history,
               "Every frame alone: no previous pose for continuity (unrelated frames)");
   v->add_flag("--json", a.json, "One JSON object per line");
+  v->add_option("--annotate", a.annotate, "Write DIR/<frame>.png: upright view, markers, pose");
+  v->add_option("--white-balance", a.white_balance, "For --annotate: grey-world, raw or R,G,B");
+  v->add_flag("--truth", a.truth, "Compare with FRAME.json beside each frame: RMSE/std/max table");
   v->callback([&ctx] {
     // Configuration first: any error here is a usage error, before any frame is read.
     imageio::FrameOptions fo;
@@ -165,6 +172,8 @@ void add_pose(CLI::App& app, Context& ctx) {
       throw Failure(files + ": " + e.what(), kUsageError);
     }
     vision::Detector det(fo.width, fo.height, lut, dcfg);
+    const FrameAnnotator annotator(a.annotate, a.white_balance, mount, lut);
+    PoseTruthTable truth_table;
 
     vision::Detection prev_detection;
     std::optional<Eigen::Isometry3d> history;  // the previous frame's pose, if it was ok
@@ -218,6 +227,13 @@ void add_pose(CLI::App& app, Context& ctx) {
         reason = est.reason;
       }
       const bool pose_ok = status == "ok";
+      if (a.truth)
+        truth_table.add(path, pose_ok, est.pose.follower_in_pattern_m, est.pose.relative_yaw_rad);
+      if (annotator.enabled()) {
+        annotator.write(path, frame, d,
+                        pose_text(path, status, reason, pose_ok, est.pose.follower_in_pattern_m,
+                                  est.pose.relative_yaw_rad));
+      }
       if (pose_ok) {
         ++ok;
       } else if (status == "ambiguous") {
@@ -287,6 +303,7 @@ void add_pose(CLI::App& app, Context& ctx) {
       prev_detection = vision::Detection{};
     };
     const FrameLoopCounts counts = for_each_frame(a.inputs, fo, "pose", a.json, on_frame, on_error);
+    if (a.truth) truth_table.print(std::cout);
     const int inputs = counts.frames + counts.failed;
     std::cerr << "tandem pose: " << inputs << (inputs == 1 ? " input: " : " inputs: ") << ok
               << " ok, " << ambiguous << " ambiguous, " << no_solution << " no solution, "

@@ -1,12 +1,16 @@
 // tandem render: one frame of the follower camera from a relative pose, with ground truth.
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "frame_inputs.hpp"
+#include "render_outputs.hpp"
 #include "tandem/imageio/convert.hpp"
 #include "tandem/imageio/image_files.hpp"
 #include "tandem/render/renderer.hpp"
+#include "tandem/render/scenario_grid.hpp"
 #include "verbs.hpp"
 #include "vision_options.hpp"
 
@@ -26,6 +30,9 @@ struct RenderArgs {
   std::string format = "RGGB";
   std::string camera, pattern, mount;
   std::string out, png, truth;
+  bool raw_view = false, overwrite = false;
+  std::string sequence, grid_cell;
+  double rate_hz = 60;
 };
 
 std::string replace_extension(const std::string& path, const std::string& ext) {
@@ -82,8 +89,24 @@ void add_render(CLI::App& app, Context& ctx) {
   v->add_option("--camera", a.camera, "camera_info YAML (default: the reference camera)");
   v->add_option("--pattern", a.pattern, "Marker pattern YAML (default: the paper's triangle)");
   v->add_option("--mount", a.mount, "Camera mount YAML (default: the paper's 90-degree mount)");
-  v->add_option("--out", a.out, "Frame file: .pgm (Bayer) or raw YUYV")->required();
-  v->add_option("--png", a.png, "Also write a viewable colour PNG (demosaiced, raw colours)");
+  v->add_option("--out", a.out,
+                "Frame file: .pgm (Bayer), .png (grey Bayer mosaic) or raw YUYV; with "
+                "--sequence a directory")
+      ->required();
+  v->add_option("--png", a.png,
+                "Also write a viewable colour PNG (upright, grey-world white balance); with "
+                "--sequence a directory");
+  v->add_flag("--raw-view", a.raw_view,
+              "--png as the camera sees it: raw colours, no balance, not turned upright");
+  v->add_option("--sequence", a.sequence,
+                "Render a sequence into the --out directory (f0000.pgm + f0000.json, ...): a "
+                "trajectory CSV (t_s,x_m,y_m,z_m,yaw_deg) or hover, approach, sideways");
+  v->add_option("--rate-hz", a.rate_hz, "Frame rate of a named --sequence motion")
+      ->capture_default_str();
+  v->add_flag("--overwrite", a.overwrite, "--sequence: replace existing frames and truth files");
+  v->add_option("--grid-cell", a.grid_cell,
+                "A frame of a scenario-grid cell (e.g. 'light 3000 K'; --seed picks the "
+                "frame): the conditions bench_vision_grid uses");
   v->add_option("--truth", a.truth, "Ground-truth JSON (default: --out with .json)");
   v->callback([&ctx] {
     render::Scene s;
@@ -129,37 +152,76 @@ void add_render(CLI::App& app, Context& ctx) {
     render::set_relative_pose(&s, p, mount);
 
     render::Renderer r;
-    render::GroundTruth truth;
-    std::vector<uint8_t> frame;
-    try {
-      frame = r.render(s, &truth);
-    } catch (const std::invalid_argument& e) {
-      throw Failure(e.what());
-    }
     const int w = s.camera.intrinsics().width, h = s.camera.intrinsics().height;
-    try {
-      if (vision::is_bayer(fmt)) {
-        imageio::write_pgm(a.out, frame.data(), w, h,
-                           {std::string("tandem render bayer=") + vision::to_string(fmt) +
-                            " seed=" + std::to_string(a.seed)});
-      } else {
-        imageio::write_raw(a.out, frame.data(), frame.size());
+    auto render_one = [&](const render::Scene& scene, const std::string& out,
+                          const std::string& png, const std::string& truth_path) {
+      render::GroundTruth truth;
+      std::vector<uint8_t> frame;
+      try {
+        frame = r.render(scene, &truth);
+      } catch (const std::invalid_argument& e) {
+        throw Failure(e.what());
       }
-      if (!a.png.empty()) {
-        const std::vector<uint8_t> rgb = vision::is_bayer(fmt)
-                                             ? imageio::demosaic(frame.data(), w, h, fmt)
-                                             : imageio::yuyv_to_rgb(frame.data(), w, h);
-        imageio::write_png(a.png, rgb.data(), w, h, 3);
+      write_frame_file(out, frame, w, h, scene.sensor.format, scene.seed);
+      if (!png.empty()) write_view_file(png, frame, w, h, scene.sensor.format, mount, a.raw_view);
+      write_truth_file(truth_path, truth);
+      return truth;
+    };
+    if (!a.grid_cell.empty()) {
+      const auto cells = render::scenario_grid_cells();
+      auto it = std::find_if(cells.begin(), cells.end(),
+                             [](const render::GridCell& c) { return c.name == a.grid_cell; });
+      if (it == cells.end()) {
+        throw Failure("--grid-cell: unknown cell '" + a.grid_cell + "' (e.g. 'light 3000 K')", 2);
       }
-    } catch (const imageio::ImageError& e) {
-      throw Failure(e.what());
+      s = render::grid_scene(render::draw_grid_conditions(*it, a.seed), a.seed, !a.no_pattern);
     }
-    const std::string truth_path = a.truth.empty() ? replace_extension(a.out, ".json") : a.truth;
-    std::ofstream tj(truth_path);
-    if (!(tj << render::to_json(truth).dump(2) << "\n"))
-      throw Failure(truth_path + ": cannot write");
-    std::cout << a.out << ": " << w << "x" << h << " " << vision::to_string(fmt) << ", "
-              << truth.visible_balls() << " balls visible, truth in " << truth_path << "\n";
+    if (a.sequence.empty()) {
+      const std::string truth_path = a.truth.empty() ? replace_extension(a.out, ".json") : a.truth;
+      const render::GroundTruth truth = render_one(s, a.out, a.png, truth_path);
+      std::cout << a.out << ": " << w << "x" << h << " " << vision::to_string(fmt) << ", "
+                << truth.visible_balls() << " balls visible, truth in " << truth_path << "\n";
+    } else {
+      if (!(a.rate_hz > 0)) throw Failure("--rate-hz must be > 0", 2);
+      const std::vector<TrajectoryPoint> traj = load_trajectory(a.sequence, a.rate_hz);
+      const std::string ext = vision::is_bayer(fmt) ? ".pgm" : ".yuyv";
+      const std::vector<std::string> paths =
+          sequence_paths(a.out, ext, int(traj.size()), a.overwrite);
+      if (!a.png.empty()) sequence_paths(a.png, ".png", 0, true);  // creates the directory
+      int visible = 0;
+      for (size_t i = 0; i < traj.size(); ++i) {
+        const TrajectoryPoint& q = traj[i];
+        // Velocity and yaw rate from the neighbours (motion blur); pattern axes (x back,
+        // y right, z up) to world NED with the leader facing north: x and z negated.
+        const TrajectoryPoint& q0 = traj[i > 0 ? i - 1 : i];
+        const TrajectoryPoint& q1 = traj[i + 1 < traj.size() ? i + 1 : i];
+        const double span = q1.t_s - q0.t_s;
+        render::RelativePose rp = p;
+        rp.follower_in_pattern_m = Eigen::Vector3d(q.x_m, q.y_m, q.z_m);
+        rp.relative_yaw_rad = q.yaw_deg * deg;
+        if (span > 0) {
+          rp.follower_velocity_m_s =
+              Eigen::Vector3d(-(q1.x_m - q0.x_m), q1.y_m - q0.y_m, -(q1.z_m - q0.z_m)) / span;
+          rp.follower_rates_rad_s = Eigen::Vector3d(0, 0, (q1.yaw_deg - q0.yaw_deg) * deg / span);
+        }
+        render::Scene si = s;
+        si.seed = a.seed + i;
+        render::set_relative_pose(&si, rp, mount);
+        // Views go to the --png directory, not beside the frames (detect would read them).
+        const std::string png = a.png.empty()
+                                    ? ""
+                                    : a.png + "/" +
+                                          std::filesystem::path(replace_extension(paths[i], ".png"))
+                                              .filename()
+                                              .string();
+        visible +=
+            render_one(si, paths[i], png, replace_extension(paths[i], ".json")).visible_balls() ==
+            3;
+      }
+      std::cout << a.out << ": " << traj.size() << " frames " << w << "x" << h << " "
+                << vision::to_string(fmt) << " (f0000" << ext << " ...), " << visible
+                << " with all three balls visible, one truth file each\n";
+    }
     ctx.exit_code = 0;
   });
 }

@@ -33,7 +33,7 @@ TEST_CASE("render writes a raw Bayer PGM, a PNG and ground truth, detect finds t
   const fs::path d = fresh_dir("render");
   const std::string f = (d / "f.pgm").string();
   Run r = run("render --pose 1.6,0.03,0 --yaw 3 --seed 3 --out " + f + " --png " +
-              (d / "f.png").string());
+              (d / "f.png").string() + " --raw-view");
   REQUIRE(r.status == 0);
   CHECK(fs::file_size(f) > 640u * 480u);
   CHECK(fs::exists(d / "f.png"));
@@ -159,4 +159,77 @@ TEST_CASE("render: malformed YAML and bad options are reported", "[vision]") {
   r = run("detect " + (d / "x.pgm").string() + " --size 640by480");
   CHECK(r.status == 2);  // a usage error
   CHECK(r.err.find("--size expects WIDTHxHEIGHT") != std::string::npos);
+}
+
+TEST_CASE("render --png is upright by default; --out x.png is a real PNG, YUYV refused",
+          "[vision]") {
+  const fs::path d = fresh_dir("png");
+  const std::string f = (d / "m.png").string(), v = (d / "view.png").string();
+  REQUIRE(run("render --seed 4 --out " + f + " --png " + v).status == 0);
+  // PNG signature, and the view is 480 wide and 640 tall (the 90-degree mount undone).
+  std::ifstream in(v, std::ios::binary);
+  unsigned char head[24] = {};
+  in.read(reinterpret_cast<char*>(head), 24);
+  CHECK(head[1] == 'P');
+  CHECK(head[2] == 'N');
+  CHECK(((head[16] << 24) | (head[17] << 16) | (head[18] << 8) | head[19]) == 480);
+  CHECK(((head[20] << 24) | (head[21] << 16) | (head[22] << 8) | head[23]) == 640);
+  // The grey mosaic PNG goes back through detect.
+  Run r = run("detect " + f + " --bayer RGGB --json");
+  CHECK(r.status == 0);
+  CHECK(json_lines(r.out)[0]["status"] == "ok");
+  r = run("render --format YUYV --out " + (d / "y.png").string());
+  CHECK(r.status == 2);
+  CHECK(r.err.find("y.png") != std::string::npos);
+}
+
+TEST_CASE("detect --report counts frames against FRAME.json; --annotate writes pictures",
+          "[vision]") {
+  const fs::path d = fresh_dir("report");
+  REQUIRE(run("render --seed 5 --out " + (d / "a.pgm").string()).status == 0);
+  REQUIRE(run("render --seed 6 --no-pattern --out " + (d / "b.pgm").string()).status == 0);
+  const fs::path pics = fresh_dir("report-pics");
+  Run r = run("detect " + d.string() + " --report --annotate " + pics.string());
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("a.pgm: ok") != std::string::npos);
+  CHECK(r.out.find("truth: found") != std::string::npos);
+  CHECK(r.out.find("truth: correct_reject") != std::string::npos);
+  CHECK(r.out.find("1 of 1 frames with the pattern found (100.00 %") != std::string::npos);
+  CHECK(r.out.find("0 of 1 frames without it claimed") != std::string::npos);
+  CHECK(fs::file_size(pics / "a.png") > 10000u);
+  CHECK(fs::exists(pics / "b.png"));
+  r = run("detect " + d.string() + " --report --json");
+  const auto lines = json_lines(r.out);
+  REQUIRE(lines.size() == 3);
+  CHECK(lines[2]["report"]["found"] == 1);
+  CHECK(lines[2]["report"]["detection_rate"].get<double>() == Approx(1.0));
+  CHECK(
+      run("detect " + d.string() + " --annotate " + pics.string() + " --white-balance x").status ==
+      2);
+}
+
+TEST_CASE("render --sequence: one truth file per frame, never over another render's", "[vision]") {
+  const fs::path d = fresh_dir("seq");
+  Run r = run("render --sequence approach --rate-hz 2 --out " + d.string());
+  REQUIRE(r.status == 0);
+  for (const char* n : {"f0000", "f0005"}) {
+    CHECK(fs::exists(d / (std::string(n) + ".pgm")));
+    CHECK(fs::exists(d / (std::string(n) + ".json")));
+  }
+  CHECK_FALSE(fs::exists(d / "f0006.pgm"));
+  std::ifstream tj(d / "f0005.json");
+  const nlohmann::json truth = nlohmann::json::parse(tj);
+  CHECK(truth["pose"]["follower_in_pattern_m"][0].get<double>() == Approx(1.25).margin(1e-6));
+  r = run("render --sequence approach --rate-hz 2 --out " + d.string());
+  CHECK(r.status == 2);
+  CHECK(r.err.find("already exists") != std::string::npos);
+  CHECK(run("render --sequence approach --rate-hz 2 --overwrite --out " + d.string()).status == 0);
+  CHECK(run("render --sequence nowhere.csv --out " + d.string()).status == 2);
+  // pose --truth: the RMSE table against the truth beside the frames.
+  r = run("pose " + d.string() + " --camera " + std::string(TANDEM_CONFIG_DIR) +
+          "/camera_info.yaml --truth");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("pose against truth: ") != std::string::npos);
+  CHECK(r.out.find(" frames compared") != std::string::npos);
+  CHECK(r.out.find("x (cm)") != std::string::npos);
 }

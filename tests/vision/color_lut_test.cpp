@@ -46,7 +46,12 @@ TEST_CASE("lut.bin: round trip and every malformation named", "[vision]") {
   std::vector<uint8_t> b = encode_lut(lut);
   REQUIRE(b.size() == kLutFileSize);
   CHECK(std::string(b.begin(), b.begin() + 8) == "TANDMLUT");
-  CHECK(decode_lut(b.data(), b.size(), "x.bin") == lut);
+  // The file holds the marker bins; the grow box's kGrow bins are not stored.
+  ColorLut markers;
+  for (int i = 0; i < ColorLut::kSize; ++i)
+    markers.set(i, lut[i] == ColorLut::kMarker);
+  CHECK(lut.grow_count() > 0);
+  CHECK(decode_lut(b.data(), b.size(), "x.bin") == markers);
   auto fails = [](std::vector<uint8_t> v, const std::string& what) {
     try {
       decode_lut(v.data(), v.size(), "x.bin");
@@ -83,7 +88,8 @@ TEST_CASE("the YUYV table classifies like the RGB table", "[vision]") {
         const Yuv c = rgb_to_yuv({double(r), double(g), double(b)});
         const bool in_rgb = rgb.contains(r, g, b);
         const bool in_yuv =
-            yuv[ColorLut::yuv_index(int(c.y + 0.5), int(c.u + 0.5), int(c.v + 0.5))] != 0;
+            yuv[ColorLut::yuv_index(int(c.y + 0.5), int(c.u + 0.5), int(c.v + 0.5))] ==
+            ColorLut::kMarker;
         agree += in_rgb == in_yuv;
         ++n;
       }

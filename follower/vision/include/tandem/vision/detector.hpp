@@ -37,13 +37,7 @@ struct DetectorConfig {
   double max_fill = 0.95;      // only checked when both sides >= fill_check_min_px
   int fill_check_min_px = 16;  // smaller blobs are too coarse on the cell lattice
   bool reject_border = true;   // a ball cut by the image edge has a biased centre
-  // The RHT with 0.65 of the points on the circle (RhtConfig's 0.75 lost small, blurred
-  // balls and balls behind a rotor guard across the scenario grid; docs/vision.md §3.6).
-  RhtConfig rht = [] {
-    RhtConfig r;
-    r.min_inlier_fraction = 0.65;
-    return r;
-  }();
+  RhtConfig rht;
   // The three balls are one rigid pattern: about the same size (the middle one is 10 cm
   // nearer) and, whatever the distance, no farther apart than the pattern's largest ball
   // separation over the ball radius (0.22 m / 0.02 m = 11 for the paper's triangle) times

@@ -53,9 +53,7 @@ TEST_CASE("hovering 0.5-3 m: detection rate >= 99.5 %, centre errors bounded", "
   CHECK(double(detected) / total >= 0.995);
   // The sub-pixel centre is several times better than the paper's bounding-box centre.
   CHECK(sub_all.rms() < 0.4);
-  // 1.75 px on one of these 300 frames since the grow box (docs/vision.md §1.2): its region
-  // takes in more of a blurred neighbour; the RMS did not change (0.275 -> 0.271 px).
-  CHECK(sub_all.max < 1.8);
+  CHECK(sub_all.max < 1.6);
   CHECK(bbox_all.rms() < 1.6);
   CHECK(sub_all.rms() < 0.4 * bbox_all.rms());
   // With the reference lens the image centre of a ball and its projected centre nearly

@@ -50,7 +50,7 @@ TEST_CASE("lut.bin: round trip and every malformation named", "[vision]") {
   ColorLut markers;
   for (int i = 0; i < ColorLut::kSize; ++i)
     markers.set(i, lut[i] == ColorLut::kMarker);
-  CHECK(lut.grow_count() > 0);
+  CHECK(lut.grow_count() == 0);  // the grow box is off by default
   CHECK(decode_lut(b.data(), b.size(), "x.bin") == markers);
   auto fails = [](std::vector<uint8_t> v, const std::string& what) {
     try {

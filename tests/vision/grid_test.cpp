@@ -14,7 +14,7 @@ TEST_CASE("scenario grid sample: the built-in colour model holds its measured le
   vision::Detector det(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
   render::Renderer r;
   constexpr int kFrames = 6;
-  // Measured on these seeds: 139 / 204 detected (68 %), 5 / 204 false positive (2.5 %).
+  // Measured on these seeds: 137 / 204 detected (67 %), 5 / 204 false positive (2.5 %).
   constexpr double kMinRate = 0.65, kMaxFalsePositive = 0.03;
   const auto cells = render::scenario_grid_cells();
   int detected = 0, frames = 0, fp = 0, fp_frames = 0;

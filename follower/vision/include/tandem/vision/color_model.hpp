@@ -17,10 +17,12 @@ struct ColorModel {
   double max_value = 255.0;
   // The looser box a region grows through once a probe inside the box above seeded it
   // (ColorLut::kGrow): the hue widened by this margin on both sides, lower saturation
-  // and value. 0 margin and the same limits: no hysteresis.
-  double grow_hue_margin_deg = 4.0;
-  double grow_min_saturation = 0.45;
-  double grow_min_value = 10.0;
+  // and value. 0 margin and the same limits (the default): no hysteresis. 4 deg, 0.45,
+  // 10 DN gained 3 points on the scenario grid but let one of the 300 reference clutter
+  // frames claim the marker (docs/vision.md §3.6), so it is off by default.
+  double grow_hue_margin_deg = 0.0;
+  double grow_min_saturation = 0.55;
+  double grow_min_value = 14.0;
 
   bool contains(double r, double g, double b) const;
   bool grows(double r, double g, double b) const;  // in the grow box (contains() implies it)

@@ -13,8 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "annotate_output.hpp"
 #include "detection_json.hpp"
 #include "frame_inputs.hpp"
+#include "pose_truth.hpp"
 #include "tandem/camera/camera_model.hpp"
 #include "tandem/follower/frame_pipeline.hpp"
 #include "tandem/geometry/marker_pattern.hpp"
@@ -36,6 +38,8 @@ struct PoseArgs {
   std::string subpixel = "chords", centre = "subpixel", solver = "inscribed-angle";
   double rate_hz = 60;
   bool json = false, track = false, no_history = false;
+  std::string annotate, white_balance;  // --annotate DIR, --white-balance
+  bool truth = false;                   // --truth: RMSE table against FRAME.json
 };
 
 nlohmann::json v3(const Eigen::Vector3d& v) {
@@ -109,6 +113,9 @@ void add_pose_options(CLI::App* v, PoseArgs& a) {
   v->add_flag("--no-history", a.no_history,
               "Every frame alone: no previous pose for continuity (unrelated frames)");
   v->add_flag("--json", a.json, "One JSON object per line");
+  v->add_option("--annotate", a.annotate, "Write DIR/<frame>.png: upright view, markers, pose");
+  v->add_option("--white-balance", a.white_balance, "For --annotate: grey-world, raw or R,G,B");
+  v->add_flag("--truth", a.truth, "Compare with FRAME.json beside each frame: RMSE/std/max table");
 }
 
 // Options -> the pipeline's configuration; any error is a usage error (exit 2), raised
@@ -301,6 +308,20 @@ const follower::FramePipelineResult& run_frame(follower::FramePipeline& pipeline
   return r;
 }
 
+// --truth and --annotate: the pose against FRAME.json, and the picture of the frame.
+void record_truth_and_picture(const std::string& path, const imageio::Frame& frame,
+                              const follower::FramePipelineResult& r, const StatusText& st,
+                              PoseTruthTable* truth, const FrameAnnotator& annotator) {
+  const bool pose_ok = r.status == follower::FrameStatus::Ok;
+  const pose::RelativePose& p = r.estimate.pose;
+  if (truth) truth->add(path, pose_ok, p.follower_in_pattern_m, p.relative_yaw_rad);
+  if (annotator.enabled()) {
+    annotator.write(path, frame, r.detection,
+                    pose_text(path, st.status, st.reason, pose_ok, p.follower_in_pattern_m,
+                              p.relative_yaw_rad));
+  }
+}
+
 }  // namespace
 
 void add_pose(CLI::App& app, Context& ctx) {
@@ -317,6 +338,8 @@ void add_pose(CLI::App& app, Context& ctx) {
       throw Failure(e.what(), kUsageError);
     }
     const std::unique_ptr<follower::FramePipeline> pipeline = make_pipeline(a, config);
+    const FrameAnnotator annotator(a.annotate, a.white_balance, config.mount, config.lut);
+    PoseTruthTable truth_table;
     PoseSummary summary;
     uint64_t index = 0;
     auto on_frame = [&](const std::string& path, const imageio::Frame& frame, double load_ms) {
@@ -325,6 +348,7 @@ void add_pose(CLI::App& app, Context& ctx) {
       const follower::FramePipelineResult& r = run_frame(*pipeline, frame, capture_us, &t);
       const StatusText st = status_text(r);
       summary.add(r, t);
+      record_truth_and_picture(path, frame, r, st, a.truth ? &truth_table : nullptr, annotator);
       if (a.json) {
         print_json(path, frame, r, st, t, config);
       } else {
@@ -336,6 +360,7 @@ void add_pose(CLI::App& app, Context& ctx) {
       pipeline->reset();
     };
     const FrameLoopCounts counts = for_each_frame(a.inputs, fo, "pose", a.json, on_frame, on_error);
+    if (a.truth) truth_table.print(std::cout);
     summary.print(counts);
     report_failed_inputs(counts, "pose", ctx);
   });

@@ -21,7 +21,7 @@ void add_replay_log(CLI::App& app, Context& ctx) {
   verb->callback([&ctx] {
     const std::string script = TANDEM_SCRIPTS_DIR "/plot-follower-log";
     if (!std::filesystem::exists(script))
-      throw Failure(script + ": missing (a source checkout)", 2);
+      throw Failure(script + ": missing (a source checkout)", Exit::Usage);
     std::vector<char*> argv = {const_cast<char*>("python3"), const_cast<char*>(script.c_str()),
                                const_cast<char*>(log.c_str()), const_cast<char*>(png.c_str()),
                                nullptr};
@@ -33,7 +33,7 @@ void add_replay_log(CLI::App& app, Context& ctx) {
     const int rc = WIFEXITED(st) ? WEXITSTATUS(st) : 1;
     if (rc != 0) throw Failure("plotting " + log + " failed (see above)", rc == 2 ? 2 : 1);
     std::cout << "tandem replay-log: wrote " << png << std::endl;
-    ctx.exit_code = 0;
+    ctx.exit_code = Exit::Ok;
   });
 }
 

@@ -22,16 +22,18 @@ void add_replay_log(CLI::App& app, Context& ctx) {
     const std::string script = TANDEM_SCRIPTS_DIR "/plot-follower-log";
     if (!std::filesystem::exists(script))
       throw Failure(script + ": missing (a source checkout)", Exit::Usage);
-    std::vector<char*> argv = {const_cast<char*>("python3"), const_cast<char*>(script.c_str()),
+    // Debian's interpreter has python3-matplotlib; another python3 earlier on PATH may not.
+    const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    std::vector<char*> argv = {const_cast<char*>(python), const_cast<char*>(script.c_str()),
                                const_cast<char*>(log.c_str()), const_cast<char*>(png.c_str()),
                                nullptr};
     pid_t pid = -1;
-    if (::posix_spawnp(&pid, "python3", nullptr, nullptr, argv.data(), environ) != 0)
+    if (::posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0)
       throw Failure("cannot run python3 (install python3-matplotlib)");
     int st = 0;
     ::waitpid(pid, &st, 0);
     const int rc = WIFEXITED(st) ? WEXITSTATUS(st) : 1;
-    if (rc != 0) throw Failure("plotting " + log + " failed (see above)", rc == 2 ? 2 : 1);
+    if (rc != 0) throw Failure("plotting " + log + " failed (see above)", rc == 2 ? Exit::Usage : Exit::Failed);
     std::cout << "tandem replay-log: wrote " << png << std::endl;
     ctx.exit_code = Exit::Ok;
   });

@@ -96,8 +96,9 @@ void render_room(const Scene& s, const Eigen::Isometry3d& wc, Buffers* b) {
   const Vec3f l = s.lighting.to_light_world.normalized().cast<float>();
   const Vec3f k = radiance_scale(s);
   const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
+  (void)h;
+  for (int y = b->far[1]; y <= b->far[3]; ++y) {
+    for (int x = b->far[0]; x <= b->far[2]; ++x) {
       const float* bp = b->bearing_px(x, y);
       const Vec3f d = r * Vec3f(bp[0], bp[1], bp[2]);
       const float tx = ((d.x() > 0 ? kX1 : kX0) - o.x()) / d.x();
@@ -151,6 +152,10 @@ void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
                              : std::hypot(obj->size_u_m, obj->size_v_m);
     int x0, y0, x1, y1;
     if (!sphere_rect(s.camera, cd, bound, &x0, &y0, &x1, &y1)) continue;
+    x0 = std::max(x0, b->far[0]);
+    y0 = std::max(y0, b->far[1]);
+    x1 = std::min(x1, b->far[2]);
+    y1 = std::min(y1, b->far[3]);
     const Vec3f col = k.cwiseProduct(obj->albedo.cast<float>());
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {

@@ -21,6 +21,9 @@ struct Buffers {
   std::vector<float> bearing;
   std::array<std::vector<float>, 3> plane;  // radiance, e-/s, R G B
   std::array<std::vector<float>, 3> tmp;
+  // Rectangles (x0, y0, x1, y1, inclusive) this frame computes: the output region, the
+  // region plus the PSF's radius, and that plus the far field's motion blur.
+  Eigen::Vector4i region, psf, far;
 
   const float* bearing_px(int x, int y) const {
     return &bearing[(size_t(y + 1) * size_t(w + 2) + size_t(x + 1)) * 3];

@@ -90,6 +90,40 @@ namespace {
 double yaw_of(const Eigen::Matrix3d& r) {
   return std::atan2(r(1, 0), r(0, 0));
 }
+
+// Image motion of a point 4 m along the optical axis over the exposure (far-field blur).
+bool far_field_shift(const Scene& s, Eigen::Vector2d* shift) {
+  const double te = std::max(0.0, s.sensor.exposure_s);
+  const Eigen::Vector3d p_world = s.world_from_camera * Eigen::Vector3d(0, 0, 4.0);
+  Eigen::Vector2d pa, pb;
+  const bool ok =
+      s.camera.project(
+          detail::pose_at(s.world_from_camera, s.camera_twist, -0.5 * te).inverse() * p_world,
+          &pa) &&
+      s.camera.project(
+          detail::pose_at(s.world_from_camera, s.camera_twist, 0.5 * te).inverse() * p_world, &pb);
+  *shift = pb - pa;
+  return ok;
+}
+
+Eigen::Vector4i grown(const Eigen::Vector4i& r, int by, int w, int h) {
+  return {std::max(0, r[0] - by), std::max(0, r[1] - by), std::min(w - 1, r[2] + by),
+          std::min(h - 1, r[3] + by)};
+}
+
+void set_rects(const Scene& s, Buffers* b) {
+  const int w = b->w, h = b->h;
+  b->region = s.region_px ? grown(*s.region_px, 0, w, h) : Eigen::Vector4i(0, 0, w - 1, h - 1);
+  if (!vision::is_bayer(s.sensor.format)) {  // YUYV: whole pixel pairs
+    b->region[0] &= ~1;
+    b->region[2] |= 1;
+  }
+  const double sigma = s.sensor.psf_sigma_px;
+  b->psf = grown(b->region, sigma < 0.05 ? 0 : int(std::ceil(3.0 * sigma)), w, h);
+  Eigen::Vector2d shift;
+  const int blur = far_field_shift(s, &shift) ? int(std::ceil(shift.norm())) + 2 : 0;
+  b->far = grown(b->psf, blur, w, h);
+}
 }  // namespace
 
 GroundTruth Renderer::render(const Scene& s, uint8_t* out, size_t out_bytes) {
@@ -100,6 +134,7 @@ GroundTruth Renderer::render(const Scene& s, uint8_t* out, size_t out_bytes) {
   if (out_bytes != frame_bytes(s)) throw std::invalid_argument("render: wrong output buffer size");
   impl_->prepare(s);
   Buffers& b = impl_->buf;
+  set_rects(s, &b);
   Rng rng(s.seed);
   const double te = std::max(0.0, s.sensor.exposure_s);
 
@@ -137,16 +172,8 @@ GroundTruth Renderer::render(const Scene& s, uint8_t* out, size_t out_bytes) {
   detail::render_clutter(s, s.world_from_camera, impl_->clutter, &b);
   {
     // Far-field motion blur: the image motion of a point 4 m along the optical axis.
-    const Eigen::Vector3d p_world = s.world_from_camera * Eigen::Vector3d(0, 0, 4.0);
-    Eigen::Vector2d pa, pb;
-    const bool ok =
-        s.camera.project(
-            detail::pose_at(s.world_from_camera, s.camera_twist, -0.5 * te).inverse() * p_world,
-            &pa) &&
-        s.camera.project(
-            detail::pose_at(s.world_from_camera, s.camera_twist, 0.5 * te).inverse() * p_world,
-            &pb);
-    if (ok) detail::line_blur(pb - pa, &b);
+    Eigen::Vector2d shift;
+    if (far_field_shift(s, &shift)) detail::line_blur(shift, &b);
   }
   // Near field, then optics, then the sensor.
   const detail::NearResult near = detail::render_leader(s, tau, &b);

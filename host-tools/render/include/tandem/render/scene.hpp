@@ -94,6 +94,11 @@ struct Scene {
   ClutterOptions clutter;
   std::vector<ClutterObject> extra_clutter;  // placed explicitly, in addition
   uint64_t seed = 1;                         // clutter layout and temporal noise
+  // Draw only this pixel rectangle (x0, y0, x1, y1, inclusive); the rest of the frame is
+  // 0. Inside it every pixel is bit-identical to the full frame's (the far field is drawn
+  // with the margins the blurs need, and the sensor noise of a pixel depends only on the
+  // seed and the pixel's index). Ground truth is unchanged.
+  std::optional<Eigen::Vector4i> region_px;
 };
 
 // The follower relative to the leader, as the pose module reports it.

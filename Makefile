@@ -3,9 +3,10 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help bootstrap test firmware firmware-644p flash arm bench format format-check clean
+.PHONY: help bootstrap demo test firmware firmware-644p flash arm bench format format-check clean
 
 help:
+	@echo "make demo           simulate leader and follower: the paper's Tables I-IV, figures (demo-results/)"
 	@echo "make test           build host + AVR + ARM and run every test (labels host, avr, arm)"
 	@echo "make firmware       build the leader firmware (build/avr, AVR_MCU=atmega1284p)"
 	@echo "make firmware-644p  build the leader firmware for the ATmega644P"
@@ -18,6 +19,10 @@ help:
 
 bootstrap:
 	@scripts/bootstrap
+
+demo:
+	@scripts/bootstrap demo
+	@scripts/demo
 
 test: bootstrap
 	cmake --preset host

@@ -16,12 +16,23 @@ add_executable(tandem
   verb_calibrate_color.cpp
   verb_pose.cpp
   verb_bench.cpp
+  verb_sim.cpp
   frame_inputs.cpp
   vision_options.cpp
   detection_json.cpp
 )
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
   tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_proxy_core
-  tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision tandem_pose tandem_follower_pipeline
-  nlohmann_json::nlohmann_json)
+  tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision tandem_pose
+  tandem_sim tandem_follower_pipeline nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)
+# Where `tandem sim` finds scenarios, the follower config and the leader ELF by default.
+if(TANDEM_CROSS)
+  set(TANDEM_DEFAULT_LEADER_ELF "${TANDEM_SUB_AVR}/leader.elf")
+else()
+  set(TANDEM_DEFAULT_LEADER_ELF "${CMAKE_SOURCE_DIR}/build/avr/bin/leader.elf")
+endif()
+target_compile_definitions(tandem PRIVATE
+  TANDEM_SIM_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/host-tools/sim/scenarios"
+  TANDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TANDEM_DEFAULT_LEADER_ELF="${TANDEM_DEFAULT_LEADER_ELF}")

@@ -35,5 +35,6 @@ void add_detect(CLI::App& app, Context& ctx);
 void add_calibrate_color(CLI::App& app, Context& ctx);
 void add_pose(CLI::App& app, Context& ctx);
 void add_bench(CLI::App& app, Context& ctx);
+void add_sim(CLI::App& app, Context& ctx);
 
 }  // namespace tandem::cli

@@ -42,7 +42,7 @@ void check_region(render::Scene scene, const Eigen::Vector4i& reg) {
   CHECK(differ == 0);
   CHECK(outside_nonzero == 0);
   CHECK(part_t.motion_blur_px == full_t.motion_blur_px);
-  CHECK(part_t.visible_balls() == full_t.visible_balls());
+  CHECK(part_t.camera_in_pattern_m == full_t.camera_in_pattern_m);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ TEST_CASE("tandem --help lists every verb", "[tandem-cli]") {
   CHECK(r.status == 0);
   for (const char* verb :
        {"protocol", "avr-run", "drone-sim", "navdump", "send", "monitor", "deploy", "flash",
-        "param", "render", "detect", "calibrate-color", "pose", "bench"}) {
+        "param", "render", "detect", "calibrate-color", "pose", "sim", "bench"}) {
     INFO(verb);
     CHECK(r.out.find(std::string("\n  ") + verb + " ") != std::string::npos);
   }
@@ -26,6 +26,7 @@ TEST_CASE("usage errors exit 2, from CLI11 and from the verbs alike", "[tandem-c
   CHECK(tandem_cli("").status == 2);                 // no verb
   CHECK(tandem_cli("no-such-verb").status == 2);     // unknown verb
   CHECK(tandem_cli("pose").status == 2);             // missing FRAME_OR_DIR
+  CHECK(tandem_cli("sim").status == 2);              // missing SCENARIO
   CHECK(tandem_cli("render --seed x").status == 2);  // not a number
   const auto r = tandem_cli("render --format XYZW --out /dev/null");
   CHECK(r.status == 2);

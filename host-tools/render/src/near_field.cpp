@@ -213,7 +213,10 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
     all = Eigen::Vector4i(std::min(all[0], r[0]), std::min(all[1], r[1]), std::max(all[2], r[2]),
                           std::max(all[3], r[3]));
   }
-  if (all[0] > all[2]) return res;
+  // Only where the PSF will read (the whole frame unless a region is drawn).
+  all = Eigen::Vector4i(std::max(all[0], b->psf[0]), std::max(all[1], b->psf[1]),
+                        std::min(all[2], b->psf[2]), std::min(all[3], b->psf[3]));
+  if (all[0] > all[2] || all[1] > all[3]) return res;
   res.rect = all;
   const Vec3f kk = radiance_scale(s);
   const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);

@@ -201,6 +201,7 @@ GroundTruth Renderer::render(const Scene& s, uint8_t* out, size_t out_bytes) {
     double dy = yaw_of(s.world_from_follower->linear()) - yaw_of(s.world_from_leader.linear());
     t.relative_yaw_rad = std::remainder(dy, 2 * M_PI);
   }
+  if (!s.ball_ground_truth) return t;
   static const char* kNames[3] = {"left", "middle", "right"};
   const double r = s.pattern.ball_radius_m;
   for (int i = 0; i < 3; ++i) {

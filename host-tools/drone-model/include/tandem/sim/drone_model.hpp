@@ -100,6 +100,12 @@ class DroneModel {
   void set_limits(double euler_angle_max_rad, double vz_max_m_s, double yaw_rate_max_rad_s,
                   double altitude_max_m);
 
+  // The wind now (world frame, m/s): gusts set by the simulation between steps.
+  void set_wind(double wind_x_m_s, double wind_y_m_s) {
+    config_.wind_x_m_s = wind_x_m_s;
+    config_.wind_y_m_s = wind_y_m_s;
+  }
+
   // Advances the model; internally in steps of at most 1 ms.
   void step(double dt_s);
 

@@ -97,8 +97,12 @@ struct Scene {
   // Draw only this pixel rectangle (x0, y0, x1, y1, inclusive); the rest of the frame is
   // 0. Inside it every pixel is bit-identical to the full frame's (the far field is drawn
   // with the margins the blurs need, and the sensor noise of a pixel depends only on the
-  // seed and the pixel's index). Ground truth is unchanged.
+  // seed and the pixel's index). Ground truth is unchanged, except that a ball's
+  // unoccluded fraction (and so `visible`) counts only its samples near the region.
   std::optional<Eigen::Vector4i> region_px;
+  // false: skip the balls' ground truth (silhouettes over the exposure, the costliest
+  // part of GroundTruth) for callers that know the truth already (the simulation).
+  bool ball_ground_truth = true;
 };
 
 // The follower relative to the leader, as the pose module reports it.

@@ -20,13 +20,6 @@ RunResult run(const std::string& name, std::vector<std::string> sets) {
   return s.run();
 }
 
-std::string log_of(const RunResult& r) {
-  std::string out = log_csv_header();
-  for (const auto& row : r.rows)
-    append_log_csv(row, &out);
-  return out;
-}
-
 void check_stable(const RunResult& r, double max_error_m) {
   INFO(r.scenario.name << ": " << r.frames << " frames, " << r.frames_in_window
                        << " in the window, " << r.frames_ok_in_window
@@ -51,6 +44,13 @@ TEST_CASE("pose (fixed pattern), 12 s: stable, markers in view", "[sim][loop]") 
 }
 
 #if TANDEM_HAVE_LEADER_ELF
+static std::string log_of(const RunResult& r) {
+  std::string out = log_csv_header();
+  for (const auto& row : r.rows)
+    append_log_csv(row, &out);
+  return out;
+}
+
 // The firmware leader: short settle so the figure starts within the run.
 static const std::vector<std::string> kShort = {"leader.settle_s=2", "follower.start_s=0.5"};
 

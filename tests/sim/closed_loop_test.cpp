@@ -69,7 +69,7 @@ TEST_CASE("the improved controller on the circle, 16 s: stable", "[sim][loop]") 
   check_stable(run("circle", sets), 0.8);
 }
 
-TEST_CASE("same seed, same log; another seed, another log", "[sim][loop][determinism]") {
+TEST_CASE("same seed gives the same log, another seed another log", "[sim][loop][determinism]") {
   std::vector<std::string> sets = kShort;
   sets.insert(sets.end(), {"duration_s=8", "seed=3"});
   const std::string a = log_of(run("line", sets)), b = log_of(run("line", sets));

@@ -233,7 +233,7 @@ void add_sim(CLI::App& app, Context& ctx) {
     } else {
       run_many(*a);
     }
-    ctx.exit_code = 0;
+    ctx.exit_code = Exit::Ok;
   });
 }
 

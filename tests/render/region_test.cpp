@@ -55,7 +55,7 @@ TEST_CASE("a region render is bit-identical to the full frame inside the region"
   const Eigen::Vector4i regions[] = {
       {200, 150, 420, 330}, {0, 0, 100, 479}, {601, 3, 639, 77}, {-20, 400, 700, 600}};
   for (uint64_t seed = 1; seed <= 6; ++seed) {
-    o.format = seed % 3 == 0 ? vision::PixelFormat::yuyv : vision::PixelFormat::bayer_rggb;
+    o.format = seed % 3 == 0 ? vision::PixelFormat::Yuyv : vision::PixelFormat::BayerRggb;
     const render::Scene scene = render::hover_scene(seed, o);
     for (const auto& reg : regions) {
       INFO("seed " << seed << " region " << reg.transpose());

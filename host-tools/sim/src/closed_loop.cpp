@@ -128,7 +128,7 @@ struct Simulation::Impl {
   void deliver(Capture& c, uint64_t now_us) {
     const auto& k = o.follower.pipeline.camera.intrinsics();
     const vision::ImageView view{c.pixels.data(), k.width, k.height, k.width,
-                                 vision::PixelFormat::bayer_rggb};
+                                 vision::PixelFormat::BayerRggb};
     auto t0 = Clock::now();
     if (c.region) saved = follower;
     const follower::FrameRecord* rec = &follower.on_frame(view, c.capture_us, now_us);

@@ -22,11 +22,15 @@ void add_replay_log(CLI::App& app, Context& ctx) {
     const std::string script = TANDEM_SCRIPTS_DIR "/plot-follower-log";
     if (!std::filesystem::exists(script))
       throw Failure(script + ": missing (a source checkout)", 2);
-    std::vector<char*> argv = {const_cast<char*>("python3"), const_cast<char*>(script.c_str()),
+    // Debian's interpreter, which python3-matplotlib is installed for (a python3 earlier
+    // on PATH, e.g. pyenv's, may not have it).
+    const char* python =
+        std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    std::vector<char*> argv = {const_cast<char*>(python), const_cast<char*>(script.c_str()),
                                const_cast<char*>(log.c_str()), const_cast<char*>(png.c_str()),
                                nullptr};
     pid_t pid = -1;
-    if (::posix_spawnp(&pid, "python3", nullptr, nullptr, argv.data(), environ) != 0)
+    if (::posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0)
       throw Failure("cannot run python3 (install python3-matplotlib)");
     int st = 0;
     ::waitpid(pid, &st, 0);

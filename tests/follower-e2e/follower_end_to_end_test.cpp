@@ -281,6 +281,19 @@ TEST_CASE("follower on replayed frames rolls after the leader then hovers on los
   CHECK(log.find("capture->Command latency p50") != std::string::npos);
 
   const Csv csv(test::read_text(rig.dir + "/run.csv"));
+  // The log plots as it is: tandem replay-log draws it (matplotlib); TANDEM_E2E_KEEP=DIR
+  // keeps the CSV and the PNG for a look.
+  std::string plot_out;
+  CHECK(test::run_command(
+            {TANDEM_CLI_BIN, "replay-log", rig.dir + "/run.csv", "--png", rig.dir + "/plot.png"},
+            &plot_out, 120) == 0);
+  CAPTURE(plot_out);
+  CHECK(test::read_text(rig.dir + "/plot.png").substr(1, 3) == "PNG");
+  if (const char* keep = std::getenv("TANDEM_E2E_KEEP")) {
+    for (const char* f : {"/run.csv", "/plot.png", "/truth.csv"})
+      std::filesystem::copy_file(rig.dir + f, std::string(keep) + f,
+                                 std::filesystem::copy_options::overwrite_existing);
+  }
   // One row per frame until the quit (the replay may not have reached its end).
   const size_t move0 = kHoldFrames, settled = kHoldFrames + kMoveFrames + kSettleFrames - 1;
   REQUIRE(csv.rows.size() >= settled + 100);

@@ -22,8 +22,10 @@ void add_replay_log(CLI::App& app, Context& ctx) {
     const std::string script = TANDEM_SCRIPTS_DIR "/plot-follower-log";
     if (!std::filesystem::exists(script))
       throw Failure(script + ": missing (a source checkout)", Exit::Usage);
-    // Debian's interpreter has python3-matplotlib; another python3 earlier on PATH may not.
-    const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    // Debian's interpreter, which python3-matplotlib is installed for (a python3 earlier
+    // on PATH, e.g. pyenv's, may not have it).
+    const char* python =
+        std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     std::vector<char*> argv = {const_cast<char*>(python), const_cast<char*>(script.c_str()),
                                const_cast<char*>(log.c_str()), const_cast<char*>(png.c_str()),
                                nullptr};

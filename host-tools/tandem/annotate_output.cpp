@@ -35,8 +35,8 @@ std::string FrameAnnotator::write(const std::string& frame_path, const imageio::
   if (fs::exists(out) && fs::equivalent(out, frame_path, ec)) {
     throw Failure(out + ": is the input frame; choose another --annotate directory");
   }
-  annotate::ViewImage v = annotate::make_view(frame.view(), wb_, turns_, Exit::Usage);
-  const auto regions = annotate::lut_regions(frame.view(), lut_, Exit::Usage);
+  annotate::ViewImage v = annotate::make_view(frame.view(), wb_, turns_, 2);
+  const auto regions = annotate::lut_regions(frame.view(), lut_, 2);
   annotate::draw_detection(&v, d, regions, text, style_);
   try {
     annotate::write_view_png(out, v);

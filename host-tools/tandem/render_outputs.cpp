@@ -26,7 +26,8 @@ void write_frame_file(const std::string& path, const std::vector<uint8_t>& frame
   try {
     if (png) {
       if (!vision::is_bayer(fmt)) {
-        throw Failure(path + ": a YUYV frame cannot be a .png; use .yuyv (or --png for a view)", Exit::Usage);
+        throw Failure(path + ": a YUYV frame cannot be a .png; use .yuyv (or --png for a view)",
+                      Exit::Usage);
       }
       // A grey PNG of the mosaic: load_frame reads it back as raw Bayer (phase via --bayer).
       imageio::write_png(path, frame.data(), w, h, 1);
@@ -91,7 +92,8 @@ std::vector<TrajectoryPoint> load_trajectory(const std::string& src, double rate
   std::ifstream in(src);
   if (!in) {
     throw Failure("--sequence: '" + src +
-                      "' is neither a readable CSV nor a motion (hover, approach, sideways)", Exit::Usage);
+                      "' is neither a readable CSV nor a motion (hover, approach, sideways)",
+                  Exit::Usage);
   }
   std::string line;
   std::getline(in, line);
@@ -151,7 +153,8 @@ std::vector<std::string> sequence_paths(const std::string& dir, const std::strin
     if (!overwrite && std::filesystem::exists(truth)) {
       throw Failure(truth +
                         ": already exists (another render's truth); use another --out "
-                        "directory or --overwrite", Exit::Usage);
+                        "directory or --overwrite",
+                    Exit::Usage);
     }
   }
   return paths;

@@ -39,9 +39,11 @@ std::string checked_machine(const deploy::FollowerDeployOptions& o) {
     throw Failure(std::string(e.what()) + " (the follower program to install)", Exit::Usage);
   }
   const std::string m = deploy::elf_machine(bytes);
-  if (m.empty()) throw Failure(o.binary + ": not an ELF program (give the built follower)", Exit::Usage);
+  if (m.empty())
+    throw Failure(o.binary + ": not an ELF program (give the built follower)", Exit::Usage);
   for (const auto& f : o.files) {
-    if (!std::ifstream(f)) throw Failure(f + ": cannot read (a file to install beside it)", Exit::Usage);
+    if (!std::ifstream(f))
+      throw Failure(f + ": cannot read (a file to install beside it)", Exit::Usage);
   }
   return m;
 }

@@ -112,11 +112,13 @@ void add_render(CLI::App& app, Context& ctx) {
     render::Scene s;
     vision::PixelFormat fmt;
     if (!vision::parse_pixel_format(a.format, &fmt)) {
-      throw Failure("--format: unknown format '" + a.format + "' (RGGB, GRBG, GBRG, BGGR, YUYV)", Exit::Usage);
+      throw Failure("--format: unknown format '" + a.format + "' (RGGB, GRBG, GBRG, BGGR, YUYV)",
+                    Exit::Usage);
     }
     if (!(a.exposure_ms >= 0) || !(a.psf_px >= 0) || !(a.read_noise_dn >= 0) ||
         !(a.brightness > 0)) {
-      throw Failure("--exposure-ms, --psf-px and --read-noise-dn must be >= 0, --brightness > 0", Exit::Usage);
+      throw Failure("--exposure-ms, --psf-px and --read-noise-dn must be >= 0, --brightness > 0",
+                    Exit::Usage);
     }
     s.sensor.format = fmt;
     s.sensor.exposure_s = a.exposure_ms * 1e-3;
@@ -170,7 +172,8 @@ void add_render(CLI::App& app, Context& ctx) {
       auto it = std::find_if(cells.begin(), cells.end(),
                              [](const render::GridCell& c) { return c.name == a.grid_cell; });
       if (it == cells.end()) {
-        throw Failure("--grid-cell: unknown cell '" + a.grid_cell + "' (e.g. 'light 3000 K')", Exit::Usage);
+        throw Failure("--grid-cell: unknown cell '" + a.grid_cell + "' (e.g. 'light 3000 K')",
+                      Exit::Usage);
       }
       s = render::grid_scene(render::draw_grid_conditions(*it, a.seed), a.seed, !a.no_pattern);
     }

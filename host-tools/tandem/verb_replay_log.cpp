@@ -35,7 +35,9 @@ void add_replay_log(CLI::App& app, Context& ctx) {
     int st = 0;
     ::waitpid(pid, &st, 0);
     const int rc = WIFEXITED(st) ? WEXITSTATUS(st) : 1;
-    if (rc != 0) throw Failure("plotting " + log + " failed (see above)", rc == 2 ? Exit::Usage : Exit::Failed);
+    if (rc != 0)
+      throw Failure("plotting " + log + " failed (see above)",
+                    rc == 2 ? Exit::Usage : Exit::Failed);
     std::cout << "tandem replay-log: wrote " << png << std::endl;
     ctx.exit_code = Exit::Ok;
   });

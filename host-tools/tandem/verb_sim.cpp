@@ -22,7 +22,7 @@ namespace tandem::cli {
 
 namespace {
 
-constexpr int kUsageError = 2;
+constexpr Exit kUsageError = Exit::Usage;
 namespace fs = std::filesystem;
 
 struct SimArgs {

@@ -10,8 +10,8 @@ namespace {
 
 // The estimator is told which kind of blob centre it gets (it models its bias).
 PipelineConfig normalised(PipelineConfig c) {
-  c.pose.blob_centre = c.centre == CentreKind::Subpixel ? pose::BlobCentre::Centroid
-                                                        : pose::BlobCentre::BoundingBox;
+  c.pose.blob_centre =
+      c.centre == CentreKind::Subpixel ? pose::BlobCentre::Centroid : pose::BlobCentre::BoundingBox;
   const camera::Intrinsics& k = c.camera.intrinsics();
   if (k.width <= 0 || k.height <= 0 || (k.width & 1) || (k.height & 1)) {
     throw std::invalid_argument("image size " + std::to_string(k.width) + "x" +

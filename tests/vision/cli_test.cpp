@@ -161,7 +161,7 @@ TEST_CASE("render: malformed YAML and bad options are reported", "[vision]") {
   CHECK(r.err.find("--size expects WIDTHxHEIGHT") != std::string::npos);
 }
 
-TEST_CASE("render --png is upright by default; --out x.png is a real PNG, YUYV refused",
+TEST_CASE("render --png is upright by default, --out x.png is a real PNG and YUYV is refused",
           "[vision]") {
   const fs::path d = fresh_dir("png");
   const std::string f = (d / "m.png").string(), v = (d / "view.png").string();
@@ -183,7 +183,7 @@ TEST_CASE("render --png is upright by default; --out x.png is a real PNG, YUYV r
   CHECK(r.err.find("y.png") != std::string::npos);
 }
 
-TEST_CASE("detect --report counts frames against FRAME.json; --annotate writes pictures",
+TEST_CASE("detect --report counts frames against FRAME.json and --annotate writes pictures",
           "[vision]") {
   const fs::path d = fresh_dir("report");
   REQUIRE(run("render --seed 5 --out " + (d / "a.pgm").string()).status == 0);

@@ -84,6 +84,9 @@ inline void apply(const msg::Command& c, sim::DroneModel* m) {
     case msg::CommandMode::TakeOff:
       m->set_ref(true, false);
       break;
+    case msg::CommandMode::FlatTrim:
+      m->flat_trim();
+      break;
     case msg::CommandMode::Land:
       m->set_ref(false, false);
       break;

@@ -138,7 +138,10 @@ TEST_CASE("follower on frames: take-off, acquire, follow with the right signs, h
   Follower follower(cfg);
   CHECK_FALSE(follower.command(0).has_value());  // idle: nothing to send
   follower.on_operator(OperatorCommand::Start, 0);
-  CHECK(follower.command(1000)->mode == msg::CommandMode::TakeOff);
+  // Flat trim once on the ground, then take-off until the drone flies.
+  CHECK(follower.command(1000)->mode == msg::CommandMode::FlatTrim);
+  CHECK(follower.command(2000)->mode == msg::CommandMode::TakeOff);
+  CHECK(follower.command(3000)->mode == msg::CommandMode::TakeOff);
   msg::NavState nav;
   nav.flags.set(msg::NavFlags::kFlying, true);
   nav.ctrl_state = msg::CtrlState::Hovering;

@@ -97,7 +97,6 @@ void Follower::on_navstate(const msg::NavState& nav, uint64_t now_us) {
         pose::gravity_in_camera(nav.roll_mrad.to_double() * 1e-3, nav.pitch_mrad.to_double() * 1e-3,
                                 config_.pipeline.mount);
   }
-  drone_flying_ = nav.flags.has(msg::NavFlags::kFlying);
   supervisor_.on_navstate(nav, now_us);
 }
 
@@ -118,7 +117,7 @@ std::optional<msg::Command> Follower::command(uint64_t now_us) {
     case Directive::TakeOff:
       // AT*FTRIM levels the drone's attitude reference; it is only valid on the ground, once
       // before each take-off (an untrimmed AR.Drone drifts in hover).
-      if (!trimmed_for_takeoff_ && !drone_flying_) {
+      if (!trimmed_for_takeoff_ && !supervisor_.drone_flying()) {
         trimmed_for_takeoff_ = true;
         return make_command(msg::CommandMode::FlatTrim);
       }

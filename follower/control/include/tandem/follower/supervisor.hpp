@@ -80,6 +80,8 @@ class Supervisor {
   FollowerState state() const { return state_; }
   StateReason reason() const { return reason_; }
   bool finished() const { return finished_; }
+  // The last NavState's Flying flag.
+  bool drone_flying() const { return drone_flying_; }
   bool proxy_hover() const { return proxy_hover_; }  // proxy failsafe Hover in force
   const SupervisorConfig& config() const { return config_; }
 

@@ -90,7 +90,6 @@ class Follower {
   Supervisor supervisor_;
   OwnMotion own_;
   std::optional<Eigen::Vector3d> gravity_cam_;
-  bool drone_flying_ = false;         // the last NavState's Flying flag
   bool trimmed_for_takeoff_ = false;  // FlatTrim sent for the take-off in progress
   bool has_control_ = false;          // controller_.output() holds a command for control_pose_us_
   uint64_t control_pose_us_ = 0;

@@ -16,7 +16,7 @@ tandem_catch_tests(follower_tests "host:follower:")
 
 # Replaces the global operator new to prove the per-frame path never allocates.
 add_executable(follower_alloc_tests alloc_test.cpp)
-target_link_libraries(follower_alloc_tests PRIVATE tandem_follower_pipeline tandem_render
+target_link_libraries(follower_alloc_tests PRIVATE tandem_alloc_counter tandem_follower_pipeline tandem_render
                                                    Catch2::Catch2WithMain)
 tandem_hosted(follower_alloc_tests)
 tandem_catch_tests(follower_alloc_tests "host:follower:")

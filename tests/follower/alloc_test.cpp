@@ -2,38 +2,13 @@
 // row never touch the heap after construction: this binary replaces the global operator
 // new and counts calls made while frames are processed.
 #include <catch2/catch.hpp>
-#include <cstdlib>
-#include <new>
 
 #include "tandem/follower/follower.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
+#include "tandem/test/alloc_counter.hpp"
 
-namespace {
-bool g_counting = false;
-long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+using tandem::test::g_allocations;
 
 using namespace tandem;
 
@@ -64,7 +39,7 @@ TEST_CASE("follower: no heap allocation per frame, following or lost, paper or i
     f.on_navstate(nav, 1000);
     int poses = 0, moves = 0;
     g_allocations = 0;
-    g_counting = true;
+    tandem::test::g_count_allocations = true;
     uint64_t t = 1000000;
     for (const auto& px : frames) {
       f.on_navstate(nav, t);
@@ -76,7 +51,7 @@ TEST_CASE("follower: no heap allocation per frame, following or lost, paper or i
       follower::append_csv_row(rec, &csv);
       t += 16667;
     }
-    g_counting = false;
+    tandem::test::g_count_allocations = false;
     CHECK(g_allocations == 0);
     CHECK(poses >= 29);  // and it did see the pattern meanwhile
     CHECK(moves >= 28);

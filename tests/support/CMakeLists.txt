@@ -4,3 +4,8 @@
 add_library(tandem_test_support INTERFACE)
 target_include_directories(tandem_test_support INTERFACE include)
 target_link_libraries(tandem_test_support INTERFACE tandem_camera tandem_geometry)
+
+# The counting global operator new of the no-heap-per-frame tests (tandem/test/alloc_counter.hpp).
+add_library(tandem_alloc_counter OBJECT src/alloc_counter.cpp)
+target_include_directories(tandem_alloc_counter PUBLIC include)
+tandem_hosted(tandem_alloc_counter)

@@ -5,7 +5,7 @@ tandem_catch_tests(vision_tests "host:vision:")
 
 # Replaces the global operator new to prove detect() and track() never allocate.
 add_executable(vision_alloc_tests alloc_test.cpp)
-target_link_libraries(vision_alloc_tests PRIVATE tandem_vision tandem_render Catch2::Catch2WithMain)
+target_link_libraries(vision_alloc_tests PRIVATE tandem_alloc_counter tandem_vision tandem_render Catch2::Catch2WithMain)
 tandem_hosted(vision_alloc_tests)
 tandem_catch_tests(vision_alloc_tests "host:vision:")
 

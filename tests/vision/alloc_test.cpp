@@ -1,53 +1,13 @@
 // detect() and track() never touch the heap: this binary replaces the global operator new
 // and counts calls made while a frame is being processed.
 #include <catch2/catch.hpp>
-#include <cstdlib>
-#include <new>
 
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
+#include "tandem/test/alloc_counter.hpp"
 #include "tandem/vision/detector.hpp"
 
-namespace {
-bool g_counting = false;
-long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-// The nothrow forms too (Catch2 uses them): otherwise the library's would pair with our
-// delete, which ASan reports as alloc-dealloc-mismatch.
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  if (g_counting) ++g_allocations;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept {
-  return operator new(n, t);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+using tandem::test::g_allocations;
 
 using namespace tandem;
 
@@ -65,7 +25,7 @@ TEST_CASE("no heap allocation per frame, full scan or tracking, Bayer or YUYV", 
   vision::Detector det(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
   vision::Detection prev;
   int found = 0;
-  g_counting = true;
+  tandem::test::g_count_allocations = true;
   for (const auto& f : bayer) {
     found += det.detect({f.data(), 640, 480, 640, vision::PixelFormat::BayerRggb}).count;
     const vision::Detection& t =
@@ -75,7 +35,7 @@ TEST_CASE("no heap allocation per frame, full scan or tracking, Bayer or YUYV", 
   }
   for (const auto& f : yuyv)
     found += det.detect({f.data(), 640, 480, 1280, vision::PixelFormat::Yuyv}).count;
-  g_counting = false;
+  tandem::test::g_count_allocations = false;
   CHECK(g_allocations == 0);
   CHECK(found == 3 * (2 * 20 + 5));  // and it did find the balls meanwhile
 }

@@ -47,18 +47,25 @@ const char* phase_name(sim::FlightPhase p) {
   return "?";
 }
 
-int bind_udp(const in_addr& addr, uint16_t port, uint16_t* bound) {
+// No SO_REUSEADDR: on Linux it lets a second UDP socket bind the same port, so a second
+// emulator would silently share the ports (each getting part of the datagrams).
+int bind_udp(const in_addr& addr, uint16_t port, const char* option, uint16_t* bound) {
   const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
   if (fd < 0) throw Failure(std::string("socket: ") + std::strerror(errno));
-  const int one = 1;
-  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_addr = addr;
   a.sin_port = htons(port);
-  if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
-    throw Failure("cannot bind UDP port " + std::to_string(port) + ": " + std::strerror(errno),
-                  Exit::Usage);
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
+    const int e = errno;
+    ::close(fd);
+    const std::string where = "UDP port " + std::to_string(port) + " (" + option + ")";
+    if (e == EADDRINUSE)
+      throw Failure(where + " is already in use (another tandem drone-sim?): stop it or choose " +
+                        option + " (0: any free port)",
+                    Exit::Usage);
+    throw Failure("cannot bind " + where + ": " + std::strerror(e), Exit::Usage);
+  }
   socklen_t len = sizeof a;
   ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
   *bound = ntohs(a.sin_port);
@@ -82,8 +89,13 @@ class Server {
   Server(const Options& o, const in_addr& addr) : o_(o), emu_(config(o)) {
     open_log();
     uint16_t nav_port = 0, at_port = 0;
-    nav_ = bind_udp(addr, static_cast<uint16_t>(o.navdata_port), &nav_port);
-    at_ = bind_udp(addr, static_cast<uint16_t>(o.at_port), &at_port);
+    nav_ = bind_udp(addr, static_cast<uint16_t>(o.navdata_port), "--navdata-port", &nav_port);
+    try {
+      at_ = bind_udp(addr, static_cast<uint16_t>(o.at_port), "--at-port", &at_port);
+    } catch (...) {
+      ::close(nav_);
+      throw;
+    }
     phase_ = emu_.model().truth().phase;
     // The first line is machine-readable: tests start the emulator on port 0 and read it.
     std::cerr << "tandem drone-sim: listening " << o.address << " navdata " << nav_port << " at "

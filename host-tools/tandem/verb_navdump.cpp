@@ -1,6 +1,7 @@
 // tandem navdump: decode AR.Drone navdata from raw packet files and pcap/pcapng captures.
-// One JSON line (default) or CSV row per datagram; bad input is reported on stderr with
-// the file name and the exit code is 1, but every good packet is still printed.
+// One JSON line (default) or CSV row (one column per value) per datagram; bad input, or an
+// input with no datagram at all, is reported on stderr with the file name and the exit
+// code is 1, but every good packet is still printed.
 #include <iostream>
 
 #include "tandem/navdump/navdump.hpp"
@@ -15,7 +16,7 @@ void add_navdump(CLI::App& app, Context& ctx) {
   static bool csv = false;
   static int port = 5554;
   verb->add_option("files", files, "Raw navdata files or captures of UDP port 5554")->required();
-  verb->add_flag("--csv", csv, "CSV instead of JSON lines");
+  verb->add_flag("--csv", csv, "CSV instead of JSON lines (one column per value)");
   verb->add_option("--port", port, "UDP source port of navdata in captures")
       ->capture_default_str()
       ->check(CLI::Range(1, 65535));
@@ -29,8 +30,16 @@ void add_navdump(CLI::App& app, Context& ctx) {
         ++bad;
       }
       if (!s.readable) continue;
-      if (s.is_capture && s.datagrams.empty() && s.errors.empty())
-        std::cerr << "tandem navdump: " << file << ": no UDP datagrams from port " << port << "\n";
+      // An input that yields nothing is a failure, not an empty success (a wrong --port,
+      // or a file that is not navdata at all).
+      if (s.datagrams.empty() && s.errors.empty()) {
+        std::cerr << "tandem navdump: " << file << ": "
+                  << (s.is_capture ? "no UDP datagrams from port " + std::to_string(port) +
+                                         " (the drone's navdata port: --port)"
+                                   : std::string("no navdata packets"))
+                  << "\n";
+        ++bad;
+      }
       size_t index = 0;
       for (const auto& d : s.datagrams) {
         ardrone::NavdataPacket p;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <sstream>
 
 #include "../support/process.hpp"
 #include "tandem/ardrone/navdata_writer.hpp"
@@ -321,4 +323,67 @@ TEST_CASE("raw input is read with a cap, a directory is named", "[navdump][safet
   CHECK_FALSE(dir.readable);
   REQUIRE(dir.errors.size() == 1);
   CHECK(dir.errors[0] == "is a directory, not a file");
+}
+
+TEST_CASE("tandem navdump: nothing decoded is a failure, not an empty success", "[navdump]") {
+  test::TempDir tmp("navdump-none");
+  const std::string dir = tmp.path;
+  // Navdata sent from 5554, but the user asks for another port; and AT traffic only.
+  write_file(dir + "/nav.pcap",
+             pcap(udp_frames(demo_packet(4), 5554, 40000, 1, ethernet()), false));
+  write_file(dir + "/at.pcap", pcap(udp_frames(Bytes(30, 7), 5556, 5556, 2, ethernet()), false));
+  std::string out;
+  CHECK(test::run_command({TANDEM_CLI_BIN, "navdump", "--port", "5555", dir + "/nav.pcap"}, &out) ==
+        1);
+  CHECK(out.find(dir + "/nav.pcap: no UDP datagrams from port 5555") != std::string::npos);
+  CHECK(test::run_command({TANDEM_CLI_BIN, "navdump", "--csv", dir + "/at.pcap"}, &out) == 1);
+  CHECK(out.find(dir + "/at.pcap: no UDP datagrams from port 5554") != std::string::npos);
+  CHECK(test::run_command({TANDEM_CLI_BIN, "navdump", dir + "/nav.pcap"}, &out) == 0);
+}
+
+TEST_CASE("navdump CSV: one column per value, no vectors in a cell", "[navdump]") {
+  const auto s = navdump::split_raw(fixture());
+  REQUIRE(s.datagrams.size() == 1);
+  ardrone::NavdataPacket p;
+  const auto& d = s.datagrams[0];
+  REQUIRE(ardrone::parse_navdata(d.bytes.data(), d.bytes.size(), &p) ==
+          ardrone::NavdataError::None);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream in(line);
+    while (std::getline(in, cell, ','))
+      cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  const auto names = split(navdump::csv_header());
+  const auto cells = split(navdump::to_csv("f.bin", 0, d, ardrone::NavdataError::None, p));
+  REQUIRE(cells.size() == names.size());
+  std::map<std::string, std::string> row;
+  for (size_t i = 0; i < names.size(); ++i) {
+    INFO(names[i] << " = '" << cells[i] << "'");
+    CHECK(cells[i].find(' ') == std::string::npos);
+    row[names[i]] = cells[i];
+  }
+  // The fixture's values (the JSON test above has the same ones as arrays).
+  CHECK(row["raw_acc_x"] == "2040");
+  CHECK(row["raw_acc_y"] == "2036");
+  CHECK(row["raw_acc_z"] == "2528");
+  CHECK(row["raw_gyro_x"] == "-23");
+  CHECK(row["raw_gyro_z"] == "0");
+  CHECK(row["vbat_raw_mv"] == "11686");
+  CHECK(!row["phys_acc_z_mg"].empty());
+  CHECK(!row["phys_gyro_z_deg_s"].empty());
+  CHECK(row["option_count"] == "29");
+  CHECK(row["checksum_valid"] == "1");
+  // A packet without those options still has every column.
+  const Bytes demo = demo_packet(2);
+  const auto ds = navdump::split_raw(demo);
+  REQUIRE(ds.datagrams.size() == 1);
+  ardrone::NavdataPacket q;
+  REQUIRE(ardrone::parse_navdata(demo.data(), demo.size(), &q) == ardrone::NavdataError::None);
+  CHECK(
+      split(navdump::to_csv("d.bin", 0, ds.datagrams[0], ardrone::NavdataError::None, q)).size() ==
+      names.size());
 }

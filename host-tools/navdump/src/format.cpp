@@ -203,9 +203,11 @@ ordered_json to_json(const std::string& file, size_t index, const Datagram& d,
 std::string csv_header() {
   return "file,index,offset_or_frame,capture_time_s,length,ok,error,header,state,state_bits,"
          "sequence,vision_defined,ctrl_major,ctrl_minor,battery_percent,theta_mdeg,phi_mdeg,"
-         "psi_mdeg,altitude_mm,vx_mm_s,vy_mm_s,vz_mm_s,time_ms,raw_accs,raw_gyros,vbat_raw_mv,"
-         "phys_accs_mg,phys_gyros_deg_s,theta_a_mdeg,phi_a_mdeg,altitude_vision_mm,"
-         "checksum_stored,checksum_computed,checksum_valid,options";
+         "psi_mdeg,altitude_mm,vx_mm_s,vy_mm_s,vz_mm_s,time_ms,raw_acc_x,raw_acc_y,raw_acc_z,"
+         "raw_gyro_x,raw_gyro_y,raw_gyro_z,vbat_raw_mv,phys_acc_x_mg,phys_acc_y_mg,phys_acc_z_mg,"
+         "phys_gyro_x_deg_s,phys_gyro_y_deg_s,phys_gyro_z_deg_s,theta_a_mdeg,phi_a_mdeg,"
+         "altitude_vision_mm,checksum_stored,checksum_computed,checksum_valid,option_count,"
+         "options";
 }
 
 namespace {
@@ -260,17 +262,21 @@ std::string to_csv(const std::string& file, size_t index, const Datagram& d,
   o << ',';
   if (p.has_raw_measures) {
     const auto& m = p.raw_measures;
-    o << m.raw_accs[0] << ' ' << m.raw_accs[1] << ' ' << m.raw_accs[2] << ',' << m.raw_gyros[0]
-      << ' ' << m.raw_gyros[1] << ' ' << m.raw_gyros[2] << ',' << m.vbat_raw_mv << ',';
+    for (auto v : m.raw_accs)
+      o << v << ',';
+    for (auto v : m.raw_gyros)
+      o << v << ',';
+    o << m.vbat_raw_mv << ',';
   } else {
-    o << ",,,";
+    o << ",,,,,,,";
   }
   if (p.has_phys_measures) {
-    const auto& m = p.phys_measures;
-    o << f(m.phys_accs[0]) << ' ' << f(m.phys_accs[1]) << ' ' << f(m.phys_accs[2]) << ','
-      << f(m.phys_gyros[0]) << ' ' << f(m.phys_gyros[1]) << ' ' << f(m.phys_gyros[2]) << ',';
+    for (float v : p.phys_measures.phys_accs)
+      o << f(v) << ',';
+    for (float v : p.phys_measures.phys_gyros)
+      o << f(v) << ',';
   } else {
-    o << ",,";
+    o << ",,,,,,";
   }
   if (p.has_euler_angles) {
     o << f(p.euler_angles.theta_a_mdeg) << ',' << f(p.euler_angles.phi_a_mdeg) << ',';
@@ -285,11 +291,13 @@ std::string to_csv(const std::string& file, size_t index, const Datagram& d,
   } else {
     o << ",,0,";
   }
+  // The option list varies per packet: its count, and tag:size items joined by '|' as
+  // state_bits are (the JSON output has them as objects).
   std::string opts;
   for (size_t i = 0; i < p.option_count; ++i)
-    opts += (opts.empty() ? "" : " ") + std::to_string(p.options[i].tag) + ":" +
+    opts += (opts.empty() ? "" : "|") + std::to_string(p.options[i].tag) + ":" +
             std::to_string(p.options[i].size);
-  o << opts;
+  o << (head ? std::to_string(p.option_count) : "") << ',' << opts;
   return o.str();
 }
 

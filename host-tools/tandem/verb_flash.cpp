@@ -1,6 +1,6 @@
 // tandem flash: write the leader firmware with avrdude, after checking the port and the
-// image; --dry-run prints the exact avrdude command instead (avrdude 7.1 has no dry-run
-// programmer).
+// image (exists, valid Intel hex, fits the part); --dry-run checks the image and prints the
+// exact avrdude command instead (avrdude 7.1 has no dry-run programmer).
 #include <iostream>
 
 #include "tandem/flash/avrdude.hpp"
@@ -30,11 +30,12 @@ void add_flash(CLI::App& app, Context& ctx) {
   verb->add_flag("--dry-run,-n", dry_run, "Print the avrdude command instead of running it");
   verb->callback([&ctx] {
     const std::vector<std::string> argv = flash::avrdude_command(o);
+    // The image is checked in the dry run too: it says what the real run would do.
+    if (auto why = flash::check_hex(o)) throw Failure(*why, Exit::Usage);
     if (dry_run) {
       std::cout << flash::shell_line(argv) << "\n";
       return;
     }
-    if (auto why = flash::check_hex(o)) throw Failure(*why, Exit::Usage);
     if (auto why = flash::check_port(o)) throw Failure(*why, Exit::Usage);
     std::cerr << "+ " << flash::shell_line(argv) << "\n";
     std::string error;

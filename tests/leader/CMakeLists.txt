@@ -16,15 +16,21 @@ target_compile_definitions(leader_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOU
 tandem_hosted(leader_tests)
 tandem_catch_tests(leader_tests "host:leader:")
 
-# The verb itself: the dry run prints the exact command; a missing port fails before
-# avrdude runs (exit 2, the reason on stderr).
+# The verb itself: the dry run checks the image and prints the exact command; a missing
+# port, and in the dry run too a missing or oversized image, fail before avrdude runs
+# (exit 2, the reason on stderr).
 add_test(NAME host:leader:flash-verb-dry-run
          COMMAND tandem flash --dry-run --programmer stk500v2 --port /dev/ttyACM0 --part m644p --baud 57600
-                 --hex fw.hex)
+                 --hex tiny.hex
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(host:leader:flash-verb-dry-run PROPERTIES LABELS host PASS_REGULAR_EXPRESSION
-  "^avrdude -p m644p -c stk500v2 -P /dev/ttyACM0 -b 57600 -U flash:w:fw\\.hex:i\n$")
+  "^avrdude -p m644p -c stk500v2 -P /dev/ttyACM0 -b 57600 -U flash:w:tiny\\.hex:i\n$")
+add_test(NAME host:leader:flash-verb-dry-run-checks-image
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:tandem> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/flash_dry_run_image.cmake)
+set_tests_properties(host:leader:flash-verb-dry-run-checks-image PROPERTIES LABELS host)
 add_test(NAME host:leader:flash-verb-missing-port
-         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:tandem> -DHEX=${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:tandem> -DHEX=${CMAKE_CURRENT_SOURCE_DIR}/tiny.hex
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/flash_missing_port.cmake)
 set_tests_properties(host:leader:flash-verb-missing-port PROPERTIES LABELS host)
 

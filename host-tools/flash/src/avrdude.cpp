@@ -9,6 +9,10 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "tandem/flash/intel_hex.hpp"
 
 extern char** environ;
 
@@ -66,6 +70,10 @@ std::string shell_line(const std::vector<std::string>& argv) {
   return line;
 }
 
+bool serial_bootloader(const std::string& programmer) {
+  return programmer == "arduino" || programmer == "urclock";
+}
+
 bool usb_programmer(const std::string& programmer) {
   for (const char* p : kUsbProgrammers)
     if (programmer == p) return true;
@@ -106,10 +114,37 @@ std::optional<std::string> check_port(const FlashOptions& o) {
   return std::nullopt;
 }
 
+uint32_t writable_flash_bytes(const FlashOptions& o) {
+  const uint32_t flash = part_flash_bytes(o.part);
+  return serial_bootloader(o.programmer) && flash > kBootSectionBytes ? flash - kBootSectionBytes
+                                                                      : flash;
+}
+
 std::optional<std::string> check_hex(const FlashOptions& o) {
   struct stat st;
   if (::stat(o.hex.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
     return "firmware image " + o.hex + " not found (build it first: make firmware)";
+  // A full 128 KiB image is about 360 KiB of hex text.
+  if (st.st_size > 4 * 1024 * 1024) return "firmware image " + o.hex + " is not an Intel hex file";
+  std::ifstream in(o.hex, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) return "cannot read firmware image " + o.hex;
+  const HexParse hex = parse_intel_hex(text.str());
+  if (!hex.extent) return "firmware image " + o.hex + " is not valid Intel hex: " + hex.error;
+  if (hex.extent->data_bytes == 0) return "firmware image " + o.hex + " holds no data";
+  const uint32_t room = writable_flash_bytes(o);
+  if (room == 0)
+    return "unknown part '" + o.part + "' (the leader firmware is built for m1284p or m644p)";
+  if (hex.extent->end > room) {
+    return "firmware image " + o.hex + " does not fit: it ends at byte " +
+           std::to_string(hex.extent->end) + ", the " + o.part + " has " + std::to_string(room) +
+           " bytes of flash" +
+           (serial_bootloader(o.programmer) ? " below its 1 KiB bootloader" : "") +
+           (part_flash_bytes(o.part) == 64u * 1024
+                ? " (the 644P image: make firmware-644p, build/avr-644p/bin/leader.hex)"
+                : "");
+  }
   return std::nullopt;
 }
 

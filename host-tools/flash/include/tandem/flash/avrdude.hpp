@@ -2,6 +2,7 @@
 // run is ours: the exact command, printed instead of run).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,10 +33,22 @@ std::string default_port(const std::string& programmer);
 // The port avrdude is given: the option, or the programmer's default.
 std::string port_of(const FlashOptions& o);
 
+// Programmers that talk to a serial bootloader in the part's boot section (arduino:
+// STK500v1, urclock): the image must leave that section free.
+bool serial_bootloader(const std::string& programmer);
+// The leader's boot section with a serial bootloader: 512 words (hfuse 0xD6,
+// docs/hardware.md).
+constexpr uint32_t kBootSectionBytes = 1024;
+// Flash the image may use: the part's flash, less the boot section for a serial
+// bootloader; 0 for an unknown part.
+uint32_t writable_flash_bytes(const FlashOptions& o);
+
 // Why flashing cannot start, or nothing: no programmer or part, a serial port that does
-// not exist, cannot be opened (permissions, busy) or is not a terminal device, or a hex
-// file that does not exist. Checked before avrdude runs, which would otherwise fail late
-// (a silent port retries for about a minute).
+// not exist, cannot be opened (permissions, busy) or is not a terminal device; a hex
+// file that does not exist, is not valid Intel hex, or does not fit writable_flash_bytes()
+// (an unknown part is an error there too). Checked before avrdude runs, which would
+// otherwise fail late (a silent port retries for about a minute); the dry run checks the
+// image as well.
 std::optional<std::string> check_port(const FlashOptions& o);
 std::optional<std::string> check_hex(const FlashOptions& o);
 

@@ -10,7 +10,7 @@ if(TANDEM_SANITIZED AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
                   OUTPUT_VARIABLE asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(preload "${asan_rt}:${preload}")
 endif()
-add_executable(serial_tools_tests serial_tools_test.cpp)
+add_executable(serial_tools_tests serial_tools_test.cpp uart_text_test.cpp)
 target_link_libraries(serial_tools_tests PRIVATE tandem_serial_tools Catch2::Catch2WithMain util)
 target_compile_definitions(serial_tools_tests PRIVATE TANDEM_CLI_BIN="$<TARGET_FILE:tandem>"
   TANDEM_PTY_SHIM="${preload}")

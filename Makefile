@@ -62,9 +62,12 @@ FLASH_DRY_RUN ?=
 FLASH_644P := $(filter m644p atmega644p,$(PART))
 FLASH_HEX := $(if $(FLASH_644P),build/avr-644p/bin/leader.hex,build/avr/bin/leader.hex)
 
+# tandem (which checks the port and the image) comes from the host-only build; the first
+# build of it takes minutes, so its progress is shown rather than discarded.
 flash: $(if $(FLASH_644P),firmware-644p,firmware)
+	@echo "make flash: building tandem (build/host-only; minutes the first time, seconds after)"
 	@cmake --preset host-only >/dev/null
-	@cmake --build --preset host-only --target tandem >/dev/null
+	@cmake --build --preset host-only --target tandem
 	build/host-only/bin/tandem flash --programmer '$(PROGRAMMER)' $(if $(PORT),--port '$(PORT)') \
 	  --part '$(PART)' --baud '$(BAUD)' --hex '$(FLASH_HEX)' $(if $(FLASH_DRY_RUN),--dry-run)
 

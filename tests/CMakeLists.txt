@@ -42,6 +42,7 @@ add_subdirectory(follower-runtime)
 add_subdirectory(follower-deploy)
 add_subdirectory(follower-e2e)
 add_subdirectory(sim)
+add_subdirectory(install)
 if(TANDEM_CROSS)
   add_subdirectory(cross)
   add_subdirectory(firmware)
@@ -57,3 +58,13 @@ set_tests_properties(host:style:clang-format PROPERTIES LABELS host)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME host:style:layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers)
 set_tests_properties(host:style:layers PROPERTIES LABELS host)
+
+# Every path README.md and docs/ name exists (after `make test`: the build tree's too), and
+# the docs point at nothing outside the repository.
+set(doc_paths_args --build ${CMAKE_BINARY_DIR})
+if(TANDEM_CROSS)
+  list(APPEND doc_paths_args --cross)
+endif()
+add_test(NAME host:style:doc-paths
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-doc-paths ${doc_paths_args})
+set_tests_properties(host:style:doc-paths PROPERTIES LABELS host)

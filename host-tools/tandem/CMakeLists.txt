@@ -27,6 +27,7 @@ add_executable(tandem
   annotate_output.cpp
   pose_truth.cpp
   render_outputs.cpp
+  data_root.cpp
 )
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
   tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_follower_deploy
@@ -34,14 +35,42 @@ target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_a
   tandem_pose tandem_follower_pipeline tandem_annotate tandem_sim
   nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)
-# Where `tandem sim` finds scenarios, the follower config and the leader ELF by default.
+# Where `tandem sim` finds the leader ELF by default (the build tree; --leader-elf otherwise).
 if(TANDEM_CROSS)
   set(TANDEM_DEFAULT_LEADER_ELF "${TANDEM_SUB_AVR}/leader.elf")
 else()
   set(TANDEM_DEFAULT_LEADER_ELF "${CMAKE_SOURCE_DIR}/build/avr/bin/leader.elf")
 endif()
+# Scenarios, follower/config and scripts are found through data_root(): the install's
+# share/tandem, else this source tree.
 target_compile_definitions(tandem PRIVATE
-  TANDEM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
-  TANDEM_SIM_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/host-tools/sim/scenarios"
   TANDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TANDEM_DEFAULT_LEADER_ELF="${TANDEM_DEFAULT_LEADER_ELF}")
+
+# `tandem --version`: the project version, and `git describe` of the source tree when it is
+# a git checkout (taken at configure time; empty otherwise). Only main.cpp sees it, so a
+# new commit recompiles one file.
+find_package(Git QUIET)
+set(TANDEM_GIT_DESCRIBE "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE TANDEM_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE git_rc ERROR_QUIET)
+  if(NOT git_rc EQUAL 0)
+    set(TANDEM_GIT_DESCRIBE "")
+  endif()
+endif()
+set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TANDEM_VERSION=\"${PROJECT_VERSION}\";TANDEM_GIT_DESCRIBE=\"${TANDEM_GIT_DESCRIBE}\"")
+
+# `cmake --install build/host --prefix DIR`: DIR/bin/tandem, and under DIR/share/tandem the
+# data files the verbs read, at their source-tree paths (data_root.cpp); the marker file
+# tells an installed tandem to use them. Tested by host:install:prefix.
+install(TARGETS tandem RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/host-tools/sim/scenarios
+        DESTINATION share/tandem/host-tools/sim)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/follower/config DESTINATION share/tandem/follower)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot-follower-log DESTINATION share/tandem/scripts)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tandem-data "tandem ${PROJECT_VERSION}: data for an installed tandem\n")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tandem-data DESTINATION share/tandem)

@@ -41,11 +41,19 @@ std::string tandem::cli::exit_table() {
   return t;
 }
 
+// "tandem 0.1.0 (git 39ea8d3-dirty)": the CMake project version, and git describe of the
+// tree it was configured from, when there was one.
+static std::string version_line() {
+  const std::string git = TANDEM_GIT_DESCRIBE;
+  return std::string("tandem ") + TANDEM_VERSION + (git.empty() ? "" : " (git " + git + ")");
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "tandem: one quadrotor follows another using onboard vision (host tools and simulation)"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every verb");
+  app.set_version_flag("--version", version_line(), "Print the version and exit");
   app.footer(tandem::cli::exit_table());
   tandem::cli::Context ctx;
   for (auto add : kVerbs)

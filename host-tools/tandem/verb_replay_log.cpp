@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "data_root.hpp"
 #include "verbs.hpp"
 
 extern char** environ;
@@ -19,7 +20,7 @@ void add_replay_log(CLI::App& app, Context& ctx) {
   verb->add_option("log", log, "The follower's --log CSV")->required();
   verb->add_option("--png", png, "Output PNG")->required();
   verb->callback([&ctx] {
-    const std::string script = TANDEM_SCRIPTS_DIR "/plot-follower-log";
+    const std::string script = data_root() + "/scripts/plot-follower-log";
     if (!std::filesystem::exists(script))
       throw Failure(script + ": missing (a source checkout)", Exit::Usage);
     // Debian's interpreter, which python3-matplotlib is installed for (a python3 earlier

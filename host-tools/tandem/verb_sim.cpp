@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "data_root.hpp"
 #include "tandem/sim/closed_loop.hpp"
 #include "tandem/sim/report.hpp"
 #include "verbs.hpp"
@@ -26,8 +27,8 @@ constexpr Exit kUsageError = Exit::Usage;
 namespace fs = std::filesystem;
 
 struct SimArgs {
-  std::string scenario, out, leader_elf = TANDEM_DEFAULT_LEADER_ELF, dir = TANDEM_SIM_SCENARIO_DIR,
-                             seeds, sweep;
+  std::string scenario, out, leader_elf = TANDEM_DEFAULT_LEADER_ELF,
+                             dir = data_root() + "/host-tools/sim/scenarios", seeds, sweep;
   std::vector<std::string> set;
   long seed = -1;
   int jobs = 1;
@@ -61,7 +62,7 @@ sim::Scenario load(const SimArgs& a, const std::vector<std::string>& extra) {
 
 follower::FollowerConfig follower_config(const sim::Scenario& s) {
   try {
-    return sim::follower_config_for(s, TANDEM_SOURCE_DIR);
+    return sim::follower_config_for(s, data_root());
   } catch (const sim::ScenarioError& e) {
     throw Failure(e.what(), kUsageError);
   }

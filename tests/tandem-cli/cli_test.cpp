@@ -2,6 +2,11 @@
 // `tandem bench` runs the benchmark programs built beside it.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+
 #include "../support/cli_run.hpp"
 
 namespace {
@@ -53,3 +58,31 @@ TEST_CASE("tandem bench runs a built benchmark with its own options", "[tandem-c
   r = tandem_cli("bench --bogus");
   CHECK(r.status == 2);
 }
+
+TEST_CASE("tandem --version prints the project version", "[tandem-cli]") {
+  const auto r = tandem_cli("--version");
+  CHECK(r.status == 0);
+  CHECK(r.out.rfind(std::string("tandem ") + TANDEM_PROJECT_VERSION, 0) == 0);
+  CHECK(r.out.find('\n') == r.out.size() - 1);  // one line
+}
+
+#ifdef TANDEM_LEADER_ELF
+TEST_CASE("tandem avr-run on the leader firmware prints no raw frames", "[tandem-cli]") {
+  // The firmware never gives a verdict: exit 4 after the simulated second.
+  const std::string raw = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
+                          "/tandem-avr-run-" + std::to_string(::getpid()) + ".bin";
+  const auto r = tandem_cli("avr-run --max-seconds 1 --uart-out " + raw + " " TANDEM_LEADER_ELF);
+  CHECK(r.status == 4);
+  for (unsigned char c : r.out) {
+    INFO(static_cast<int>(c));
+    REQUIRE(((c >= 0x20 && c <= 0x7E) || c == '\n' || c == '\r' || c == '\t'));
+  }
+  CHECK(r.out.find("] Heartbeat node=Leader") != std::string::npos);
+  const std::string bytes = tandem::test::read_text(raw);
+  std::remove(raw.c_str());
+  CHECK(bytes.find('\0') != std::string::npos);  // the frames were there, raw, in the file
+  CHECK(
+      tandem_cli("avr-run --frames hex --max-seconds 1 " TANDEM_LEADER_ELF).out.find("[frame, ") !=
+      std::string::npos);
+}
+#endif

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tandem/pose/inscribed_angle_p3p.hpp"
 #include "tandem/pose/p3p.hpp"
 #include "tandem/pose/polynomial_roots.hpp"
 #include "tandem/pose/pose_estimator.hpp"
@@ -55,7 +56,16 @@ struct Problem {
   Eigen::Matrix3d R;
   Eigen::Vector3d t;
   P3PSolution previous;  // the truth 1/60 s earlier (tracking)
+  // The points' constants of the inscribed-angle solver, computed once per pattern (as the
+  // follower can: its pattern is fixed), outside the timed solve.
+  InscribedAnglePattern pattern;
 };
+
+std::vector<Problem> with_patterns(std::vector<Problem> problems) {
+  for (auto& p : problems)
+    p.pattern = inscribed_angle_pattern(p.points);
+  return problems;
+}
 
 struct Stats {
   std::string name;
@@ -194,7 +204,9 @@ void print_ratios(const std::vector<Stats>& stats, double ns_per_tick) {
     if (s.name == "lambda-twist") lt = &s;
   }
   if (!lt) return;
-  std::printf("\nratio to lambda-twist (same run): ");
+  std::printf(
+      "\nratio to lambda-twist (the in-tree re-implementation, a self-written baseline; "
+      "same run): ");
   for (const Stats& s : stats) {
     if (&s == lt) continue;
     std::printf("%s median %.2fx p99 %.2fx mean %.2fx;  ", s.name.c_str(),
@@ -202,6 +214,20 @@ void print_ratios(const std::vector<Stats>& stats, double ns_per_tick) {
                 quantile(s.ticks, 0.99) / quantile(lt->ticks, 0.99), s.mean_ns / lt->mean_ns);
   }
   std::printf("\n");
+  // Before/after of the pattern precomputation, both measured here.
+  const Stats *per_solve = nullptr, *once = nullptr;
+  for (const Stats& s : stats) {
+    if (s.name == "inscribed-angle") per_solve = &s;
+    if (s.name == "inscribed-angle, pattern precomputed") once = &s;
+  }
+  if (per_solve && once) {
+    std::printf(
+        "inscribed-angle, pattern precomputed / pattern per solve (same run): median %.2fx "
+        "p99 %.2fx mean %.2fx\n",
+        quantile(once->ticks, 0.5) / quantile(per_solve->ticks, 0.5),
+        quantile(once->ticks, 0.99) / quantile(per_solve->ticks, 0.99),
+        once->mean_ns / per_solve->mean_ns);
+  }
   (void)ns_per_tick;
 }
 
@@ -542,6 +568,10 @@ int main(int argc, char** argv) {
        [](const Problem& p, P3PSolutions& o) {
          return solve_p3p(P3PSolver::LambdaTwist, p.bearings, p.points, o);
        }},
+      {"inscribed-angle, pattern precomputed",
+       [](const Problem& p, P3PSolutions& o) {
+         return solve_inscribed_angle(p.bearings, p.pattern, o);
+       }},
       {"inscribed-angle tracking",
        [](const Problem& p, P3PSolutions& o) {
          return solve_p3p_tracking(p.bearings, p.points, p.previous, o).count;
@@ -560,7 +590,7 @@ int main(int argc, char** argv) {
 #endif
   };
 
-  const std::vector<Problem> op = operating_range_problems(n, 4242);
+  const std::vector<Problem> op = with_patterns(operating_range_problems(n, 4242));
   std::vector<Stats> fast = run(op, solvers, 5, ns_per_tick, overhead);
   std::vector<Stats> rest = run(op, slow, 1, ns_per_tick, overhead);
   fast.insert(fast.end(), rest.begin(), rest.end());
@@ -579,8 +609,8 @@ int main(int argc, char** argv) {
   opencv_breakdown(op, ns_per_tick, overhead);
 #endif
 
-  const std::vector<Problem> gen = generic_problems(n, 99);
-  std::vector<Stats> g = run(gen, {solvers[0], solvers[1]}, 3, ns_per_tick, overhead);
+  const std::vector<Problem> gen = with_patterns(generic_problems(n, 99));
+  std::vector<Stats> g = run(gen, {solvers[0], solvers[1], solvers[2]}, 3, ns_per_tick, overhead);
   print_table(
       "Generic problems: normalised image points in [-1,1]^2, depths 0.1-100 m, random triangles",
       g, ns_per_tick, gen.size());

@@ -307,3 +307,41 @@ TEST_CASE("tracking: Newton from the previous frame's root", "[pose][p3p][tracki
   CHECK(r2.tracked);
   CHECK((out[0].t - all[other].t).norm() < 1e-9);
 }
+
+TEST_CASE("inscribed-angle on a precomputed pattern: the same solutions bit for bit",
+          "[pose][p3p]") {
+  // The operating range on the paper's pattern, and generic problems whose points change.
+  synthetic::SceneGenerator gen(kCamera, kPattern, kMount, synthetic::OperatingRange{}, 77);
+  const InscribedAnglePattern paper = inscribed_angle_pattern(kPoints);
+  REQUIRE(paper.valid);
+  std::mt19937_64 rng(78);
+  std::uniform_real_distribution<double> u(-1, 1);
+  long solutions = 0;
+  for (int c = 0; c < 100000; ++c) {
+    P3PBearings b = bearings_of(gen.next());
+    P3PPoints points = kPoints;
+    if (c % 2) {  // a random triangle seen from random directions
+      for (int k = 0; k < 3; ++k) {
+        points[k] = Eigen::Vector3d(u(rng), u(rng), u(rng));
+        b[k] = Eigen::Vector3d(u(rng), u(rng), 1.0);
+      }
+    }
+    const InscribedAnglePattern pattern = c % 2 ? inscribed_angle_pattern(points) : paper;
+    P3PSolutions a, p;
+    const int na = solve_inscribed_angle(b, points, a);
+    const int np = solve_inscribed_angle(b, pattern, p);
+    REQUIRE(na == np);
+    for (int k = 0; k < na; ++k) {
+      REQUIRE(a[k].R == p[k].R);
+      REQUIRE(a[k].t == p[k].t);
+    }
+    solutions += na;
+  }
+  CHECK(solutions > 100000);
+  const P3PPoints collinear{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
+                            Eigen::Vector3d(2, 0, 0)};
+  CHECK_FALSE(inscribed_angle_pattern(collinear).valid);
+  P3PSolutions none;
+  CHECK(solve_inscribed_angle(bearings_of(gen.next()), inscribed_angle_pattern(collinear), none) ==
+        0);
+}

@@ -77,7 +77,7 @@ TEST_CASE("tandem avr-run on the leader firmware prints no raw frames", "[tandem
     INFO(static_cast<int>(c));
     REQUIRE(((c >= 0x20 && c <= 0x7E) || c == '\n' || c == '\r' || c == '\t'));
   }
-  CHECK(r.out.find("] Heartbeat node=Leader") != std::string::npos);
+  CHECK(r.out.rfind("[frame seq 0] Text severity=Info text=\"boot: ", 0) == 0);
   const std::string bytes = tandem::test::read_text(raw);
   std::remove(raw.c_str());
   CHECK(bytes.find('\0') != std::string::npos);  // the frames were there, raw, in the file

@@ -25,7 +25,7 @@ namespace {
 struct IaProblem {
   InscribedAngleChord ch;
   P3PBearings f;
-  detail::PatternBasis basis;
+  const InscribedAnglePattern* pattern = nullptr;  // the constants of the points
   detail::DistanceSystem sys;
   double c = 0;             // |Pi Pj|
   double cg = 0;            // cos gamma
@@ -35,19 +35,15 @@ struct IaProblem {
   double B1 = 0, B0 = 0;
   detail::DepthSet depths;  // solutions emitted so far
 
-  bool init(const P3PBearings& bearings, const P3PPoints& p, const InscribedAngleChord& chord) {
-    ch = chord;
+  // The bearings' part; `pat` (the points' part) must outlive this problem.
+  bool init(const P3PBearings& bearings, const InscribedAnglePattern& pat) {
+    if (!pat.valid) return false;
+    pattern = &pat;
+    ch = pat.chord;
     if (!detail::normalise(bearings, f)) return false;
-    const Eigen::Vector3d& pi = p[ch.i];
-    const Eigen::Vector3d& pj = p[ch.j];
-    const Eigen::Vector3d& pn = p[ch.n];
-    if (!basis.init(pi, pj, pn)) return false;
     const Eigen::Vector3d& l = f[ch.i];
     const Eigen::Vector3d& m = f[ch.n];
     const Eigen::Vector3d& r = f[ch.j];
-    const double c2 = (pi - pj).squaredNorm();
-    const double a2 = (pi - pn).squaredNorm();
-    const double b2 = (pn - pj).squaredNorm();
     const Eigen::Vector3d u = l.cross(m), v = m.cross(r), w = l.cross(r);
     sa2 = u.squaredNorm();
     const double sb2 = v.squaredNorm();
@@ -57,16 +53,16 @@ struct IaProblem {
     const double ca = l.dot(m), cb = m.dot(r);
     cg = l.dot(r);
     const double vol = l.dot(v);  // det[l m r]
-    c = std::sqrt(c2);
-    abar = a2 / c2;
-    const double rho = (a2 - b2) / c2;
+    c = pat.c;
+    abar = pat.abar;
+    const double rho = pat.rho;
     E0 = abar * sg2 - sa2;
     A2 = 1.0 + rho;
     A1 = -2.0 * u.dot(v);  // 2 (cos gamma - cos alpha cos beta), Lagrange identity
     A0 = sb2 - sa2 - vol * vol + rho * sg2;
     B1 = -2.0 * cb;
     B0 = 2.0 * v.dot(w);  // 2 (cos alpha - cos beta cos gamma)
-    sys = {cg, ca, cb, c2, a2, b2};
+    sys = {cg, ca, cb, pat.c2, pat.a2, pat.b2, pat.w_ij, pat.w_in, pat.w_jn};
     return std::isfinite(A0 + A1 + B0 + E0);
   }
 
@@ -92,7 +88,8 @@ struct IaProblem {
     if (polish || res > 1e-11) res = sys.polish(di, dj, dn, 4);
     if (!(res < 1e-9) || !(di > 0 && dj > 0 && dn > 0)) return count;
     if (!depths.insert(di, dj, dn)) return count;
-    out[count] = basis.pose(di * f[ch.i], dj * f[ch.j], dn * f[ch.n]);
+    out[count] = detail::pose_from_basis(pattern->basis, pattern->pi, di * f[ch.i], dj * f[ch.j],
+                                         dn * f[ch.n]);
     return count + 1;
   }
 
@@ -168,11 +165,34 @@ InscribedAngleChord choose_inscribed_angle_chord(const P3PPoints& p) {
   return {0, 1, 2};
 }
 
+InscribedAnglePattern inscribed_angle_pattern(const P3PPoints& points) {
+  InscribedAnglePattern p;
+  p.chord = choose_inscribed_angle_chord(points);
+  const Eigen::Vector3d& pi = points[p.chord.i];
+  const Eigen::Vector3d& pj = points[p.chord.j];
+  const Eigen::Vector3d& pn = points[p.chord.n];
+  detail::PatternBasis basis;
+  if (!basis.init(pi, pj, pn)) return p;
+  p.pi = basis.pi;
+  p.basis = basis.inverse;
+  p.c2 = (pi - pj).squaredNorm();
+  p.a2 = (pi - pn).squaredNorm();
+  p.b2 = (pn - pj).squaredNorm();
+  p.c = std::sqrt(p.c2);
+  p.abar = p.a2 / p.c2;
+  p.rho = (p.a2 - p.b2) / p.c2;
+  const detail::DistanceSystem weights(0, 0, 0, p.c2, p.a2, p.b2);
+  p.w_ij = weights.wij, p.w_in = weights.win, p.w_jn = weights.wjn;
+  p.valid = true;
+  return p;
+}
+
 FeasibleSet inscribed_angle_feasible_set(const P3PBearings& bearings, const P3PPoints& points) {
   FeasibleSet fs;
-  fs.chord = choose_inscribed_angle_chord(points);
+  const InscribedAnglePattern pattern = inscribed_angle_pattern(points);
+  fs.chord = pattern.chord;
   IaProblem pr;
-  if (!pr.init(bearings, points, fs.chord)) return fs;
+  if (!pr.init(bearings, pattern)) return fs;
   // E(x) >= 0  <=>  x^2 >= h = -E0/abar, with k = x + cos gamma > 0.
   const double inf = std::numeric_limits<double>::infinity();
   const double h = -pr.E0 / pr.abar;
@@ -187,8 +207,13 @@ FeasibleSet inscribed_angle_feasible_set(const P3PBearings& bearings, const P3PP
 }
 
 int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, P3PSolutions& out) {
+  return solve_inscribed_angle(bearings, inscribed_angle_pattern(points), out);
+}
+
+int solve_inscribed_angle(const P3PBearings& bearings, const InscribedAnglePattern& pattern,
+                          P3PSolutions& out) {
   IaProblem pr;
-  if (!pr.init(bearings, points, choose_inscribed_angle_chord(points))) return 0;
+  if (!pr.init(bearings, pattern)) return 0;
   const QuarticRoots roots = solve_quartic(pr.quartic());
   int count = 0;
   for (int r = 0; r < roots.count; ++r)
@@ -198,8 +223,9 @@ int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, 
 
 int solve_inscribed_angle_sampled(const P3PBearings& bearings, const P3PPoints& points,
                                   P3PSolutions& out, int samples) {
+  const InscribedAnglePattern pattern = inscribed_angle_pattern(points);
   IaProblem pr;
-  if (!pr.init(bearings, points, choose_inscribed_angle_chord(points))) return 0;
+  if (!pr.init(bearings, pattern)) return 0;
   samples = std::max(samples, 2);
   const double gamma = std::atan2(std::sqrt(pr.sg2), pr.cg);
   const double D = pr.c / std::sqrt(pr.sg2);  // diameter of the inscribed-angle circle
@@ -250,8 +276,9 @@ int solve_inscribed_angle_sampled(const P3PBearings& bearings, const P3PPoints& 
 TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
                                      const P3PSolution& previous, P3PSolutions& out) {
   TrackingResult res;
+  const InscribedAnglePattern pattern = inscribed_angle_pattern(points);
   IaProblem pr;
-  if (!pr.init(bearings, points, choose_inscribed_angle_chord(points))) return res;
+  if (!pr.init(bearings, pattern)) return res;
   const double di0 = (previous.R * points[pr.ch.i] + previous.t).norm();
   const double dj0 = (previous.R * points[pr.ch.j] + previous.t).norm();
   const double dn0 = (previous.R * points[pr.ch.n] + previous.t).norm();
@@ -286,7 +313,7 @@ TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoint
     res.count = 1, res.tracked = true;
     return res;
   }
-  res.count = solve_inscribed_angle(bearings, points, out);
+  res.count = solve_inscribed_angle(bearings, pattern, out);
   return res;
 }
 

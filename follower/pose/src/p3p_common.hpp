@@ -21,6 +21,20 @@ inline bool normalise(const P3PBearings& in, P3PBearings& out) {
   return true;
 }
 
+// The pose from the camera-frame positions of the points i, j, n, given the inverse of
+// the pattern's [Pj - Pi, Pn - Pi, (Pj - Pi) x (Pn - Pi)] and Pi. Exact rotation when the
+// camera triangle is congruent to the pattern triangle (as a P3P solution is).
+inline P3PSolution pose_from_basis(const Eigen::Matrix3d& inverse, const Eigen::Vector3d& pi,
+                                   const Eigen::Vector3d& xi, const Eigen::Vector3d& xj,
+                                   const Eigen::Vector3d& xn) {
+  const Eigen::Vector3d q1 = xj - xi, q2 = xn - xi;
+  const Eigen::Vector3d q3 = q1.cross(q2);
+  P3PSolution s;
+  s.R.noalias() = q1 * inverse.row(0) + q2 * inverse.row(1) + q3 * inverse.row(2);
+  s.t = xi - s.R * pi;
+  return s;
+}
+
 // The pattern triangle in the solver's order (i, j, n): the inverse of the matrix
 // [Pj - Pi, Pn - Pi, (Pj - Pi) x (Pn - Pi)], so that R = [q1 q2 q3] * inverse maps the
 // same construction on the camera-frame points.
@@ -42,16 +56,10 @@ struct PatternBasis {
     return true;
   }
 
-  // Camera-frame positions of the points i, j, n to the pose. Exact rotation when the
-  // camera triangle is congruent to the pattern triangle (as a P3P solution is).
+  // Camera-frame positions of the points i, j, n to the pose (pose_from_basis).
   P3PSolution pose(const Eigen::Vector3d& xi, const Eigen::Vector3d& xj,
                    const Eigen::Vector3d& xn) const {
-    const Eigen::Vector3d q1 = xj - xi, q2 = xn - xi;
-    const Eigen::Vector3d q3 = q1.cross(q2);
-    P3PSolution s;
-    s.R.noalias() = q1 * inverse.row(0) + q2 * inverse.row(1) + q3 * inverse.row(2);
-    s.t = xi - s.R * pi;
-    return s;
+    return pose_from_basis(inverse, pi, xi, xj, xn);
   }
 };
 
@@ -68,6 +76,18 @@ struct DistanceSystem {
     const double inv = 1.0 / (s_ij * s_in * s_jn);
     wij = s_in * s_jn * inv, win = s_ij * s_jn * inv, wjn = s_ij * s_in * inv;
   }
+  // With the weights precomputed (the values the constructor above computes).
+  DistanceSystem(double c_ij, double c_in, double c_jn, double s_ij, double s_in, double s_jn,
+                 double w_ij, double w_in, double w_jn)
+      : cij(c_ij),
+        cin(c_in),
+        cjn(c_jn),
+        sij(s_ij),
+        sin(s_in),
+        sjn(s_jn),
+        wij(w_ij),
+        win(w_in),
+        wjn(w_jn) {}
 
   // Largest residual relative to its squared side.
   double residual(double di, double dj, double dn) const {

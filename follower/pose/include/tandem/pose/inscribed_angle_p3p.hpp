@@ -31,8 +31,27 @@ struct FeasibleSet {
 };
 FeasibleSet inscribed_angle_feasible_set(const P3PBearings& bearings, const P3PPoints& points);
 
-// The primary solver (P3PSolver::InscribedAngle).
+// Everything the solver needs that depends on the pattern alone: the chord, the sides
+// and their ratios, the distance equations' weights and the basis that turns depths into
+// a pose. The follower's marker pattern is fixed, so this can be computed once instead of
+// in every solve. `valid` is false for collinear or non-finite points.
+struct InscribedAnglePattern {
+  InscribedAngleChord chord;
+  bool valid = false;
+  Eigen::Vector3d pi = Eigen::Vector3d::Zero();         // point i
+  Eigen::Matrix3d basis = Eigen::Matrix3d::Identity();  // inverse of [Pj-Pi, Pn-Pi, cross]
+  double c = 0, c2 = 0, a2 = 0, b2 = 0;                 // |Pi Pj|, its square, |Pi Pn|^2, |Pn Pj|^2
+  double abar = 0, rho = 0;                             // a^2 / c^2, (a^2 - b^2) / c^2
+  double w_ij = 1, w_in = 1, w_jn = 1;                  // 1 / squared side, per equation
+};
+InscribedAnglePattern inscribed_angle_pattern(const P3PPoints& points);
+
+// The primary solver (P3PSolver::InscribedAngle): the pattern's constants computed here,
+// then the overload below.
 int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, P3PSolutions& out);
+// The same solver on a precomputed pattern: bit-identical solutions, less work per solve.
+int solve_inscribed_angle(const P3PBearings& bearings, const InscribedAnglePattern& pattern,
+                          P3PSolutions& out);
 
 // Tracking (solve_p3p_tracking): the previous frame's root k0 = d_j / d_i and branch
 // from `previous`, up to six Newton steps on G, accepted if they converge inside the

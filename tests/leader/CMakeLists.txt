@@ -25,14 +25,10 @@ add_test(NAME host:leader:flash-verb-dry-run
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(host:leader:flash-verb-dry-run PROPERTIES LABELS host PASS_REGULAR_EXPRESSION
   "^avrdude -p m644p -c stk500v2 -P /dev/ttyACM0 -b 57600 -U flash:w:tiny\\.hex:i\n$")
-add_test(NAME host:leader:flash-verb-dry-run-checks-image
+add_test(NAME host:leader:flash-verb-refusals
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:tandem> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/flash_dry_run_image.cmake)
-set_tests_properties(host:leader:flash-verb-dry-run-checks-image PROPERTIES LABELS host)
-add_test(NAME host:leader:flash-verb-missing-port
-         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:tandem> -DHEX=${CMAKE_CURRENT_SOURCE_DIR}/tiny.hex
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/flash_missing_port.cmake)
-set_tests_properties(host:leader:flash-verb-missing-port PROPERTIES LABELS host)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/flash_refusals.cmake)
+set_tests_properties(host:leader:flash-verb-refusals PROPERTIES LABELS host)
 
 # Leader-core test vectors, natively: the reference the simavr runs (tests/avr, compared in
 # tests/cross as avr:leader:vectors*) must match byte for byte.

@@ -14,3 +14,8 @@ target_link_libraries(follower_runtime_tests_armhf PRIVATE tandem_follower_runti
 tandem_hosted(follower_runtime_tests_armhf)
 tandem_arm_binary_check(follower_runtime_tests_armhf)
 add_test(NAME arm:follower-runtime:tests COMMAND follower_runtime_tests_armhf)
+
+# The IIDC bundle's tests (dynamic, beside the bundle: follower/runtime/bundle).
+if(TANDEM_ARMHF_FOLLOWER)
+  add_subdirectory(iidc)
+endif()

@@ -1,14 +1,12 @@
-// IidcApi over libdc1394 (Debian libdc1394-dev). Compiled only where the library is
-// found; elsewhere make_dc1394_api() returns nullptr and `iidc:` says so.
-#include "tandem/follower/runtime/iidc_source.hpp"
-
-#ifdef TANDEM_FOLLOWER_HAVE_DC1394
+// IidcApi over libdc1394 (Debian libdc1394-dev): the object library
+// tandem_follower_dc1394, linked by the programs that have libdc1394 (the host follower,
+// the armhf IIDC bundle); the others get iidc_unavailable.cpp's make_dc1394_api().
 #include <dc1394/dc1394.h>
-#endif
+
+#include "tandem/follower/runtime/iidc_source.hpp"
 
 namespace tandem::follower::runtime {
 
-#ifdef TANDEM_FOLLOWER_HAVE_DC1394
 namespace {
 
 constexpr dc1394video_mode_t kMode = DC1394_VIDEO_MODE_FORMAT7_0;
@@ -133,10 +131,5 @@ class Dc1394Api final : public IidcApi {
 std::unique_ptr<IidcApi> make_dc1394_api() {
   return std::make_unique<Dc1394Api>();
 }
-#else
-std::unique_ptr<IidcApi> make_dc1394_api() {
-  return nullptr;
-}
-#endif
 
 }  // namespace tandem::follower::runtime

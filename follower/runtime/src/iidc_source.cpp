@@ -29,7 +29,10 @@ uint32_t IidcSource::packet_bytes_for(int width, int height, double rate_hz, uin
 IidcSource::IidcSource(std::unique_ptr<IidcApi> api, uint64_t guid, const CameraRequest& request)
     : api_(std::move(api)), request_(request) {
   name_ = "iidc:" + (guid ? hex_guid(guid) : std::string("(first camera)"));
-  if (!api_) fail("this follower was built without libdc1394; rebuild with libdc1394-dev");
+  if (!api_)
+    fail(
+        "this follower was built without libdc1394 (the board's static build): install the IIDC "
+        "bundle (follower-iidc, docs/follower.md), or on a PC install libdc1394-dev and rebuild");
   const std::vector<uint64_t> guids = api_->cameras();
   if (!api_->last_error().empty()) fail("cannot list cameras (" + api_->last_error() + ")");
   if (guids.empty()) fail("no IIDC camera found; check the cable and permissions (dmesg)");

@@ -1,5 +1,6 @@
 // tandem deploy-follower: the follower program and its configuration onto the
 // follower's ARM board over ssh/scp (docs/follower.md, deployment to the board).
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -31,16 +32,18 @@ std::string last_line(const std::string& out) {
   return nl == std::string::npos ? s : s.substr(nl + 1);
 }
 
-std::string checked_machine(const deploy::FollowerDeployOptions& o) {
+std::string checked_machine(deploy::FollowerDeployOptions& o) {
   std::vector<uint8_t> bytes;
   try {
-    bytes = imageio::read_file_bytes(o.binary);
+    if (std::filesystem::is_directory(o.binary)) o.bundle = deploy::list_bundle(o.binary);
+    bytes = imageio::read_file_bytes(deploy::program_file(o));
   } catch (const std::exception& e) {
     throw Failure(std::string(e.what()) + " (the follower program to install)", Exit::Usage);
   }
   const std::string m = deploy::elf_machine(bytes);
   if (m.empty())
-    throw Failure(o.binary + ": not an ELF program (give the built follower)", Exit::Usage);
+    throw Failure(deploy::program_file(o) + ": not an ELF program (give the built follower)",
+                  Exit::Usage);
   for (const auto& f : o.files) {
     if (!std::ifstream(f))
       throw Failure(f + ": cannot read (a file to install beside it)", Exit::Usage);
@@ -48,7 +51,7 @@ std::string checked_machine(const deploy::FollowerDeployOptions& o) {
   return m;
 }
 
-void run(const deploy::FollowerDeployOptions& o, bool dry_run) {
+void run(deploy::FollowerDeployOptions& o, bool dry_run) {
   const std::string machine = checked_machine(o);
   const std::string where = o.user + "@" + o.host + ":" + std::to_string(o.port);
   auto exec = [&](const std::vector<std::string>& argv, const std::string& what) {
@@ -64,10 +67,12 @@ void run(const deploy::FollowerDeployOptions& o, bool dry_run) {
   const std::string uname =
       last_line(exec(deploy::ssh_command(o, deploy::probe_script(o)), "probe"));
   if (!dry_run && !deploy::machine_matches(machine, uname))
-    throw Failure(o.binary + " is built for " + machine + " but " + o.host + " is " + uname +
-                  "; use the board's build (build/host/sub-armhf/bin/follower)");
-  for (const auto& [local, remote] : deploy::uploads(o))
-    exec(deploy::scp_command(o, local, remote), "upload " + local);
+    throw Failure(deploy::program_file(o) + " is built for " + machine + " but " + o.host + " is " +
+                  uname +
+                  "; use the board's build (build/host/sub-armhf/bin/follower, or the IIDC "
+                  "bundle build/host/sub-armhf/follower-iidc)");
+  for (const auto& u : deploy::uploads(o))
+    exec(deploy::scp_command(o, u), "upload " + u.local);
   exec(deploy::ssh_command(o, deploy::install_script(o)), "install");
   if (!dry_run)
     step("installed " + deploy::remote_program(o) + " on " + o.host + " (" + uname +
@@ -82,7 +87,9 @@ void add_deploy_follower(CLI::App& app, Context& ctx) {
                                   "Install the follower program on its ARM board over ssh/scp");
   static deploy::FollowerDeployOptions o;
   static bool dry_run = false;
-  verb->add_option("binary", o.binary, "The follower program (static armhf for the board)")
+  verb->add_option("binary", o.binary,
+                   "The follower program (static armhf for the board) or the IIDC bundle "
+                   "directory (build/host/sub-armhf/follower-iidc)")
       ->required();
   verb->add_option("files", o.files, "Files to install beside it (follower.yaml, ...)");
   verb->add_option("--host", o.host, "The board's host name or address")->required();

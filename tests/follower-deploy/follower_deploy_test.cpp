@@ -142,3 +142,76 @@ TEST_CASE("deploy-follower plan: ELF machines and quoting", "[deploy]") {
         "follower; mv -f 'follower.yaml.tandem-upload' 'follower.yaml'; ./follower --help "
         ">/dev/null");
 }
+
+TEST_CASE("deploy-follower installs a bundle: launcher, bin/follower, lib/, and runs it",
+          "[deploy]") {
+  SshStandIn ssh;
+  const std::string board = ssh.dir + "/board/tandem";
+  const std::string bundle = TANDEM_FOLLOWER_BUNDLE;
+  std::string out;
+  REQUIRE(run(ssh.args(board) + " " + bundle, &out) == 0);
+  CAPTURE(out, ssh.sshd->log());
+  const std::vector<std::string> files = deploy::list_bundle(bundle);
+  REQUIRE(files.size() > 3);  // follower, bin/follower, the loader, libc, ...
+  for (const auto& f : files) {
+    CAPTURE(f);
+    struct stat st {};
+    REQUIRE(::stat((board + "/" + f).c_str(), &st) == 0);
+    CHECK((st.st_mode & 0777) == 0755);
+    CHECK(test::read_text(board + "/" + f) == test::read_text(bundle + "/" + f));
+  }
+  CHECK_FALSE(std::filesystem::exists(board + "/.tandem-upload"));
+  CHECK(std::filesystem::exists(board + "/lib/libc.so.6"));
+  // The installed launcher runs the program with the bundle's own loader and libraries.
+  std::string help;
+  REQUIRE(test::run_command({board + "/follower", "--help"}, &help, 30) == 0);
+  CHECK(help.find("usage: follower --camera URI") != std::string::npos);
+  CHECK(out.find("deploy-follower: installed " + board + "/follower on 127.0.0.1") !=
+        std::string::npos);
+}
+
+TEST_CASE("deploy-follower refuses an ARM bundle on an x86-64 board and a non-bundle directory",
+          "[deploy]") {
+  SshStandIn ssh;
+  const std::string board = ssh.dir + "/board";
+  const std::string b = ssh.dir + "/arm-bundle";
+  std::filesystem::create_directories(b + "/bin");
+  std::string out;
+  CHECK(run(ssh.args(board) + " " + b, &out) == 2);
+  CHECK(out.find("arm-bundle: a directory but not a follower bundle (no follower;") !=
+        std::string::npos);
+  std::filesystem::create_directories(b + "/lib");
+  std::ofstream(b + "/follower") << "#!/bin/sh\n";
+  std::ofstream(b + "/lib/libc.so.6") << "x";
+  std::vector<uint8_t> arm(64, 0);
+  const uint8_t head[] = {0x7f, 'E', 'L', 'F', 1, 1, 1};
+  std::copy(std::begin(head), std::end(head), arm.begin());
+  arm[18] = 40;
+  std::ofstream(b + "/bin/follower", std::ios::binary)
+      .write(reinterpret_cast<const char*>(arm.data()), long(arm.size()));
+  CHECK(run(ssh.args(board) + " " + b, &out) == 1);
+  CHECK(out.find("arm-bundle/bin/follower is built for arm but 127.0.0.1 is x86_64") !=
+        std::string::npos);
+  CHECK(out.find("follower-iidc") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(board + "/bin/follower"));
+}
+
+TEST_CASE("deploy-follower plan for a bundle", "[deploy]") {
+  deploy::FollowerDeployOptions o;
+  o.dir = "/opt/t";
+  o.binary = "b";
+  o.bundle = {"follower", "bin/follower", "lib/libc.so.6"};
+  CHECK(deploy::probe_script(o) ==
+        "uname -m && mkdir -p '/opt/t/bin' '/opt/t/lib' && rm -rf '/opt/t/.tandem-upload'");
+  CHECK(deploy::install_script(o) ==
+        "set -e; cd '/opt/t'; mv -f '.tandem-upload/follower' 'follower'; chmod 755 'follower'; "
+        "mv -f '.tandem-upload/bin/follower' 'bin/follower'; chmod 755 'bin/follower'; mv -f "
+        "'.tandem-upload/lib/libc.so.6' 'lib/libc.so.6'; chmod 755 'lib/libc.so.6'; rm -rf "
+        ".tandem-upload; ./follower --help >/dev/null");
+  const auto u = deploy::uploads(o);
+  REQUIRE(u.size() == 1);  // the whole bundle in one scp -r
+  CHECK(u[0].local == "b");
+  CHECK(u[0].remote_name == ".tandem-upload");
+  CHECK(deploy::scp_command(o, u[0])[3] == "-r");
+  CHECK(deploy::program_file(o) == "b/bin/follower");
+}

@@ -5,8 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
 
 #include "tandem/deploy/deploy_plan.hpp"
 
@@ -28,6 +31,24 @@ std::vector<std::string> common_options(const FollowerDeployOptions& o) {
   return a;
 }
 }  // namespace
+
+std::vector<std::string> list_bundle(const std::string& dir) {
+  namespace fs = std::filesystem;
+  for (const char* must : {"follower", "bin/follower", "lib"}) {
+    if (!fs::exists(fs::path(dir) / must))
+      throw std::runtime_error(dir + ": a directory but not a follower bundle (no " + must +
+                               "; give the built bundle, e.g. build/host/sub-armhf/follower-iidc)");
+  }
+  std::vector<std::string> files = {"follower", "bin/follower"};
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "lib"))
+    if (e.is_regular_file()) files.push_back("lib/" + e.path().filename().string());
+  std::sort(files.begin() + 2, files.end());
+  return files;
+}
+
+std::string program_file(const FollowerDeployOptions& o) {
+  return o.bundle.empty() ? o.binary : o.binary + "/bin/follower";
+}
 
 std::string elf_machine(const std::vector<uint8_t>& h) {
   if (h.size() < 20 || h[0] != 0x7f || h[1] != 'E' || h[2] != 'L' || h[3] != 'F') return "";
@@ -66,33 +87,47 @@ std::vector<std::string> ssh_command(const FollowerDeployOptions& o, const std::
   return a;
 }
 
-std::vector<std::pair<std::string, std::string>> uploads(const FollowerDeployOptions& o) {
-  std::vector<std::pair<std::string, std::string>> u = {{o.binary, "follower.tandem-upload"}};
+std::vector<Upload> uploads(const FollowerDeployOptions& o) {
+  std::vector<Upload> u;
+  if (o.bundle.empty()) {
+    u.push_back({o.binary, "follower.tandem-upload"});
+  } else {
+    u.push_back({o.binary, ".tandem-upload", true});
+  }
   for (const auto& f : o.files)
-    u.emplace_back(f, base_name(f) + ".tandem-upload");
+    u.push_back({f, base_name(f) + ".tandem-upload"});
   return u;
 }
 
-std::vector<std::string> scp_command(const FollowerDeployOptions& o, const std::string& local,
-                                     const std::string& remote_name) {
+std::vector<std::string> scp_command(const FollowerDeployOptions& o, const Upload& u) {
   // scp -O: the classic protocol, which also works with BusyBox/dropbear boards.
   std::vector<std::string> a = {"scp", "-q", "-O"};
+  if (u.directory) a.push_back("-r");
   const auto c = common_options(o);
   a.insert(a.end(), c.begin(), c.end());
   a.insert(a.end(), {"-P", std::to_string(o.port)});
-  a.push_back(local);
-  a.push_back(o.user + "@" + o.host + ":" + o.dir + "/" + remote_name);
+  a.push_back(u.local);
+  a.push_back(o.user + "@" + o.host + ":" + o.dir + "/" + u.remote_name);
   return a;
 }
 
 std::string probe_script(const FollowerDeployOptions& o) {
-  return "uname -m && mkdir -p " + shell_quote(o.dir);
+  const std::string d = shell_quote(o.dir);
+  if (o.bundle.empty()) return "uname -m && mkdir -p " + d;
+  // scp -r creates .tandem-upload afresh only if it is not there.
+  return "uname -m && mkdir -p " + shell_quote(o.dir + "/bin") + " " + shell_quote(o.dir + "/lib") +
+         " && rm -rf " + shell_quote(o.dir + "/.tandem-upload");
 }
 
 std::string install_script(const FollowerDeployOptions& o) {
   // Uploaded as NAME (a running follower keeps its old inode) and checked by running it.
   std::string s = "set -e; cd " + shell_quote(o.dir) + "; ";
-  s += "mv -f follower.tandem-upload follower; chmod 755 follower; ";
+  if (o.bundle.empty()) s += "mv -f follower.tandem-upload follower; chmod 755 follower; ";
+  for (const auto& f : o.bundle) {
+    const std::string n = shell_quote(f);
+    s += "mv -f " + shell_quote(".tandem-upload/" + f) + " " + n + "; chmod 755 " + n + "; ";
+  }
+  if (!o.bundle.empty()) s += "rm -rf .tandem-upload; ";
   for (const auto& f : o.files) {
     const std::string n = shell_quote(base_name(f));
     s += "mv -f " + shell_quote(base_name(f) + ".tandem-upload") + " " + n + "; ";

@@ -2,7 +2,8 @@
 // the monotonic clock around the pure core (tandem::follower::Follower): camera frames
 // in, NavState/Heartbeat from the drone-proxy over the serial port, Commands out after
 // every frame and at 50 Hz between frames, operator input on stdin, SIGINT/SIGTERM =
-// land then exit, one CSV row per frame, capture -> Command latency statistics.
+// land then exit (also after any landing once stdin is closed, or with
+// --exit-after-landing), one CSV row per frame, capture -> Command latency statistics.
 #include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
@@ -207,7 +208,10 @@ void Runtime::on_stdin() {
   char buf[256];
   const ssize_t n = ::read(0, buf, sizeof buf);
   if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
-    stdin_open_ = false;  // operator commands by signal only from now on
+    // Operator commands by signal only from now on: nobody can start another flight.
+    stdin_open_ = false;
+    follower_.finish_after_landing();
+    log_line("operator: stdin closed; exiting once the drone is on the ground");
     return;
   }
   for (ssize_t i = 0; i < n; ++i) {
@@ -254,6 +258,7 @@ std::string Runtime::stats() const {
 int Runtime::run() {
   next_stats_us_ = monotonic_us() + kStatsPeriodUs;
   if (args_.start) operator_command(OperatorCommand::Start, "start (--start)");
+  if (args_.exit_after_landing) follower_.finish_after_landing();
   int exit_code = 0;
   while (!follower_.finished()) {
     uint64_t now = monotonic_us();
@@ -264,6 +269,10 @@ int Runtime::run() {
         break;
       }
       operator_command(OperatorCommand::Quit, "signal: land, then exit");
+    }
+    if (!started_ && !stdin_open_) {
+      log_line("stdin closed before a start: nothing to do (use --start)");
+      break;
     }
     if (!started_ && !camera_open_) {
       log_line("camera gone before take-off: nothing to follow");

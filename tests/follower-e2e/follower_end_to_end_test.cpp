@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "../support/process.hpp"
@@ -416,6 +417,45 @@ TEST_CASE("follower: a serial port that vanishes mid-flight is reported and the 
   REQUIRE(exited);
   CHECK(rig.follower->status() == 1);
   CHECK(rig.follower->log().find("lost for 10 s: giving up") != std::string::npos);
+}
+
+TEST_CASE("follower with stdin closed exits 0 once the drone has landed", "[e2e]") {
+  Rig rig;
+  rig.start_sim();
+  rig.start_proxy();
+  REQUIRE(rig.relay.run(20, [&] { return rig.relay.navs.size() >= 3; }));
+  // Nothing to see (a simulation camera nobody writes to): take off, give up acquiring
+  // after 0.5 s, land. With stdin closed nobody can start another flight: exit.
+  const std::string cfg = rig.dir + "/short-acquire.yaml";
+  std::ofstream(cfg) << "supervisor:\n  acquire_timeout_ms: 500\n";
+  rig.start_follower("sim:" + rig.dir + "/camera.sock", {"--config", cfg, "--start"});
+  ::close(rig.stdin_fd);
+  rig.stdin_fd = -1;
+  REQUIRE(rig.relay.run(60, [&] { return !rig.follower->running(); }));
+  const std::string log = rig.follower->log();
+  CAPTURE(log);
+  CHECK(rig.follower->status() == 0);
+  CHECK(log.find("operator: stdin closed; exiting once the drone is on the ground") !=
+        std::string::npos);
+  CHECK(log.find("(AcquireTimeout)") != std::string::npos);
+  CHECK(log.find("finished: Landed") != std::string::npos);
+  bool flew = false, landed_after = false;
+  for (const auto& [t, n] : rig.relay.navs) {
+    flew = flew || n.flags.has(msg::NavFlags::kFlying);
+    landed_after = flew && n.ctrl_state == msg::CtrlState::Landed;
+  }
+  CHECK(landed_after);
+
+  // Without --start, stdin closed: nothing can ever start it.
+  Pty pty;
+  std::string cmd = "exec";
+  for (const auto& a : follower_command())
+    cmd += " '" + a + "'";
+  cmd += " --camera 'sim:" + rig.dir + "/idle.sock' --serial '" + pty.path + "' --config '" + cfg +
+         "' --log '" + rig.dir + "/idle.csv' < /dev/null";
+  std::string out;
+  CHECK(test::run_command({"/bin/sh", "-c", cmd}, &out, 30) == 0);
+  CHECK(out.find("stdin closed before a start: nothing to do (use --start)") != std::string::npos);
 }
 
 TEST_CASE("follower: usage and configuration errors exit 2 with one line", "[e2e]") {

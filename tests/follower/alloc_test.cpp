@@ -34,6 +34,7 @@ TEST_CASE("follower: no heap allocation per frame, following or lost, paper or i
     csv.reserve(4096);
     msg::NavState nav;
     nav.flags.set(msg::NavFlags::kFlying, true);
+    nav.ctrl_state = msg::CtrlState::Hovering;  // the take-off is over
     nav.vx_mm_s = MmPerS16::from_int(120);
     f.on_operator(follower::OperatorCommand::Start, 0);
     f.on_navstate(nav, 1000);

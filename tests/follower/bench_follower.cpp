@@ -64,6 +64,7 @@ struct FollowerPath {
   msg::NavState nav;
   FollowerPath() {
     nav.flags.set(msg::NavFlags::kFlying, true);
+    nav.ctrl_state = msg::CtrlState::Hovering;  // the take-off is over
     f.on_operator(follower::OperatorCommand::Start, 0);
     f.on_navstate(nav, capture_us(0));
   }

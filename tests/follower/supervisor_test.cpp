@@ -235,3 +235,60 @@ TEST_CASE("supervisor: NavState silence, emergency, low battery, landing by itse
     CHECK(f.s.reason() == StateReason::Touchdown);
   }
 }
+
+TEST_CASE("supervisor: acquires only once the drone's own take-off is over",
+          "[follower][supervisor]") {
+  // The AR.Drone raises Flying with the motors; until ctrl_state leaves TakingOff its
+  // automatic climb ignores PCMD, so the pattern seen meanwhile is not followed yet.
+  Supervisor s;
+  s.on_operator(OperatorCommand::Start, 0);
+  for (uint64_t t = 50 * kMs; t <= 2000 * kMs; t += 50 * kMs) {
+    s.on_navstate(nav(true, msg::CtrlState::TakingOff), t);
+    s.on_good_pose(t - 10 * kMs, t);
+    REQUIRE(s.state() == FollowerState::TakeOff);
+    REQUIRE(s.directive() == Directive::TakeOff);
+  }
+  s.on_navstate(nav(false, msg::CtrlState::Hovering), 2050 * kMs);  // no Flying flag yet
+  CHECK(s.state() == FollowerState::TakeOff);
+  s.on_navstate(nav(true, msg::CtrlState::Hovering), 2100 * kMs);
+  CHECK(s.state() == FollowerState::Acquire);
+  CHECK(s.reason() == StateReason::Airborne);
+  s.on_good_pose(2110 * kMs, 2117 * kMs);
+  CHECK(s.state() == FollowerState::Follow);
+  // Flying (PCMD control) counts as over too.
+  Supervisor f;
+  f.on_operator(OperatorCommand::Start, 0);
+  f.on_navstate(nav(true, msg::CtrlState::Flying), 100 * kMs);
+  CHECK(f.state() == FollowerState::Acquire);
+}
+
+TEST_CASE("supervisor: finish_after_landing: any landing finishes, not the idle ground",
+          "[follower][supervisor]") {
+  {
+    Supervisor s;
+    s.finish_after_landing();
+    CHECK_FALSE(s.finished());  // Idle: the flight is still to come
+    s.on_operator(OperatorCommand::Start, 0);
+    CHECK(s.state() == FollowerState::TakeOff);
+  }
+  {
+    Flight f;  // a failsafe landing, no Quit
+    f.s.finish_after_landing();
+    f.advance(5200 * kMs, false);
+    REQUIRE(f.s.state() == FollowerState::Land);
+    CHECK(f.s.reason() == StateReason::PoseLostTooLong);
+    CHECK_FALSE(f.s.finished());
+    f.s.on_navstate(nav(false, msg::CtrlState::Landed), f.t);
+    CHECK(f.s.state() == FollowerState::Landed);
+    CHECK(f.s.finished());
+  }
+  {
+    Flight f;  // already down when it is asked
+    f.s.on_operator(OperatorCommand::Land, f.t);
+    f.s.on_navstate(nav(false, msg::CtrlState::Landed), f.t + kMs);
+    REQUIRE(f.s.state() == FollowerState::Landed);
+    CHECK_FALSE(f.s.finished());  // without it: waits for Start or Quit
+    f.s.finish_after_landing();
+    CHECK(f.s.finished());
+  }
+}

@@ -64,6 +64,14 @@ const char* to_string(StateReason r) {
   return "?";
 }
 
+// The AR.Drone raises its Flying flag when the motors start; its own take-off (which
+// ignores PCMD) is over only when ctrl_state leaves TakingOff for Hovering or Flying.
+// Acquiring earlier would follow with commands the drone drops.
+bool Supervisor::take_off_done(const msg::NavState& nav) {
+  return nav.flags.has(msg::NavFlags::kFlying) &&
+         (nav.ctrl_state == msg::CtrlState::Hovering || nav.ctrl_state == msg::CtrlState::Flying);
+}
+
 bool Supervisor::airborne_state() const {
   return state_ == FollowerState::TakeOff || state_ == FollowerState::Acquire ||
          state_ == FollowerState::Follow || state_ == FollowerState::Lost;
@@ -73,7 +81,12 @@ void Supervisor::enter(FollowerState s, StateReason why, uint64_t now_us) {
   state_ = s;
   reason_ = why;
   entered_us_ = now_us;
-  if (s == FollowerState::Landed && quit_) finished_ = true;
+  if (s == FollowerState::Landed && (quit_ || finish_after_landing_)) finished_ = true;
+}
+
+void Supervisor::finish_after_landing() {
+  finish_after_landing_ = true;
+  if (state_ == FollowerState::Landed) finished_ = true;
 }
 
 void Supervisor::land(StateReason why, uint64_t now_us) {
@@ -104,7 +117,7 @@ void Supervisor::on_navstate(const msg::NavState& nav, uint64_t now_us) {
     if (state_ != FollowerState::Idle && state_ != FollowerState::Landed) {
       enter(FollowerState::Landed, StateReason::DroneEmergency, now_us);
     }
-  } else if (state_ == FollowerState::TakeOff && drone_flying_) {
+  } else if (state_ == FollowerState::TakeOff && take_off_done(nav)) {
     enter(FollowerState::Acquire, StateReason::Airborne, now_us);
   } else if (state_ != FollowerState::TakeOff &&
              (airborne_state() || state_ == FollowerState::Land) && !drone_flying_ &&

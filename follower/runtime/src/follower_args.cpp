@@ -18,8 +18,10 @@ const char* const kFollowerUsage =
     "  --pattern FILE      marker pattern YAML     --mount FILE  camera mount YAML\n"
     "  --baud N            serial baud rate (115200)\n"
     "  --start             take off at once (as `start` on stdin)\n"
+    "  --exit-after-landing  exit once the drone has landed, whatever landed it\n"
     "  --verbose           statistics every 10 s\n"
     "Operator input on stdin: start | land | quit.  SIGINT/SIGTERM: land, then exit.\n"
+    "Once stdin is closed (e.g. < /dev/null), the follower exits after the next landing.\n"
     "Exit status: 0 done, 1 runtime failure, 2 usage or configuration error.\n";
 
 std::string parse_follower_args(int argc, const char* const* argv, FollowerArgs* a) {
@@ -57,6 +59,8 @@ std::string parse_follower_args(int argc, const char* const* argv, FollowerArgs*
       a->baud = uint32_t(v);
     } else if (k == "--start") {
       a->start = true;
+    } else if (k == "--exit-after-landing") {
+      a->exit_after_landing = true;
     } else if (k == "--verbose") {
       a->verbose = true;
     } else {

@@ -1,7 +1,7 @@
 // The follower's flight states and failsafes (docs/follower.md, states and failsafes).
 // Pure: driven by good poses, the drone's NavState, the proxy's Heartbeat and operator
 // commands, each with the time they are handled (us); tick() runs the timers.
-//   Idle --Start--> TakeOff --NavState flying--> Acquire --good pose--> Follow
+//   Idle --Start--> TakeOff --NavState: take-off over--> Acquire --good pose--> Follow
 //   Follow --no good pose for lost_hover_ms--> Lost (hover)
 //   Lost --good pose--> Follow;  Lost --no good pose for lost_land_ms--> Land
 //   any airborne state --operator Land/Quit, proxy failsafe Land, time-outs--> Land
@@ -29,7 +29,7 @@ enum class StateReason : uint8_t {
   OperatorStart,
   OperatorLand,
   OperatorQuit,
-  Airborne,         // NavState reports flying after take-off
+  Airborne,         // NavState: flying, the drone's own take-off over (Hovering/Flying)
   PoseAcquired,     // a good pose
   PoseLost,         // no good pose for lost_hover_ms
   PoseLostTooLong,  // no good pose for lost_land_ms
@@ -72,6 +72,9 @@ class Supervisor {
   void on_heartbeat(const msg::Heartbeat& hb, uint64_t now_us);
   void on_operator(OperatorCommand cmd, uint64_t now_us);
   void tick(uint64_t now_us);  // timers; the other handlers call it too
+  // Nobody will Start another flight (the runtime's stdin closed, --exit-after-landing):
+  // finished once Landed after a flight, at once if already Landed. Idle stays Idle.
+  void finish_after_landing();
 
   Directive directive() const;  // call tick(now) first
   // A command computed from a pose captured at capture_us may be sent at now_us.
@@ -89,6 +92,7 @@ class Supervisor {
   void enter(FollowerState s, StateReason why, uint64_t now_us);
   void land(StateReason why, uint64_t now_us);
   bool airborne_state() const;
+  static bool take_off_done(const msg::NavState& nav);
 
   SupervisorConfig config_;
   FollowerState state_ = FollowerState::Idle;
@@ -101,6 +105,7 @@ class Supervisor {
   bool drone_flying_ = false;
   bool proxy_hover_ = false;
   bool quit_ = false;
+  bool finish_after_landing_ = false;
   bool finished_ = false;
 };
 

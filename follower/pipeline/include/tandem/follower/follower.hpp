@@ -67,6 +67,7 @@ class Follower {
   void on_navstate(const msg::NavState& nav, uint64_t now_us);
   void on_heartbeat(const msg::Heartbeat& hb, uint64_t now_us);
   void on_operator(OperatorCommand cmd, uint64_t now_us);
+  void finish_after_landing() { supervisor_.finish_after_landing(); }  // Supervisor's
 
   // The Command to send now; empty while Idle or Landed.
   std::optional<msg::Command> command(uint64_t now_us);

@@ -12,7 +12,8 @@ struct FollowerArgs {
   std::string camera, serial, config, log;
   std::string camera_info, pattern, mount;  // optional YAML files
   uint32_t baud = 115200;
-  bool start = false;  // take off at once, as `start` on stdin
+  bool start = false;               // take off at once, as `start` on stdin
+  bool exit_after_landing = false;  // finish once landed, not only after `quit`
   bool verbose = false;
   bool help = false;
 };

@@ -113,3 +113,22 @@ TEST_CASE("config: bad input is a one-line std::invalid_argument naming the key"
                   std::invalid_argument);
   CHECK(c.controller.lateral.kp == ControllerConfig{}.lateral.kp);
 }
+
+// Found by the follower_config fuzz target (tests/fuzz): a non-scalar key escaped as
+// yaml-cpp's bad-conversion exception, and a self-referencing alias recursed until the
+// stack overflowed.
+TEST_CASE("config: non-name keys and alias loops or blow-ups are errors, not crashes",
+          "[follower][config]") {
+  CHECK(error_of("{[1]: 2}") == "f.yaml: top level: a key must be a plain name");
+  CHECK(error_of("control: {? {a: 1} : 2}") == "f.yaml: control: a key must be a plain name");
+  CHECK(error_of("control: &c {roll: *c}").find("nested deeper than 16") != std::string::npos);
+  // 10 aliases of 10 aliases of ... empty maps: 10^6 paths from a few hundred bytes.
+  std::string yaml = "a0: &a0 {}\n";
+  for (int level = 1; level <= 6; ++level) {
+    yaml += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " {";
+    for (int i = 0; i < 10; ++i)
+      yaml += (i ? ", k" : "k") + std::to_string(i) + ": *a" + std::to_string(level - 1);
+    yaml += "}\n";
+  }
+  CHECK(error_of(yaml) == "f.yaml: more than 10000 keys (aliases?)");
+}

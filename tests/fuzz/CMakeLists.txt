@@ -5,7 +5,7 @@
 # - fuzz preset (clang 14, TANDEM_FUZZ=ON): linked with libFuzzer (+ ASan/UBSan from
 #   the preset's flags); scripts/fuzz runs them (`make fuzz FUZZ_SECONDS=N`).
 set(TANDEM_FUZZ_TARGETS navdata at_emulator frame_receiver proxy_core proxy_config yaml image
-    navdump)
+    navdump follower_config scenario)
 set(libs_navdata tandem_ardrone)
 set(libs_at_emulator tandem_drone_sim tandem_ardrone)
 set(libs_frame_receiver tandem_common)
@@ -14,6 +14,8 @@ set(libs_proxy_config tandem_proxy_core)
 set(libs_yaml tandem_camera tandem_geometry)
 set(libs_image tandem_imageio)
 set(libs_navdump tandem_navdump)
+set(libs_follower_config tandem_follower_pipeline)
+set(libs_scenario tandem_sim_scenario)
 
 add_custom_target(fuzz-targets)
 foreach(t ${TANDEM_FUZZ_TARGETS})

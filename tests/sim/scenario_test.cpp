@@ -65,3 +65,30 @@ TEST_CASE("scenario keys are strict: unknown keys, units, values", "[sim][scenar
   CHECK_THROWS_AS(apply_override("no-equals", &f), ScenarioError);
   CHECK_THROWS_AS(load_scenario("no-such-scenario", TANDEM_SIM_SCENARIO_DIR, {}), ScenarioError);
 }
+
+// Found by the scenario fuzz target (tests/fuzz): a non-scalar key escaped as yaml-cpp's
+// bad-conversion exception, and a self-referencing alias recursed until the stack
+// overflowed.
+TEST_CASE("scenario: non-name keys and alias loops or blow-ups are errors, not crashes",
+          "[sim][scenario]") {
+  auto error_of = [](const std::string& yaml) -> std::string {
+    try {
+      flatten_yaml(yaml, "x.yaml");
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  CHECK(error_of("{[1]: 2}") == "x.yaml: top level: a key must be a plain name");
+  CHECK(error_of("leader: {? {a: 1} : 2}") == "x.yaml: key 'leader': a key must be a plain name");
+  CHECK(error_of("a: &x {b: *x}").find("nested deeper than 16") != std::string::npos);
+  // 10 aliases of 10 aliases of ... one value: 10^6 keys from a few hundred bytes.
+  std::string yaml = "a0: &a0 1\n";
+  for (int level = 1; level <= 6; ++level) {
+    yaml += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " {";
+    for (int i = 0; i < 10; ++i)
+      yaml += (i ? ", k" : "k") + std::to_string(i) + ": *a" + std::to_string(level - 1);
+    yaml += "}\n";
+  }
+  CHECK(error_of(yaml) == "x.yaml: more than 10000 keys (aliases?)");
+}

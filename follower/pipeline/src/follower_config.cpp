@@ -152,16 +152,32 @@ bool is_section(const Schema& s, const std::string& path) {
   return it != s.keys.end() && it->first.compare(0, path.size() + 1, path + ".") == 0;
 }
 
+// Bounds on the walk: an alias can make the node graph cyclic (`a: &x {b: *x}`) or
+// exponential (maps of aliases of maps), and the deepest key has four levels.
+constexpr int kMaxDepth = 16;
+constexpr int kMaxNodes = 10000;
+
+struct WalkBudget {
+  int nodes_left = kMaxNodes;
+};
+
 void walk(const YAML::Node& node, const std::string& prefix, const Schema& s,
-          const std::string& source) {
+          const std::string& source, int depth, WalkBudget* budget) {
+  const std::string where = source + ": " + (prefix.empty() ? "top level" : prefix);
+  if (depth > kMaxDepth)
+    throw std::invalid_argument(where + ": nested deeper than " + std::to_string(kMaxDepth));
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    if (--budget->nodes_left < 0)
+      throw std::invalid_argument(source + ": more than " + std::to_string(kMaxNodes) +
+                                  " keys (aliases?)");
+    if (!kv.first.IsScalar()) throw std::invalid_argument(where + ": a key must be a plain name");
+    const std::string key = kv.first.Scalar();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     const auto it = s.keys.find(path);
     if (it != s.keys.end()) {
       it->second(kv.second, source + ": " + path);
     } else if (kv.second.IsMap()) {
-      walk(kv.second, path, s, source);
+      walk(kv.second, path, s, source, depth + 1, budget);
     } else if (is_section(s, path)) {
       // An empty section keeps its defaults; anything else in its place is an error.
       if (!kv.second.IsNull())
@@ -199,7 +215,8 @@ void apply_follower_yaml(const std::string& yaml_text, const std::string& source
   if (!root.IsMap()) throw std::invalid_argument(source + ": expected a mapping of sections");
   FollowerConfig c = *base;  // all or nothing
   const Schema s = make_schema(&c);
-  walk(root, "", s, source);
+  WalkBudget budget;
+  walk(root, "", s, source, 0, &budget);
   check_consistency(c, source);
   *base = c;
 }

@@ -164,14 +164,25 @@ const std::vector<Key>& keys() {
   return all;
 }
 
-void flatten(const YAML::Node& n, const std::string& prefix, const std::string& source,
-             FlatYaml* out) {
+// Bounds on the walk: an alias can make the node graph cyclic (`a: &x {b: *x}`) or
+// exponential (maps of aliases of maps); the deepest key has two levels.
+constexpr int kMaxDepth = 16;
+constexpr int kMaxNodes = 10000;
+
+void flatten(const YAML::Node& n, const std::string& prefix, const std::string& source, int depth,
+             int* nodes_left, FlatYaml* out) {
+  const std::string where = source + ": " + (prefix.empty() ? "top level" : "key '" + prefix + "'");
+  if (depth > kMaxDepth)
+    throw ScenarioError(where + ": nested deeper than " + std::to_string(kMaxDepth));
+  if (--*nodes_left < 0)
+    throw ScenarioError(source + ": more than " + std::to_string(kMaxNodes) + " keys (aliases?)");
   if (n.IsMap()) {
-    for (const auto& kv : n)
-      flatten(
-          kv.second,
-          prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(),
-          source, out);
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) throw ScenarioError(where + ": a key must be a plain name");
+      const std::string& key = kv.first.Scalar();
+      flatten(kv.second, prefix.empty() ? key : prefix + "." + key, source, depth + 1, nodes_left,
+              out);
+    }
   } else if (n.IsScalar()) {
     (*out)[prefix] = n.Scalar();
   } else if (n.IsNull()) {
@@ -213,7 +224,8 @@ FlatYaml flatten_yaml(const std::string& text, const std::string& source) {
   FlatYaml out;
   if (root.IsNull()) return out;
   if (!root.IsMap()) throw ScenarioError(source + ": expected a map of keys");
-  flatten(root, "", source, &out);
+  int nodes_left = kMaxNodes;
+  flatten(root, "", source, 0, &nodes_left, &out);
   return out;
 }
 

@@ -8,5 +8,6 @@ add_library(tandem_proxy_core STATIC
   src/proxy_core.cpp
   src/serial_out_queue.cpp)
 target_include_directories(tandem_proxy_core PUBLIC include)
-target_link_libraries(tandem_proxy_core PUBLIC tandem_ardrone tandem_common)
+# tandem_posix for its baud table only (the set --baud accepts is the set termios sets).
+target_link_libraries(tandem_proxy_core PUBLIC tandem_ardrone tandem_posix tandem_common)
 tandem_hosted(tandem_proxy_core)

@@ -1,6 +1,6 @@
 # The drone-proxy executable: native (tests, bench) and static armel (the drones).
-add_executable(drone-proxy main.cpp termios_serial.cpp)
-target_link_libraries(drone-proxy PRIVATE tandem_proxy_core)
+add_executable(drone-proxy main.cpp)
+target_link_libraries(drone-proxy PRIVATE tandem_proxy_core tandem_posix)
 tandem_hosted(drone-proxy)
 if(TANDEM_TARGET STREQUAL "arm")
   # One binary for both drones: -march=armv5te -static from the toolchain file; strip it

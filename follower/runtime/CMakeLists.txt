@@ -16,7 +16,7 @@ add_library(tandem_follower_runtime STATIC
   src/csv_log.cpp
 )
 target_include_directories(tandem_follower_runtime PUBLIC include)
-target_link_libraries(tandem_follower_runtime PUBLIC tandem_vision tandem_common)
+target_link_libraries(tandem_follower_runtime PUBLIC tandem_vision tandem_posix tandem_common)
 tandem_hosted(tandem_follower_runtime)
 
 # PNG replay where libpng is there (host; armhf from scripts/armhf-sysroot).

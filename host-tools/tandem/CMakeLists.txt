@@ -7,6 +7,7 @@ add_executable(tandem
   verb_drone_sim.cpp
   verb_navdump.cpp
   verb_send.cpp
+  serial_options.cpp
   verb_monitor.cpp
   verb_deploy.cpp
   verb_deploy_follower.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "doc_subcommand.hpp"
+#include "serial_options.hpp"
 #include "tandem/leader/param_info.hpp"
 #include "tandem/leader_tools/param_client.hpp"
 #include "tandem/leader_tools/param_doc.hpp"
@@ -17,15 +18,12 @@ namespace tandem::cli {
 namespace {
 
 struct LinkOptions {
-  std::string port = "/dev/ttyUSB0";
-  unsigned baud = 115200;
+  PortOptions port{"/dev/ttyUSB0", 115200};
   int timeout_ms = 300;
 };
 
 void add_link_options(CLI::App* cmd, LinkOptions& o) {
-  cmd->add_option("--port,-P", o.port, "Serial port wired to the leader's UART0")
-      ->capture_default_str();
-  cmd->add_option("--baud,-b", o.baud, "Baud rate")->capture_default_str();
+  add_port_options(cmd, o.port, "the port wired to the leader's UART0");
   cmd->add_option("--timeout-ms", o.timeout_ms, "Wait this long per attempt (3 attempts)")
       ->capture_default_str();
 }
@@ -35,9 +33,9 @@ struct Session {
   std::unique_ptr<leader_tools::ParamClient> client;
   explicit Session(const LinkOptions& o) {
     try {
-      link = std::make_unique<leader_tools::SerialLink>(o.port, o.baud);
-    } catch (const std::exception& e) {
-      throw Failure(e.what(), Exit::Usage);
+      link = std::make_unique<leader_tools::SerialLink>(o.port.device, o.port.baud);
+    } catch (const posix::SerialError& e) {
+      throw Failure(e.what(), Exit::Failed);
     }
     client = std::make_unique<leader_tools::ParamClient>(*link, o.timeout_ms);
   }

@@ -5,21 +5,19 @@
 #include <iostream>
 #include <thread>
 
+#include "serial_options.hpp"
 #include "tandem/link.hpp"
 #include "tandem/serial/message_text.hpp"
-#include "tandem/serial/serial_port.hpp"
 #include "verbs.hpp"
 
 namespace tandem::cli {
 
 void add_send(CLI::App& app, Context&) {
-  auto* verb = app.add_subcommand(
-      "send", "Send a Command to a drone-proxy over a serial port (libserialport)");
-  static std::string device, action;
-  static int baud = 115200;
+  auto* verb = app.add_subcommand("send", "Send a Command to a drone-proxy over a serial port");
+  static PortOptions port_options;
+  static std::string action;
   static double roll = 0, pitch = 0, gaz = 0, yaw = 0, duration = 1.0, rate = 50;
-  verb->add_option("--serial", device, "Serial device")->required();
-  verb->add_option("--baud", baud, "Baud rate")->capture_default_str();
+  add_port_options(verb, port_options, "the drone-proxy's serial port (a USB-serial adapter)");
   verb->add_option("action", action,
                    "takeoff | land | hover | emergency | reset-emergency | ftrim | move")
       ->required()
@@ -48,8 +46,8 @@ void add_send(CLI::App& app, Context&) {
     }
     if (action != "move" && (roll != 0 || pitch != 0 || gaz != 0 || yaw != 0))
       throw Failure("--roll/--pitch/--gaz/--yaw only apply to move", Exit::Usage);
+    posix::SerialPort port = open_port(port_options);
     try {
-      serial::SerialPort port(device, baud);
       Sender sender;
       uint8_t frame[frame::kMaxEncoded];
       const auto start = std::chrono::steady_clock::now();
@@ -66,8 +64,8 @@ void add_send(CLI::App& app, Context&) {
         std::this_thread::sleep_until(start + sent * period);
       } while (std::chrono::steady_clock::now() - start < std::chrono::duration<double>(duration));
       port.drain();
-      std::cout << "sent " << sent << " x " << text << " to " << device << "\n";
-    } catch (const std::runtime_error& e) {
+      std::cout << "sent " << sent << " x " << text << " to " << port.path() << "\n";
+    } catch (const posix::SerialError& e) {
       throw Failure(e.what(), Exit::Failed);
     }
   });

@@ -90,6 +90,6 @@ TEST_CASE("serial: unopenable ports and bad baud rates are named", "[serial]") {
   CHECK(open_serial_port("/dev/null", 115200, &err) == -1);
   CHECK(err.find("/dev/null is not a serial port") == 0);
   CHECK(open_serial_port("/dev/null", 1234, &err) == -1);
-  CHECK(err == "unsupported baud rate 1234 (use 115200)");
+  CHECK(err.rfind("unsupported baud rate 1234 (use 115200", 0) == 0);
   CHECK(supported_baud(115200));
 }

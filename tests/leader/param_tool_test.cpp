@@ -165,8 +165,9 @@ TEST_CASE("param client over a serial port (a pty) to the leader core") {
 }
 
 TEST_CASE("serial link: a missing or unusable port is a clear error") {
-  CHECK_THROWS_WITH(SerialLink("/nonexistent/ttyUSB9", 115200),
-                    Catch::Matchers::Contains("serial port /nonexistent/ttyUSB9 does not exist"));
+  CHECK_THROWS_WITH(
+      SerialLink("/nonexistent/ttyUSB9", 115200),
+      Catch::Matchers::Contains("cannot open /nonexistent/ttyUSB9: No such file or directory"));
   CHECK_THROWS_WITH(SerialLink("/dev/null", 115200),
                     Catch::Matchers::Contains("/dev/null is not a serial port"));
   CHECK_THROWS_WITH(SerialLink("/dev/null", 1234),

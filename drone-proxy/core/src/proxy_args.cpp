@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "tandem/posix/serial_port.hpp"
+
 namespace tandem::proxy {
 
 const char* const kProxyUsage =
@@ -47,9 +49,7 @@ bool is_ipv4_literal(const std::string& s) {
 }
 
 bool is_supported_baud(uint32_t b) {
-  for (uint32_t s : {9600u, 19200u, 38400u, 57600u, 115200u, 230400u, 460800u, 921600u})
-    if (b == s) return true;
-  return false;
+  return posix::supported_baud(b);
 }
 
 namespace {

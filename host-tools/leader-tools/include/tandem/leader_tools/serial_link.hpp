@@ -1,10 +1,13 @@
-// A byte link to the leader: the interface ParamClient talks through, and a serial-port
-// implementation (plain termios, raw 8N1; works on USB-serial adapters and on ptys).
+// A byte link to the leader: the interface ParamClient talks through, and its serial
+// implementation on the one serial layer (tandem/posix/serial_port.hpp: termios raw
+// 8N1; USB-serial adapters and ptys alike).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
+
+#include "tandem/posix/serial_port.hpp"
 
 namespace tandem::leader_tools {
 
@@ -19,19 +22,20 @@ class ByteLink {
 
 class SerialLink final : public ByteLink {
  public:
-  // Opens `path` raw 8N1 at `baud` (a standard rate); throws std::runtime_error with a
-  // clear message when the port does not exist, cannot be opened or is no serial device.
-  SerialLink(const std::string& path, unsigned baud);
-  ~SerialLink() override;
-  SerialLink(const SerialLink&) = delete;
-  SerialLink& operator=(const SerialLink&) = delete;
+  // Throws posix::SerialError naming the port when it cannot be opened, is no serial
+  // device or the baud rate is not a standard one.
+  SerialLink(const std::string& path, unsigned baud) : port_(path, baud) {}
 
-  void write(const uint8_t* data, size_t size) override;
-  size_t read(uint8_t* buf, size_t cap, int timeout_ms) override;
+  void write(const uint8_t* data, size_t size) override {
+    port_.write_all(data, size);
+    port_.drain();
+  }
+  size_t read(uint8_t* buf, size_t cap, int timeout_ms) override {
+    return port_.read_some(buf, cap, timeout_ms);
+  }
 
  private:
-  int fd_ = -1;
-  std::string path_;
+  posix::SerialPort port_;
 };
 
 }  // namespace tandem::leader_tools

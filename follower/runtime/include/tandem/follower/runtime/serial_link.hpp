@@ -8,14 +8,19 @@
 #include <string>
 
 #include "tandem/link.hpp"
+#include "tandem/posix/serial_port.hpp"
 
 namespace tandem::follower::runtime {
 
-// Opens `path` raw 8N1 at `baud`, non-blocking. Returns the fd or -1 with *error
-// ("cannot open /dev/ttyO3: No such file or directory", "... is not a serial port").
-int open_serial_port(const std::string& path, uint32_t baud, std::string* error);
-// Whether `baud` is one open_serial_port() can set.
-bool supported_baud(uint32_t baud);
+// The port is opened by the one termios layer (tandem/posix/serial_port.hpp): fd or -1
+// with *error ("cannot open /dev/ttyO3: No such file or directory", "... is not a
+// serial port"); supported_baud() is its baud table.
+inline int open_serial_port(const std::string& path, uint32_t baud, std::string* error) {
+  return posix::open_serial(path, baud, error);
+}
+inline bool supported_baud(uint32_t baud) {
+  return posix::supported_baud(baud);
+}
 
 class SerialLink {
  public:

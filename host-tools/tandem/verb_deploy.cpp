@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 
 #include "tandem/deploy/deploy_plan.hpp"
 #include "tandem/deploy/net_clients.hpp"
@@ -22,6 +23,95 @@ std::vector<uint8_t> read_binary(const std::string& path) {
 
 void step(const std::string& s) {
   std::cout << "deploy: " << s << std::endl;
+}
+
+std::string detect_serial_device(deploy::TelnetClient& shell) {
+  const auto probe = shell.run(deploy::version_probe_command());
+  const auto v = deploy::parse_version_probe(probe.output);
+  const std::string dev = deploy::serial_device_for(v);
+  if (dev.empty())
+    throw Failure(
+        "cannot tell the drone version (neither /dev/ttyO3 nor /dev/ttyPA0 exists); "
+        "pass --serial-device");
+  step(std::string("AR.Drone ") + (v == deploy::DroneVersion::V1 ? "1.0" : "2.0") +
+       ": debug serial port " + dev);
+  return dev;
+}
+
+void upload(const deploy::DeployOptions& o, const std::vector<std::vector<uint8_t>>& files,
+            const std::string& dev, bool console) {
+  deploy::FtpClient ftp(o.drone, o.ftp_port);
+  for (size_t i = 0; i < o.binaries.size(); ++i) {
+    ftp.store(deploy::upload_name(o.binaries[i]), files[i]);
+    step("uploaded " + o.binaries[i] + " -> " + deploy::remote_path(o, o.binaries[i]) + " (" +
+         std::to_string(files[i].size()) + " bytes, size checked)");
+  }
+  if (o.autostart) {
+    const std::string s = deploy::autostart_script(o, dev, console);
+    ftp.store(deploy::autostart_script_name(), std::vector<uint8_t>(s.begin(), s.end()));
+    step("uploaded " + deploy::remote_path(o, deploy::autostart_script_name()));
+  }
+  ftp.quit();
+}
+
+// One telnet session, so that the shell which started the program is the one that
+// checks it (and has reaped it if it died): the start commands (the first that fails
+// is a Failure), the check, then the autostart hook if it runs or its log if not.
+struct StartScript {
+  std::vector<std::string> queue;
+  std::string verify, log;
+  std::vector<std::string> autostart;
+  size_t next = 0;
+  bool running = false;
+  deploy::TelnetClient::Result verified, log_output;
+
+  std::optional<std::string> advance(const deploy::TelnetClient::Result* last) {
+    if (last) {
+      const std::string& done = queue[next - 1];
+      if (done == verify) {
+        verified = *last;
+        running = last->output.find("TANDEM_RUNNING") != std::string::npos;
+        if (running)
+          queue.insert(queue.end(), autostart.begin(), autostart.end());
+        else
+          queue.push_back(log);
+      } else if (done == log) {
+        log_output = *last;
+      } else if (last->status != 0) {
+        throw Failure("on the drone: '" + done + "' failed (" + std::to_string(last->status) +
+                      "): " + last->output);
+      }
+    }
+    if (next == queue.size()) return std::nullopt;
+    return queue[next++];
+  }
+};
+
+// The program did not stay up: its first log line (the error, before any usage text)
+// and the end of its log.
+[[noreturn]] void report_not_running(const deploy::DeployOptions& o, const std::string& output) {
+  const auto log = deploy::parse_log_report(output);
+  throw Failure(deploy::basename_of(o.binaries[0]) + " is not running on the drone: " +
+                (log.first_line.empty() ? "(its log is empty)" : log.first_line) +
+                "\nthe end of its log:\n" + log.tail);
+}
+
+void start_and_verify(deploy::TelnetClient& shell, const deploy::DeployOptions& o,
+                      const std::string& dev, bool console, bool default_boot) {
+  StartScript script;
+  script.queue = deploy::start_commands(o, dev, console);
+  script.verify = deploy::verify_command(o);
+  script.log = deploy::log_report_command(o);
+  if (o.autostart) script.autostart = deploy::autostart_commands(o, default_boot);
+  script.queue.push_back(script.verify);
+  shell.session([&](const deploy::TelnetClient::Result* last) { return script.advance(last); });
+  if (!script.running) report_not_running(o, script.log_output.output);
+  const std::string& out = script.verified.output;
+  const std::string pid = out.substr(out.find("pid"));
+  step(deploy::basename_of(o.binaries[0]) + " is running on " + dev + " (" +
+       pid.substr(0, pid.find('\n')) + ")");
+  if (o.autostart)
+    step("autostart installed in " + o.boot_script + " (backup " + o.boot_script + ".tandem-orig)");
 }
 
 void run(const deploy::DeployOptions& o, bool serial_given) {
@@ -60,59 +150,10 @@ void run(const deploy::DeployOptions& o, bool serial_given) {
   try {
     step("connecting to " + target);
     deploy::TelnetClient shell(o.drone, o.telnet_port);
-    std::string dev = o.serial_device;
-    bool console = false;
-    if (!serial_given) {
-      const auto probe = shell.run(deploy::version_probe_command());
-      const auto v = deploy::parse_version_probe(probe.output);
-      dev = deploy::serial_device_for(v);
-      if (dev.empty())
-        throw Failure(
-            "cannot tell the drone version (neither /dev/ttyO3 nor /dev/ttyPA0 exists); "
-            "pass --serial-device");
-      step(std::string("AR.Drone ") + (v == deploy::DroneVersion::V1 ? "1.0" : "2.0") +
-           ": debug serial port " + dev);
-      console = true;
-    }
-    {
-      deploy::FtpClient ftp(o.drone, o.ftp_port);
-      for (size_t i = 0; i < o.binaries.size(); ++i) {
-        ftp.store(deploy::upload_name(o.binaries[i]), files[i]);
-        step("uploaded " + o.binaries[i] + " -> " + deploy::remote_path(o, o.binaries[i]) + " (" +
-             std::to_string(files[i].size()) + " bytes, size checked)");
-      }
-      if (o.autostart) {
-        const std::string s = deploy::autostart_script(o, dev, console);
-        ftp.store(deploy::autostart_script_name(), std::vector<uint8_t>(s.begin(), s.end()));
-        step("uploaded " + deploy::remote_path(o, deploy::autostart_script_name()));
-      }
-      ftp.quit();
-    }
-    for (const auto& c : deploy::start_commands(o, dev, console)) {
-      const auto r = shell.run(c);
-      if (r.status != 0)
-        throw Failure("on the drone: '" + c + "' failed (" + std::to_string(r.status) +
-                      "): " + r.output);
-    }
-    const auto v = shell.run(deploy::verify_command(o));
-    if (v.output.find("TANDEM_RUNNING") == std::string::npos) {
-      const auto log = shell.run(deploy::log_tail_command(o));
-      throw Failure(deploy::basename_of(o.binaries[0]) +
-                    " is not running on the drone; its log:\n" + log.output);
-    }
-    step(deploy::basename_of(o.binaries[0]) + " is running on " + dev + " (" +
-         v.output.substr(v.output.find("pid"))
-             .substr(0, v.output.substr(v.output.find("pid")).find('\n')) +
-         ")");
-    if (o.autostart) {
-      for (const auto& c : deploy::autostart_commands(o, default_boot)) {
-        const auto r = shell.run(c);
-        if (r.status != 0) throw Failure("on the drone: '" + c + "' failed: " + r.output);
-      }
-      step("autostart installed in " + o.boot_script + " (backup " + o.boot_script +
-           ".tandem-orig)");
-    }
-    shell.close();
+    const bool console = !serial_given;
+    const std::string dev = serial_given ? o.serial_device : detect_serial_device(shell);
+    upload(o, files, dev, console);
+    start_and_verify(shell, o, dev, console, default_boot);
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const Failure*>(&e)) throw;
     throw Failure(e.what(), Exit::Failed);

@@ -8,6 +8,7 @@
 #include <termios.h>
 
 #include <poll.h>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <fstream>
@@ -47,6 +48,12 @@ void kill_pidfile(const std::string& path) {
 TEST_CASE("deploy plan: version probe, serial device, quoting, autostart hook", "[deploy]") {
   using deploy::DroneVersion;
   CHECK(deploy::parse_version_probe("TANDEM_V1\n") == DroneVersion::V1);
+  const auto log = deploy::parse_log_report(
+      "# __TANDEM_LOG_HEAD__\n  \ndrone-proxy: unknown argument 'x'\n\nusage: drone-proxy\n"
+      "__TANDEM_LOG_TAIL__\n"
+      "  --verbose\n");
+  CHECK(log.first_line == "drone-proxy: unknown argument 'x'");
+  CHECK(log.tail == "  --verbose\n");
   CHECK(deploy::parse_version_probe("# TANDEM_V2\r\n") == DroneVersion::V2);
   CHECK(deploy::parse_version_probe("TANDEM_V0\n") == DroneVersion::Unknown);
   CHECK(deploy::serial_device_for(DroneVersion::V1) == "/dev/ttyPA0");
@@ -199,8 +206,21 @@ TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[de
                                       bad};
   rc = test::run_command(bad_cmd, &out, 60);
   CHECK(rc == 1);
-  CHECK(out.find("broken-proxy is not running on the drone; its log:") != std::string::npos);
-  CHECK(out.find("cannot open /dev/ttyO3") != std::string::npos);
+  CHECK(out.find("broken-proxy is not running on the drone: cannot open /dev/ttyO3") !=
+        std::string::npos);
+
+  // A program that refuses its arguments prints the error first, then its usage text:
+  // the error is what is shown, not only the end of the usage.
+  std::vector<std::string> bad_args = deploy_cmd;
+  for (size_t i = 0; i + 1 < bad_args.size(); ++i)
+    if (bad_args[i] == "--program-args") bad_args[i + 1] = "--bogus-option";
+  bad_args.erase(std::find(bad_args.begin(), bad_args.end(), "--autostart"));
+  rc = test::run_command(bad_args, &out, 60);
+  CAPTURE(out);
+  CHECK(rc == 1);
+  CHECK(out.find("drone-proxy is not running on the drone: drone-proxy: unknown argument "
+                 "'--bogus-option'") != std::string::npos);
+  CHECK(out.find("the end of its log:") != std::string::npos);
 
   ::close(master);
   ::close(slave);

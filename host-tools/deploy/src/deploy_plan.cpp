@@ -98,8 +98,33 @@ std::string verify_command(const DeployOptions& o) {
          ") 2>/dev/null && echo TANDEM_RUNNING pid $(cat " + shell_quote(pidfile(o)) + ")";
 }
 
-std::string log_tail_command(const DeployOptions& o) {
-  return "tail -n 5 " + shell_quote(logfile(o)) + " 2>/dev/null";
+std::string log_report_command(const DeployOptions& o) {
+  const std::string log = shell_quote(logfile(o));
+  // The marks frame the two parts (a prompt may come before the first); the quotes keep
+  // them out of an echoed command line.
+  return "echo __TANDEM_LOG\"\"_HEAD__; head -n 20 " + log +
+         " 2>/dev/null; echo __TANDEM_LOG\"\"_TAIL__; tail -n 5 " + log + " 2>/dev/null";
+}
+
+LogReport parse_log_report(const std::string& output) {
+  auto after_line_of = [&](const char* mark) {
+    const size_t at = output.find(mark);
+    const size_t nl = at == std::string::npos ? at : output.find('\n', at);
+    return nl == std::string::npos ? nl : nl + 1;
+  };
+  const size_t head = after_line_of(kLogHeadMark), tail = after_line_of(kLogTailMark);
+  LogReport r;
+  if (tail != std::string::npos) r.tail = output.substr(tail);
+  if (head == std::string::npos) return r;
+  const std::string text = output.substr(head, output.find(kLogTailMark, head) - head);
+  for (size_t pos = 0; pos < text.size() && r.first_line.empty();) {
+    size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) nl = text.size();
+    const std::string line = text.substr(pos, nl - pos);
+    if (line.find_first_not_of(" \t\r") != std::string::npos) r.first_line = line;
+    pos = nl + 1;
+  }
+  return r;
 }
 
 std::string autostart_script_name() {

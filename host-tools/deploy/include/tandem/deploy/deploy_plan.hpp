@@ -45,7 +45,16 @@ std::vector<std::string> start_commands(const DeployOptions& o, const std::strin
                                         bool console_port);
 // Prints TANDEM_RUNNING when the recorded pid is alive after verify_after_s.
 std::string verify_command(const DeployOptions& o);
-std::string log_tail_command(const DeployOptions& o);
+// The program's log when it did not stay up: its first lines (where a program names a
+// bad argument, before its usage text) and its last lines.
+std::string log_report_command(const DeployOptions& o);
+constexpr const char* kLogHeadMark = "__TANDEM_LOG_HEAD__";
+constexpr const char* kLogTailMark = "__TANDEM_LOG_TAIL__";
+struct LogReport {
+  std::string first_line;  // the first non-empty line: usually the error
+  std::string tail;        // the last 5 lines
+};
+LogReport parse_log_report(const std::string& output);
 
 // The boot-time script (uploaded next to the program) and the commands that hook it
 // into the boot script once, before the line that starts Parrot's check_update.sh

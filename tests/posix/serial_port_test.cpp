@@ -4,34 +4,17 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pty.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "../support/pty.hpp"
+
 using namespace tandem;
 
-namespace {
-struct Pty {
-  int master = -1, slave = -1;
-  std::string path;
-  // Raw from the start, so the bytes queued before open_serial() reach the queue as
-  // written (a cooked pty would eat XON/XOFF and turn CR into LF).
-  Pty() {
-    char name[128];
-    termios t{};
-    ::cfmakeraw(&t);
-    REQUIRE(::openpty(&master, &slave, name, &t, nullptr) == 0);
-    path = name;
-  }
-  ~Pty() {
-    ::close(master);
-    ::close(slave);
-  }
-};
-}  // namespace
+using Pty = test::PtyPair;
 
 TEST_CASE("one baud table: the rates termios sets, named in the message", "[posix]") {
   for (uint32_t b : {9600u, 19200u, 38400u, 57600u, 115200u, 230400u, 460800u, 921600u})
@@ -84,10 +67,6 @@ TEST_CASE("open_serial: raw 8N1, non-blocking, stale input discarded and counted
 
 TEST_CASE("SerialPort: bytes through unchanged, reads time out, path kept", "[posix]") {
   Pty pty;
-  termios raw{};
-  ::tcgetattr(pty.master, &raw);
-  ::cfmakeraw(&raw);
-  ::tcsetattr(pty.master, TCSANOW, &raw);
   posix::SerialPort port(pty.path, 57600);
   CHECK(port.path() == pty.path);
   CHECK(port.stale_bytes() == 0);
@@ -95,6 +74,8 @@ TEST_CASE("SerialPort: bytes through unchanged, reads time out, path kept", "[po
   port.write_all(out, sizeof out);
   port.drain();
   uint8_t got[16];
+  pollfd p{pty.master, POLLIN, 0};
+  REQUIRE(::poll(&p, 1, 2000) == 1);
   REQUIRE(::read(pty.master, got, sizeof got) == ssize_t(sizeof out));
   CHECK(std::equal(out, out + sizeof out, got));
   uint8_t buf[16];

@@ -1,7 +1,5 @@
 // tandem send / tandem monitor on plain pty pairs (openpty, and socat's as a user would
 // make one), through a /dev/pts/N name and through a symlink to it: no shim, no preload.
-#include <pty.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <poll.h>
@@ -11,29 +9,13 @@
 #include <vector>
 
 #include "../support/process.hpp"
+#include "../support/pty.hpp"
 #include "tandem/link.hpp"
 #include "tandem/serial/message_text.hpp"
 
 using namespace tandem;
 
-namespace {
-struct Pty {
-  int master = -1, slave = -1;
-  std::string path;
-  Pty() {
-    char name[128];
-    termios t{};
-    cfmakeraw(&t);
-    REQUIRE(::openpty(&master, &slave, name, &t, nullptr) == 0);
-    path = name;
-    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  }
-  ~Pty() {
-    ::close(master);
-    ::close(slave);
-  }
-};
-}  // namespace
+using Pty = test::PtyPair;
 
 TEST_CASE("Command construction and message text", "[serial-tools]") {
   using M = msg::CommandMode;

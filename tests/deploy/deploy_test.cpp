@@ -108,27 +108,17 @@ TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[de
   REQUIRE(::openpty(&master, &slave, name, &t, nullptr) == 0);
   ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
 
-  const std::vector<std::string> deploy_cmd = {
-      TANDEM_CLI_BIN,
-      "deploy",
-      "--drone",
-      "127.0.0.1",
-      "--ftp-port",
-      ftp_port,
-      "--telnet-port",
-      telnet_port,
-      "--remote-dir",
-      remote,
-      "--serial-device",
-      name,
-      "--program-args",
-      "--drone 127.0.0.1 --navdata-port " + nav_port + " --at-port " + at_port,
-      "--autostart",
-      "--boot-script",
-      boot,
-      "--verify-after",
-      "1",
-      TANDEM_PROXY_BIN};
+  // `tandem deploy` to the stand-ins, with the pty as the serial device.
+  const std::vector<std::string> to_standins = {
+      TANDEM_CLI_BIN,  "deploy",    "--drone",      "127.0.0.1", "--ftp-port",      ftp_port,
+      "--telnet-port", telnet_port, "--remote-dir", remote,      "--serial-device", name};
+  std::vector<std::string> deploy_cmd = to_standins;
+  for (const std::string& a :
+       {std::string("--program-args"),
+        "--drone 127.0.0.1 --navdata-port " + nav_port + " --at-port " + at_port,
+        std::string("--autostart"), std::string("--boot-script"), boot,
+        std::string("--verify-after"), std::string("1"), std::string(TANDEM_PROXY_BIN)})
+    deploy_cmd.push_back(a);
   std::string out;
   int rc = test::run_command(deploy_cmd, &out, 60);
   INFO(out << "\nftp:\n" << ftp.log() << "\ntelnet:\n" << telnet.log());
@@ -191,19 +181,8 @@ TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[de
     std::ofstream s(bad);
     s << "#!/bin/sh\necho 'cannot open /dev/ttyO3' >&2\nexit 3\n";
   }
-  std::vector<std::string> bad_cmd = {TANDEM_CLI_BIN,
-                                      "deploy",
-                                      "--drone",
-                                      "127.0.0.1",
-                                      "--ftp-port",
-                                      ftp_port,
-                                      "--telnet-port",
-                                      telnet_port,
-                                      "--remote-dir",
-                                      remote,
-                                      "--serial-device",
-                                      name,
-                                      bad};
+  std::vector<std::string> bad_cmd = to_standins;
+  bad_cmd.push_back(bad);
   rc = test::run_command(bad_cmd, &out, 60);
   CHECK(rc == 1);
   CHECK(out.find("broken-proxy is not running on the drone: cannot open /dev/ttyO3") !=

@@ -8,6 +8,7 @@
 #include <termios.h>
 
 #include <poll.h>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <fstream>
@@ -47,6 +48,12 @@ void kill_pidfile(const std::string& path) {
 TEST_CASE("deploy plan: version probe, serial device, quoting, autostart hook", "[deploy]") {
   using deploy::DroneVersion;
   CHECK(deploy::parse_version_probe("TANDEM_V1\n") == DroneVersion::V1);
+  const auto log = deploy::parse_log_report(
+      "# __TANDEM_LOG_HEAD__\n  \ndrone-proxy: unknown argument 'x'\n\nusage: drone-proxy\n"
+      "__TANDEM_LOG_TAIL__\n"
+      "  --verbose\n");
+  CHECK(log.first_line == "drone-proxy: unknown argument 'x'");
+  CHECK(log.tail == "  --verbose\n");
   CHECK(deploy::parse_version_probe("# TANDEM_V2\r\n") == DroneVersion::V2);
   CHECK(deploy::parse_version_probe("TANDEM_V0\n") == DroneVersion::Unknown);
   CHECK(deploy::serial_device_for(DroneVersion::V1) == "/dev/ttyPA0");
@@ -101,27 +108,17 @@ TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[de
   REQUIRE(::openpty(&master, &slave, name, &t, nullptr) == 0);
   ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
 
-  const std::vector<std::string> deploy_cmd = {
-      TANDEM_CLI_BIN,
-      "deploy",
-      "--drone",
-      "127.0.0.1",
-      "--ftp-port",
-      ftp_port,
-      "--telnet-port",
-      telnet_port,
-      "--remote-dir",
-      remote,
-      "--serial-device",
-      name,
-      "--program-args",
-      "--drone 127.0.0.1 --navdata-port " + nav_port + " --at-port " + at_port,
-      "--autostart",
-      "--boot-script",
-      boot,
-      "--verify-after",
-      "1",
-      TANDEM_PROXY_BIN};
+  // `tandem deploy` to the stand-ins, with the pty as the serial device.
+  const std::vector<std::string> to_standins = {
+      TANDEM_CLI_BIN,  "deploy",    "--drone",      "127.0.0.1", "--ftp-port",      ftp_port,
+      "--telnet-port", telnet_port, "--remote-dir", remote,      "--serial-device", name};
+  std::vector<std::string> deploy_cmd = to_standins;
+  for (const std::string& a :
+       {std::string("--program-args"),
+        "--drone 127.0.0.1 --navdata-port " + nav_port + " --at-port " + at_port,
+        std::string("--autostart"), std::string("--boot-script"), boot,
+        std::string("--verify-after"), std::string("1"), std::string(TANDEM_PROXY_BIN)})
+    deploy_cmd.push_back(a);
   std::string out;
   int rc = test::run_command(deploy_cmd, &out, 60);
   INFO(out << "\nftp:\n" << ftp.log() << "\ntelnet:\n" << telnet.log());
@@ -184,23 +181,25 @@ TEST_CASE("deploy to loopback stand-ins: upload, start, verify, autostart", "[de
     std::ofstream s(bad);
     s << "#!/bin/sh\necho 'cannot open /dev/ttyO3' >&2\nexit 3\n";
   }
-  std::vector<std::string> bad_cmd = {TANDEM_CLI_BIN,
-                                      "deploy",
-                                      "--drone",
-                                      "127.0.0.1",
-                                      "--ftp-port",
-                                      ftp_port,
-                                      "--telnet-port",
-                                      telnet_port,
-                                      "--remote-dir",
-                                      remote,
-                                      "--serial-device",
-                                      name,
-                                      bad};
+  std::vector<std::string> bad_cmd = to_standins;
+  bad_cmd.push_back(bad);
   rc = test::run_command(bad_cmd, &out, 60);
   CHECK(rc == 1);
-  CHECK(out.find("broken-proxy is not running on the drone; its log:") != std::string::npos);
-  CHECK(out.find("cannot open /dev/ttyO3") != std::string::npos);
+  CHECK(out.find("broken-proxy is not running on the drone: cannot open /dev/ttyO3") !=
+        std::string::npos);
+
+  // A program that refuses its arguments prints the error first, then its usage text:
+  // the error is what is shown, not only the end of the usage.
+  std::vector<std::string> bad_args = deploy_cmd;
+  for (size_t i = 0; i + 1 < bad_args.size(); ++i)
+    if (bad_args[i] == "--program-args") bad_args[i + 1] = "--bogus-option";
+  bad_args.erase(std::find(bad_args.begin(), bad_args.end(), "--autostart"));
+  rc = test::run_command(bad_args, &out, 60);
+  CAPTURE(out);
+  CHECK(rc == 1);
+  CHECK(out.find("drone-proxy is not running on the drone: drone-proxy: unknown argument "
+                 "'--bogus-option'") != std::string::npos);
+  CHECK(out.find("the end of its log:") != std::string::npos);
 
   ::close(master);
   ::close(slave);

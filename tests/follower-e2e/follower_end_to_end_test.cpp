@@ -323,6 +323,15 @@ TEST_CASE("follower on replayed frames rolls after the leader then hovers on los
     ++moves;
   }
   CHECK(moves >= 20);  // >= 50 Hz for 0.6 s (commands between frames too)
+  // The first Command after the move that is not a Move (the hover on the loss): the
+  // emulator brakes from then on. Under load it can arrive before the settled frame's
+  // capture time plus the relay's latency, so the roll window ends before it.
+  double t_first_hover = t_settled;
+  for (const auto& [t, c] : rig.relay.commands)
+    if (t > uint64_t((t_move0 + 0.75) * 1e6) && c.mode != msg::CommandMode::Move) {
+      t_first_hover = std::min(t_settled, double(t) / 1e6);
+      break;
+    }
   // The emulator rolled right by about the commanded fraction of euler_angle_max (12 deg).
   const std::string truth = test::read_text(rig.dir + "/truth.csv");
   double truth_max = -1, truth_min = 1;
@@ -339,7 +348,7 @@ TEST_CASE("follower on replayed frames rolls after the leader then hovers on los
       // Within the move window (emulator time, 0.3 s for the attitude to respond), up to
       // the loss: the hover then brakes with a roll to the left, as the real drone does.
       const double t = std::stod(c.at(0)) + double(rig.sim_start_us) / 1e6;
-      if (t < t_move0 + 0.75 + 0.3 || t > t_settled) continue;
+      if (t < t_move0 + 0.75 + 0.3 || t > t_first_hover - 0.1) continue;
       const double roll = std::stod(c.at(8));
       truth_max = std::max(truth_max, roll);
       truth_min = std::min(truth_min, roll);

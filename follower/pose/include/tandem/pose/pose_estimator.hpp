@@ -120,11 +120,30 @@ class PoseEstimator {
   const PoseEstimatorConfig& config() const { return config_; }
 
  private:
-  void evaluate(const std::array<Eigen::Vector2d, 3>& normalised, const PoseInput& input,
-                const std::array<int, 3>& marker_of, bool sorted, bool track,
-                const Eigen::Vector3d& up_cam, bool up_is_gravity, PoseEstimate& est) const;
-  void select(const PoseInput& input, const std::function<bool(const PoseCandidate&)>& considered,
-              PoseEstimate& est) const;
+  struct Frame;  // what every correspondence of one frame shares (pose_estimator.cpp)
+  // One correspondence to solve: the observation used as left, middle, right ball.
+  struct Correspondence {
+    std::array<int, 3> marker_of{};
+    bool sorted = false;  // the sort by image y
+    bool track = false;   // may continue the previous pose's root (use_tracking)
+  };
+  using Considered = std::function<bool(const PoseCandidate&)>;
+
+  // Steps of estimate().
+  bool sort_trusted(const PoseCandidate& c) const;
+  std::array<int, 3> marker_of_ranks(const std::array<int, 3>& rank_marker) const;
+  bool predicted_correspondence(const PoseInput& input, std::array<int, 3>& pick) const;
+  void choose_beyond_sort(const Frame& frame, const std::array<int, 3>& by_y,
+                          PoseEstimate& est) const;
+  void select(const PoseInput& input, const Considered& considered, PoseEstimate& est) const;
+  // Steps of evaluate(): one correspondence's P3P solutions become candidates.
+  void evaluate(const Frame& frame, const Correspondence& corr, PoseEstimate& est) const;
+  int solve(const Frame& frame, const Correspondence& corr, P3PSolutions& sols,
+            PoseEstimate& est) const;
+  void correct_bias(const Frame& frame, const P3PSolution& sol,
+                    std::array<Eigen::Vector2d, 3>& used, PoseCandidate& c) const;
+  void check(const Frame& frame, const std::array<Eigen::Vector2d, 3>& used,
+             PoseCandidate& c) const;
 
   camera::CameraModel camera_;
   geometry::MarkerPattern pattern_;

@@ -8,6 +8,10 @@ cmake_minimum_required(VERSION 3.25)
 project(tandem VERSION 0.1.0 LANGUAGES C CXX)
 
 include(cmake/TandemTarget.cmake)
+include(cmake/TandemHeaderCheck.cmake)
+# Every public header of every library compiles on its own, on this target (runs at the
+# end of this file, whichever branch below returns).
+cmake_language(DEFER CALL tandem_check_all_headers)
 
 add_subdirectory(common)
 

@@ -23,17 +23,3 @@ tandem_warnings(tandem_leader_core)
 # Flash is the budget on the AVR (cmake/TandemTarget.cmake; measured with avr-size:
 # shared prologues -6 %, the inlining limit -2 %, the rest about -1 %).
 tandem_avr_size_options(tandem_leader_core)
-
-# Every public header compiles on its own, on every target.
-file(GLOB leader_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/tandem/leader/*.hpp)
-set(header_check_sources)
-foreach(h ${leader_headers})
-  get_filename_component(name ${h} NAME_WE)
-  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
-  file(CONFIGURE OUTPUT ${src} CONTENT "#include \"tandem/leader/${name}.hpp\"\n#include \"tandem/leader/${name}.hpp\"\n")
-  list(APPEND header_check_sources ${src})
-endforeach()
-add_library(tandem_leader_header_check OBJECT ${header_check_sources})
-target_link_libraries(tandem_leader_header_check PRIVATE tandem_leader_core)
-tandem_freestanding(tandem_leader_header_check)
-tandem_warnings(tandem_leader_header_check)

@@ -1,6 +1,7 @@
 // A latency in the loop: items pushed at a time come out `delay_us` later, in order.
 #pragma once
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include <deque>

@@ -2,6 +2,7 @@
 // 200 ms, one overflow bin): constant memory and no allocation per frame.
 #pragma once
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include <vector>

@@ -81,8 +81,12 @@ function(tandem_avr_simavr_tag tgt)
 endfunction()
 
 # Benchmarks: built and run by `make bench` (target `bench`), never by `make test`.
-# Name them bench_<area>; scripts/run-benchmarks runs every bench_* it finds.
+# They live under tests/, beside their component's tests (tests/<component>/bench_*.cpp),
+# are named bench_<area> (scripts/run-benchmarks runs every bench_* it finds) and measure
+# with the shared helpers of tandem_test_support (tandem/test/bench.hpp).
 function(tandem_add_bench tgt)
   set_target_properties(${tgt} PROPERTIES EXCLUDE_FROM_ALL ON)
+  target_link_libraries(${tgt} PRIVATE tandem_test_support)
+  tandem_hosted(${tgt})
   add_dependencies(bench ${tgt})
 endfunction()

@@ -45,6 +45,7 @@ add_subdirectory(sim)
 if(TANDEM_CROSS)
   add_subdirectory(cross)
   add_subdirectory(firmware)
+  add_subdirectory(fil)
 endif()
 
 # One style everywhere: every C/C++ source is clang-formatted with .clang-format.

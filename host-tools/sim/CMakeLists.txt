@@ -17,16 +17,3 @@ target_link_libraries(tandem_sim
          tandem_leader_fil tandem_proxy_core tandem_drone_sim
   PRIVATE tandem_leader_core yaml-cpp nlohmann_json::nlohmann_json)
 tandem_hosted(tandem_sim)
-
-if(TANDEM_CROSS)
-  # Real-time factor of the whole loop and its breakdown (needs the leader ELF).
-  add_executable(bench_sim bench/bench_sim.cpp)
-  target_link_libraries(bench_sim PRIVATE tandem_sim)
-  target_compile_definitions(bench_sim PRIVATE
-    TANDEM_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/host-tools/sim/scenarios"
-    TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    TANDEM_LEADER_ELF="${TANDEM_SUB_AVR}/leader.elf")
-  tandem_hosted(bench_sim)
-  tandem_add_bench(bench_sim)
-  add_dependencies(bench_sim sub-avr)
-endif()

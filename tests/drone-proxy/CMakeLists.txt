@@ -7,7 +7,7 @@ tandem_catch_tests(drone_proxy_tests "host:drone-proxy:")
 # End to end with real processes (emulator + proxy binary + pty). The same test runs the
 # armel binary under qemu-arm -cpu arm926 (label arm).
 add_executable(drone_proxy_e2e_tests end_to_end_test.cpp)
-target_link_libraries(drone_proxy_e2e_tests PRIVATE tandem_common Catch2::Catch2WithMain util)
+target_link_libraries(drone_proxy_e2e_tests PRIVATE tandem_common tandem_test_support Catch2::Catch2WithMain util)
 target_compile_definitions(drone_proxy_e2e_tests PRIVATE
   TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>" TANDEM_CLI_BIN="$<TARGET_FILE:tandem>")
 add_dependencies(drone_proxy_e2e_tests drone-proxy tandem)
@@ -36,5 +36,4 @@ target_link_libraries(bench_proxy PRIVATE tandem_proxy_core util)
 target_compile_definitions(bench_proxy PRIVATE TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>"
   TANDEM_FIXTURE="${PROJECT_SOURCE_DIR}/tests/fixtures/ardrone2-navdata-full.bin")
 add_dependencies(bench_proxy drone-proxy)
-tandem_hosted(bench_proxy)
 tandem_add_bench(bench_proxy)

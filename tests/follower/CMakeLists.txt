@@ -24,5 +24,4 @@ tandem_catch_tests(follower_alloc_tests "host:follower:")
 # bench_follower (make bench): time and callgrind instructions per frame of the whole path.
 add_executable(bench_follower bench_follower.cpp)
 target_link_libraries(bench_follower PRIVATE tandem_follower_pipeline tandem_render)
-tandem_hosted(bench_follower)
 tandem_add_bench(bench_follower)

@@ -16,24 +16,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "tandem/follower/follower.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
+#include "tandem/test/bench.hpp"
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
 #define TANDEM_HAVE_CALLGRIND 1
 #endif
 
 using namespace tandem;
-using Clock = std::chrono::steady_clock;
+using Clock = test::BenchClock;
+using test::evict;
+using test::quantiles;
+using test::Quantiles;
 
 namespace {
 
@@ -46,16 +46,6 @@ vision::ImageView view(const std::vector<uint8_t>& f) {
 
 uint64_t capture_us(int i) {
   return 1000000 + uint64_t(i) * 16667;
-}
-
-void evict(const std::vector<uint8_t>& frame) {
-#if defined(__x86_64__) || defined(__i386__)
-  for (size_t i = 0; i < frame.size(); i += 64)
-    _mm_clflush(frame.data() + i);
-  _mm_mfence();
-#else
-  (void)frame;
-#endif
 }
 
 // The two ways of processing a frame; run(i, frame) returns whether it gave a pose.
@@ -89,21 +79,6 @@ struct BaselinePath {
   }
 };
 
-struct Quantiles {
-  double median = 0, p99 = 0, mean = 0, max = 0;
-};
-Quantiles quantiles(std::vector<double> v) {
-  Quantiles q;
-  if (v.empty()) return q;
-  std::sort(v.begin(), v.end());
-  q.median = v[v.size() / 2];
-  q.p99 = v[std::min(v.size() - 1, size_t(0.99 * double(v.size())))];
-  q.max = v.back();
-  for (double x : v)
-    q.mean += x / double(v.size());
-  return q;
-}
-
 template <class Path>
 int run_child(const std::vector<std::vector<uint8_t>>& frames) {
   Path path;
@@ -125,11 +100,7 @@ int run_child(const std::vector<std::vector<uint8_t>>& frames) {
 // Child: the frames from FILE through one path, counters dumped after every frame.
 int callgrind_child(const std::string& mode, const std::string& file) {
 #ifdef TANDEM_HAVE_CALLGRIND
-  std::ifstream in(file, std::ios::binary);
-  std::vector<std::vector<uint8_t>> frames;
-  std::vector<uint8_t> f(size_t(kW) * kH);
-  while (in.read(reinterpret_cast<char*>(f.data()), std::streamsize(f.size())))
-    frames.push_back(f);
+  const std::vector<std::vector<uint8_t>> frames = test::read_frames(file, size_t(kW) * kH);
   const int ok =
       mode == "follower" ? run_child<FollowerPath>(frames) : run_child<BaselinePath>(frames);
   std::printf("%d\n", ok);
@@ -139,35 +110,6 @@ int callgrind_child(const std::string& mode, const std::string& file) {
   (void)file;
   return 2;
 #endif
-}
-
-// Instructions per frame (callgrind's totals of each dump), or empty without valgrind.
-std::vector<double> callgrind_run(const std::string& mode, const std::string& frames_file) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("tandem_bench_follower_" + mode);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string cmd =
-      "valgrind --tool=callgrind --collect-atstart=no --dump-instr=no --callgrind-out-file=" +
-      (dir / "cg.out").string() + " " + fs::read_symlink("/proc/self/exe").string() +
-      " --callgrind-child " + mode + " " + frames_file + " > /dev/null 2> " +
-      (dir / "log").string();
-  std::vector<double> per_frame;
-  if (std::system(cmd.c_str()) == 0) {
-    for (const auto& e : fs::directory_iterator(dir)) {
-      if (e.path().filename().string().rfind("cg.out.", 0) != 0) continue;
-      std::ifstream in(e.path());
-      std::string line;
-      while (std::getline(in, line)) {
-        if (line.rfind("summary:", 0) == 0 || line.rfind("totals:", 0) == 0) {
-          per_frame.push_back(std::atof(line.c_str() + line.find(':') + 1));
-          break;
-        }
-      }
-    }
-  }
-  fs::remove_all(dir);
-  return per_frame;
 }
 
 // Per frame the fastest of three runs, each from a copy of the state before the frame (the
@@ -186,7 +128,7 @@ std::vector<double> time_path(const std::vector<std::vector<uint8_t>>& frames, i
       evict(frames[i]);
       const auto t0 = Clock::now();
       pose = trial.run(int(i), frames[i]);
-      best = std::min(best, std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+      best = std::min(best, test::elapsed_us(t0));
       if (r == 2) path = std::move(trial);
     }
     *ok += pose;
@@ -230,14 +172,9 @@ int main(int argc, char** argv) {
   if (callgrind) {
     const std::string file =
         (std::filesystem::temp_directory_path() / "tandem_bench_follower_frames.raw").string();
-    {
-      std::ofstream out(file, std::ios::binary);
-      for (int i = 0; i < kCallgrindFrames; ++i)
-        out.write(reinterpret_cast<const char*>(frames[size_t(i)].data()),
-                  std::streamsize(frames[size_t(i)].size()));
-    }
-    ins_f = callgrind_run("follower", file);
-    ins_b = callgrind_run("baseline", file);
+    test::write_frames(file, frames, kCallgrindFrames);
+    ins_f = test::callgrind_per_frame("bench_follower", "follower", file);
+    ins_b = test::callgrind_per_frame("bench_follower", "baseline", file);
     std::filesystem::remove(file);
   }
   const Quantiles qf = quantiles(ins_f), qb = quantiles(ins_b);

@@ -11,5 +11,4 @@ tandem_catch_tests(pose_accuracy_tests "host:pose-accuracy:")
 # bench_pose_accuracy (make bench): the same on 10 000 frames, with timings.
 add_executable(bench_pose_accuracy bench_pose_accuracy.cpp)
 target_link_libraries(bench_pose_accuracy PRIVATE tandem_follower_pipeline tandem_render)
-tandem_hosted(bench_pose_accuracy)
 tandem_add_bench(bench_pose_accuracy)

@@ -9,15 +9,14 @@
 #include <string>
 
 #include "hover_accuracy.hpp"
+#include "tandem/test/bench.hpp"
 
 using namespace tandem;
 using namespace tandem::pose_accuracy;
 
 namespace {
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
+double quantile(const std::vector<double>& v, double q) {
+  return test::quantile(v, q, 0);
 }
 }  // namespace
 

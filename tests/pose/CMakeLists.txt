@@ -17,8 +17,7 @@ tandem_catch_tests(pose_cli_tests "host:pose:")
 # The P3P benchmark (make bench). OpenCV is an optional baseline only: found quietly,
 # linked into this program alone, never into a follower library.
 add_executable(bench_p3p bench_p3p.cpp)
-target_link_libraries(bench_p3p PRIVATE tandem_pose tandem_test_support)
-tandem_hosted(bench_p3p)
+target_link_libraries(bench_p3p PRIVATE tandem_pose)
 tandem_add_bench(bench_p3p)
 find_package(OpenCV QUIET COMPONENTS core calib3d)
 if(OpenCV_FOUND)

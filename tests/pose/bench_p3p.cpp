@@ -19,6 +19,7 @@
 #include "tandem/pose/polynomial_roots.hpp"
 #include "tandem/pose/pose_estimator.hpp"
 #include "tandem/pose/synthetic_scenes.hpp"
+#include "tandem/test/bench.hpp"
 
 #if defined(__x86_64__)
 #include <x86intrin.h>
@@ -31,6 +32,7 @@
 
 using namespace tandem;
 using namespace tandem::pose;
+using tandem::test::quantile;
 
 namespace {
 
@@ -64,12 +66,6 @@ struct Stats {
   std::vector<double> error;     // best solution's |R - R*|_F + |t - t*| / (1 + |t*|)
   double mean_ns = 0;            // batch throughput, no timer per solve
 };
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
-}
 
 double best_error(const P3PSolutions& s, int n, const Problem& p) {
   double best = 1e300;

@@ -21,3 +21,16 @@ target_compile_definitions(sim_cli_tests PRIVATE TANDEM_BIN="$<TARGET_FILE:tande
 add_dependencies(sim_cli_tests tandem)
 tandem_hosted(sim_cli_tests)
 tandem_catch_tests(sim_cli_tests "host:sim-cli:")
+
+if(TANDEM_CROSS)
+  # bench_sim (make bench): real-time factor of the whole loop and its breakdown (needs
+  # the leader ELF).
+  add_executable(bench_sim bench_sim.cpp)
+  target_link_libraries(bench_sim PRIVATE tandem_sim)
+  target_compile_definitions(bench_sim PRIVATE
+    TANDEM_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/host-tools/sim/scenarios"
+    TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TANDEM_LEADER_ELF="${TANDEM_SUB_AVR}/leader.elf")
+  tandem_add_bench(bench_sim)
+  add_dependencies(bench_sim sub-avr)
+endif()

@@ -1,6 +1,9 @@
-# Test support shared by the tests and benchmarks, never linked into a product: synthetic
-# operating-range scenes (tandem/pose/synthetic_scenes.hpp); the subprocess helpers
-# (cli_run.hpp, process.hpp) are included by path.
+# Test support shared by the tests and benchmarks, never linked into a product (one copy
+# of each helper; docs/architecture.md): synthetic operating-range scenes
+# (tandem/pose/synthetic_scenes.hpp), the benches' measurement helpers
+# (tandem/test/bench.hpp, linked by tandem_add_bench), the pty pair of the real-process
+# tests (tandem/test/pty.hpp). The subprocess helpers (cli_run.hpp, process.hpp) are
+# included by path.
 add_library(tandem_test_support INTERFACE)
 target_include_directories(tandem_test_support INTERFACE include)
 target_link_libraries(tandem_test_support INTERFACE tandem_camera tandem_geometry)

@@ -28,13 +28,11 @@ if(OpenCV_FOUND)
   target_link_libraries(bench_vision PRIVATE ${OpenCV_LIBS})
   target_compile_definitions(bench_vision PRIVATE TANDEM_HAVE_OPENCV=1)
 endif()
-tandem_hosted(bench_vision)
 tandem_add_bench(bench_vision)
 
 # bench_vision_grid (make bench): the built-in colour model across the scenario grid.
 add_executable(bench_vision_grid bench_vision_grid.cpp)
 target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render)
-tandem_hosted(bench_vision_grid)
 tandem_add_bench(bench_vision_grid)
 
 # A fixed-seed sample of the scenario grid (bench_vision_grid: more frames per cell).

@@ -17,18 +17,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "scoring.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
+#include "tandem/test/bench.hpp"
 #include "tandem/vision/detector.hpp"
-
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
 
 #if __has_include(<valgrind/callgrind.h>)
 #include <valgrind/callgrind.h>
@@ -41,7 +37,11 @@
 #endif
 
 using namespace tandem;
-using Clock = std::chrono::steady_clock;
+using Clock = test::BenchClock;
+using test::best_of_3_us;
+using test::cold_us;
+using test::quantiles;
+using test::Quantiles;
 using vision_scoring::ErrorStats;
 
 namespace {
@@ -50,51 +50,6 @@ constexpr int kW = 640, kH = 480;
 
 vision::ImageView bayer_view(const std::vector<uint8_t>& f) {
   return {f.data(), kW, kH, kW, vision::PixelFormat::BayerRggb};
-}
-
-struct Quantiles {
-  double median = 0, p99 = 0, mean = 0;
-};
-Quantiles quantiles(std::vector<double> v) {
-  Quantiles q;
-  if (v.empty()) return q;
-  std::sort(v.begin(), v.end());
-  q.median = v[v.size() / 2];
-  q.p99 = v[std::min(v.size() - 1, size_t(0.99 * double(v.size())))];
-  for (double x : v)
-    q.mean += x / double(v.size());
-  return q;
-}
-
-// Evicts the frame from every cache level, as when a camera's DMA has just written it;
-// the detector's own tables stay warm, as in a running loop.
-void evict(const std::vector<uint8_t>& frame) {
-#if defined(__x86_64__) || defined(__i386__)
-  for (size_t i = 0; i < frame.size(); i += 64)
-    _mm_clflush(frame.data() + i);
-  _mm_mfence();
-#else
-  (void)frame;
-#endif
-}
-
-template <class F>
-double cold_us(const std::vector<uint8_t>& frame, F f) {
-  evict(frame);
-  const auto t0 = Clock::now();
-  f();
-  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-}
-
-template <class F>
-double best_of_3_us(F f) {
-  double best = 1e30;
-  for (int r = 0; r < 3; ++r) {
-    const auto t0 = Clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-  }
-  return best;
 }
 
 #ifdef TANDEM_HAVE_OPENCV
@@ -155,11 +110,7 @@ struct OpenCvPipeline {
 // the call, dump the counters after every frame.
 int callgrind_child(const std::string& mode, const std::string& file) {
 #ifdef TANDEM_HAVE_CALLGRIND
-  std::ifstream in(file, std::ios::binary);
-  std::vector<std::vector<uint8_t>> frames;
-  std::vector<uint8_t> f(size_t(kW) * kH);
-  while (in.read(reinterpret_cast<char*>(f.data()), std::streamsize(f.size())))
-    frames.push_back(f);
+  const std::vector<std::vector<uint8_t>> frames = test::read_frames(file, size_t(kW) * kH);
   vision::Detector det(kW, kH, vision::ColorLut::from_model(vision::ColorModel{}));
   vision::Detection prev = det.detect(bayer_view(frames[0]));
   int found = 0;
@@ -180,53 +131,6 @@ int callgrind_child(const std::string& mode, const std::string& file) {
   (void)file;
   return 2;
 #endif
-}
-
-struct InstrStats {
-  bool ok = false;
-  double mean = 0, max = 0;
-  int frames = 0;
-};
-
-InstrStats callgrind_run(const std::string& mode, const std::string& frames_file) {
-  InstrStats s;
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("tandem_bench_callgrind_" + mode);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string cmd =
-      "valgrind --tool=callgrind --collect-atstart=no --dump-instr=no "
-      "--callgrind-out-file=" +
-      (dir / "cg.out").string() + " " + fs::read_symlink("/proc/self/exe").string() +
-      " --callgrind-child " + mode + " " + frames_file + " > /dev/null 2> " +
-      (dir / "log").string();
-  if (std::system(cmd.c_str()) != 0) return s;
-  std::vector<double> per_frame;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("cg.out.", 0) != 0) continue;  // one file per CALLGRIND_DUMP_STATS
-    std::ifstream in(e.path());
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.rfind("summary:", 0) == 0 || line.rfind("totals:", 0) == 0) {
-        per_frame.push_back(std::atof(line.c_str() + line.find(':') + 1));
-        break;
-      }
-    }
-  }
-  fs::remove_all(dir);
-  if (per_frame.empty()) return s;
-  s.ok = true;
-  s.frames = int(per_frame.size());
-  for (double v : per_frame) {
-    s.mean += v / double(per_frame.size());
-    s.max = std::max(s.max, v);
-  }
-  return s;
-}
-
-bool have_valgrind() {
-  return std::system("valgrind --version > /dev/null 2>&1") == 0;
 }
 
 }  // namespace
@@ -424,19 +328,16 @@ int main(int argc, char** argv) {
   std::printf("\n4. Instructions per frame (callgrind, %zu frames of the 1.8 m sequence)\n",
               callgrind_frames.size() - 1);
 #ifdef TANDEM_HAVE_CALLGRIND
-  if (callgrind && have_valgrind()) {
+  if (callgrind && test::have_valgrind()) {
     const std::string file =
         (std::filesystem::temp_directory_path() / "tandem_bench_frames.raw").string();
-    {
-      std::ofstream out(file, std::ios::binary);
-      for (const auto& f : callgrind_frames)
-        out.write(reinterpret_cast<const char*>(f.data()), std::streamsize(f.size()));
-    }
+    test::write_frames(file, callgrind_frames, callgrind_frames.size());
     for (const char* mode : {"full", "track"}) {
-      const InstrStats s = callgrind_run(mode, file);
-      if (s.ok) {
-        std::printf("   %-5s: mean %.0f, max %.0f instructions per frame (%d frames)\n", mode,
-                    s.mean, s.max, s.frames);
+      const std::vector<double> per_frame = test::callgrind_per_frame("bench_vision", mode, file);
+      const Quantiles s = quantiles(per_frame);
+      if (!per_frame.empty()) {
+        std::printf("   %-5s: mean %.0f, max %.0f instructions per frame (%zu frames)\n", mode,
+                    s.mean, s.max, per_frame.size());
       } else {
         std::printf("   %-5s: callgrind run failed\n", mode);
       }

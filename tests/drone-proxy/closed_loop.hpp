@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,20 @@ inline msg::Command command(msg::CommandMode mode, double roll = 0, double pitch
   c.gaz = CmdFraction::from_double(gaz);
   c.yaw_rate = CmdFraction::from_double(yaw);
   return c;
+}
+
+// A loop whose drone flies: flat trim on the ground (1 s), then take-off (4 s). Throws
+// if the drone is not flying by then.
+inline ClosedLoop flying_loop(const proxy::ProxyConfig& pc = {}) {
+  ClosedLoop loop(pc);
+  const auto trim = command(msg::CommandMode::FlatTrim);
+  loop.run(1.0, &trim);
+  const auto up = command(msg::CommandMode::TakeOff);
+  loop.run(4.0, &up);
+  if (loop.drone().model().truth().phase != sim::FlightPhase::Flying) {
+    throw std::runtime_error("flying_loop: the drone is not flying 4 s after take-off");
+  }
+  return loop;
 }
 
 }  // namespace tandem::test

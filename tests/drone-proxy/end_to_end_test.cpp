@@ -15,6 +15,7 @@
 
 #include "../support/process.hpp"
 #include "tandem/link.hpp"
+#include "tandem/test/pty.hpp"
 
 using namespace tandem;
 using test::Process;
@@ -23,31 +24,10 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 std::vector<std::string> proxy_command() {
-  const char* env = std::getenv("TANDEM_PROXY_CMD");
-  std::vector<std::string> cmd;
-  std::istringstream in(env && *env ? env : TANDEM_PROXY_BIN);
-  std::string w;
-  while (in >> w)
-    cmd.push_back(w);
-  return cmd;
+  return test::command_words("TANDEM_PROXY_CMD", TANDEM_PROXY_BIN);
 }
 
-struct Pty {
-  int master = -1, slave = -1;
-  std::string slave_path;
-  Pty() {
-    char name[128];
-    termios t{};
-    cfmakeraw(&t);
-    REQUIRE(::openpty(&master, &slave, name, &t, nullptr) == 0);
-    slave_path = name;
-    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  }
-  ~Pty() {
-    ::close(master);
-    ::close(slave);
-  }
-};
+using test::Pty;
 
 // The controller side of the serial link.
 struct Controller {
@@ -135,7 +115,7 @@ struct Rig {
     auto cmd = proxy_command();
     for (const char* a : {"--serial"})
       cmd.push_back(a);
-    cmd.push_back(pty.slave_path);
+    cmd.push_back(pty.path);
     for (const std::string& a :
          {std::string("--drone"), std::string("127.0.0.1"), std::string("--navdata-port"), nav_port,
           std::string("--at-port"), at_port, std::string("--verbose")})

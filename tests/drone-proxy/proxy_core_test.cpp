@@ -13,6 +13,7 @@ using namespace tandem;
 using msg::CommandMode;
 using test::ClosedLoop;
 using test::command;
+using test::flying_loop;
 namespace st = ardrone::state;
 
 namespace {
@@ -27,15 +28,6 @@ std::vector<ardrone::AtCommand> parse_all(const std::vector<test::TimedAt>& at, 
   return out;
 }
 
-ClosedLoop flying_loop(const proxy::ProxyConfig& pc = {}) {
-  ClosedLoop loop(pc);
-  const auto trim = command(CommandMode::FlatTrim);
-  loop.run(1.0, &trim);
-  const auto up = command(CommandMode::TakeOff);
-  loop.run(4.0, &up);
-  REQUIRE(loop.drone().model().truth().phase == sim::FlightPhase::Flying);
-  return loop;
-}
 }  // namespace
 
 TEST_CASE("handshake: wake-up, navdata_demo, ACK, CTRL, options, then demo NavState", "[proxy]") {

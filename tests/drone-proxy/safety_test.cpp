@@ -14,20 +14,11 @@ using msg::FailsafeCause;
 using msg::FailsafeLevel;
 using test::ClosedLoop;
 using test::command;
+using test::flying_loop;
 namespace st = ardrone::state;
 
 namespace {
 constexpr uint32_t kRefLand = 290717696, kRefTakeOff = 290718208;
-
-ClosedLoop flying_loop() {
-  ClosedLoop loop;
-  const auto trim = command(CommandMode::FlatTrim);
-  loop.run(1.0, &trim);
-  const auto up = command(CommandMode::TakeOff);
-  loop.run(4.0, &up);
-  REQUIRE(loop.drone().model().truth().phase == sim::FlightPhase::Flying);
-  return loop;
-}
 
 // Runs `seconds` sending `c`, and returns whether the drone left the ground at any time.
 bool ever_airborne(ClosedLoop& loop, double seconds, const msg::Command& c) {

@@ -20,6 +20,7 @@
 #include "tandem/link.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scene.hpp"
+#include "tandem/test/pty.hpp"
 
 using namespace tandem;
 using test::Process;
@@ -34,18 +35,8 @@ constexpr int kSettleFrames = 12;  // 0.6 s still, 0.45 m to the right
 constexpr int kLossFrames = 170;   // 8.5 s without the balls
 constexpr double kLeaderSpeed_m_s = 0.3;
 
-std::vector<std::string> split_words(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  std::string w;
-  while (in >> w)
-    v.push_back(w);
-  return v;
-}
-
 std::vector<std::string> follower_command() {
-  const char* env = std::getenv("TANDEM_FOLLOWER_CMD");
-  return split_words(env && *env ? env : TANDEM_FOLLOWER_BIN);
+  return test::command_words("TANDEM_FOLLOWER_CMD", TANDEM_FOLLOWER_BIN);
 }
 
 uint64_t steady_us(Clock::time_point t) {
@@ -53,25 +44,7 @@ uint64_t steady_us(Clock::time_point t) {
       std::chrono::duration_cast<std::chrono::microseconds>(t.time_since_epoch()).count());
 }
 
-struct Pty {
-  int master = -1, slave = -1;
-  std::string path;
-  Pty() {
-    char name[128];
-    termios t{};
-    cfmakeraw(&t);
-    REQUIRE(::openpty(&master, &slave, name, &t, nullptr) == 0);
-    path = name;
-    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-    // Children must not inherit the ends: closing the master must hang the line up.
-    ::fcntl(master, F_SETFD, FD_CLOEXEC);
-    ::fcntl(slave, F_SETFD, FD_CLOEXEC);
-  }
-  ~Pty() {
-    if (master >= 0) ::close(master);
-    ::close(slave);
-  }
-};
+using test::Pty;
 
 // Relays bytes between the follower's pty and the proxy's, decoding both directions.
 struct Relay {

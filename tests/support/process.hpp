@@ -174,4 +174,16 @@ inline int run_command(const std::vector<std::string>& argv, std::string* out,
   return status;
 }
 
+// The words of the command in environment variable `env` (e.g. "qemu-arm -cpu arm926
+// BIN" for the arm: runs), else `fallback` (the native build).
+inline std::vector<std::string> command_words(const char* env, const std::string& fallback) {
+  const char* value = std::getenv(env);
+  std::istringstream in(value && *value ? value : fallback);
+  std::vector<std::string> words;
+  std::string w;
+  while (in >> w)
+    words.push_back(w);
+  return words;
+}
+
 }  // namespace tandem::test

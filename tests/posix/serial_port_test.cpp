@@ -10,11 +10,11 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "../support/pty.hpp"
+#include "tandem/test/pty.hpp"
 
 using namespace tandem;
 
-using Pty = test::PtyPair;
+using Pty = test::Pty;
 
 TEST_CASE("one baud table: the rates termios sets, named in the message", "[posix]") {
   for (uint32_t b : {9600u, 19200u, 38400u, 57600u, 115200u, 230400u, 460800u, 921600u})

@@ -1,7 +1,7 @@
 # tandem send / monitor / param's port options on plain ptys and socat pty pairs (the one
 # serial layer, tandem_posix: termios needs no modem lines, so no shim or preload).
 add_executable(serial_tools_tests serial_tools_test.cpp uart_text_test.cpp)
-target_link_libraries(serial_tools_tests PRIVATE tandem_serial_tools Catch2::Catch2WithMain util)
+target_link_libraries(serial_tools_tests PRIVATE tandem_serial_tools tandem_test_support Catch2::Catch2WithMain util)
 target_compile_definitions(serial_tools_tests PRIVATE TANDEM_CLI_BIN="$<TARGET_FILE:tandem>")
 add_dependencies(serial_tools_tests tandem)
 tandem_hosted(serial_tools_tests)

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "../support/process.hpp"
-#include "../support/pty.hpp"
+#include "tandem/test/pty.hpp"
 #include "tandem/link.hpp"
 #include "tandem/serial/message_text.hpp"
 
 using namespace tandem;
 
-using Pty = test::PtyPair;
+using Pty = test::Pty;
 
 TEST_CASE("Command construction and message text", "[serial-tools]") {
   using M = msg::CommandMode;

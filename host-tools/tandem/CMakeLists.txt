@@ -19,6 +19,7 @@ add_executable(tandem
   verb_pose.cpp
   verb_bench.cpp
   verb_sim.cpp
+  verb_sitl.cpp
   frame_inputs.cpp
   vision_options.cpp
   detection_json.cpp
@@ -31,17 +32,26 @@ add_executable(tandem
 target_link_libraries(tandem PRIVATE CLI11::CLI11 tandem_protocol_tools tandem_avrsim
   tandem_drone_sim tandem_navdump tandem_serial_tools tandem_deploy tandem_follower_deploy
   tandem_proxy_core tandem_flash tandem_leader_tools tandem_render tandem_imageio tandem_vision
-  tandem_pose tandem_follower_pipeline tandem_annotate tandem_sim
+  tandem_pose tandem_follower_pipeline tandem_annotate tandem_sim tandem_sitl
   nlohmann_json::nlohmann_json)
 tandem_hosted(tandem)
-# Where `tandem sim` finds scenarios, the follower config and the leader ELF by default.
+# Where `tandem sim` finds scenarios, the follower config and the leader ELF by default;
+# `tandem sitl` also the armel drone-proxy and the armhf follower.
 if(TANDEM_CROSS)
   set(TANDEM_DEFAULT_LEADER_ELF "${TANDEM_SUB_AVR}/leader.elf")
+  set(TANDEM_DEFAULT_PROXY_ARMEL "${TANDEM_SUB_ARM}/drone-proxy")
+  set(TANDEM_DEFAULT_FOLLOWER_ARMHF "${TANDEM_SUB_ARMHF}/follower")
 else()
   set(TANDEM_DEFAULT_LEADER_ELF "${CMAKE_SOURCE_DIR}/build/avr/bin/leader.elf")
+  set(TANDEM_DEFAULT_PROXY_ARMEL "${CMAKE_SOURCE_DIR}/build/arm/bin/drone-proxy")
+  set(TANDEM_DEFAULT_FOLLOWER_ARMHF "${CMAKE_SOURCE_DIR}/build/host/sub-armhf/bin/follower")
 endif()
 target_compile_definitions(tandem PRIVATE
   TANDEM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   TANDEM_SIM_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/host-tools/sim/scenarios"
   TANDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  TANDEM_DEFAULT_LEADER_ELF="${TANDEM_DEFAULT_LEADER_ELF}")
+  TANDEM_DEFAULT_LEADER_ELF="${TANDEM_DEFAULT_LEADER_ELF}"
+  TANDEM_DEFAULT_PROXY_ARMEL="${TANDEM_DEFAULT_PROXY_ARMEL}"
+  TANDEM_DEFAULT_FOLLOWER_ARMHF="${TANDEM_DEFAULT_FOLLOWER_ARMHF}"
+  TANDEM_DEFAULT_PROXY_NATIVE="$<TARGET_FILE:drone-proxy>"
+  TANDEM_DEFAULT_FOLLOWER="$<TARGET_FILE:follower>")

@@ -28,6 +28,7 @@ constexpr tandem::cli::AddVerb kVerbs[] = {
     tandem::cli::add_calibrate_color,
     tandem::cli::add_pose,
     tandem::cli::add_sim,
+    tandem::cli::add_sitl,
     tandem::cli::add_bench,
 };
 // clang-format on

@@ -12,12 +12,14 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 
 #include "tandem/sim/drone_emulator.hpp"
+#include "tandem/sim/truth_wire.hpp"
 #include "verbs.hpp"
 
 namespace tandem::cli {
@@ -74,6 +76,7 @@ struct Options {
   int drone_version = 2;
   double duration_s = 0;
   bool quiet = false;
+  std::string truth_udp;  // ADDR:PORT of the truth side channel (tandem sitl's scene)
 };
 
 // The emulator behind its two sockets, stepped by the scaled monotonic clock.
@@ -81,6 +84,7 @@ class Server {
  public:
   Server(const Options& o, const in_addr& addr) : o_(o), emu_(config(o)) {
     open_log();
+    open_truth();
     uint16_t nav_port = 0, at_port = 0;
     nav_ = bind_udp(addr, static_cast<uint16_t>(o.navdata_port), &nav_port);
     at_ = bind_udp(addr, static_cast<uint16_t>(o.at_port), &at_port);
@@ -93,6 +97,7 @@ class Server {
   ~Server() {
     ::close(nav_);
     ::close(at_);
+    if (truth_ >= 0) ::close(truth_);
   }
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;
@@ -103,8 +108,10 @@ class Server {
       if (o_.duration_s > 0 && now / o_.speed >= o_.duration_s) break;
       advance(now);
       log_state(now);
+      send_truth(now);
       report_events(now);
-      const double next = std::min(emu_.next_navdata_s(), now + 0.02 * o_.speed);
+      double next = std::min(emu_.next_navdata_s(), now + 0.02 * o_.speed);
+      if (truth_ >= 0) next = std::min(next, next_truth_);
       const int timeout_ms =
           std::max(0, static_cast<int>(std::ceil((next - sim_now()) / o_.speed * 1000)));
       pollfd fds[2] = {{nav_, POLLIN, 0}, {at_, POLLIN, 0}};
@@ -145,6 +152,38 @@ class Server {
     log_ << "t_s,phase,x_m,y_m,altitude_m,vx_m_s,vy_m_s,vz_up_m_s,roll_rad,pitch_rad,yaw_rad,"
             "yaw_rate_rad_s,battery_pct,state_bits\n"
          << std::fixed;
+  }
+
+  // The truth side channel: a connected UDP socket to --truth-udp ADDR:PORT.
+  void open_truth() {
+    if (o_.truth_udp.empty()) return;
+    const size_t colon = o_.truth_udp.rfind(':');
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    char* end = nullptr;
+    const unsigned long port =
+        colon == std::string::npos ? 0 : std::strtoul(o_.truth_udp.c_str() + colon + 1, &end, 10);
+    if (colon == std::string::npos || *end != '\0' || port == 0 || port > 65535 ||
+        ::inet_pton(AF_INET, o_.truth_udp.substr(0, colon).c_str(), &a.sin_addr) != 1)
+      throw Failure("--truth-udp '" + o_.truth_udp + "': expected ADDR:PORT (e.g. 127.0.0.1:7000)",
+                    Exit::Usage);
+    a.sin_port = htons(uint16_t(port));
+    truth_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+    if (truth_ < 0 || ::connect(truth_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
+      throw Failure("--truth-udp " + o_.truth_udp + ": " + std::strerror(errno));
+  }
+
+  // One truth datagram every 5 ms simulated (a lost one is replaced by the next).
+  void send_truth(double now) {
+    if (truth_ < 0 || now < next_truth_) return;
+    sim::TruthSample s;
+    s.t_s = emu_.time_s();
+    s.state = emu_.model().truth();
+    s.sequence = truth_sequence_++;
+    uint8_t buf[sim::kTruthDatagramBytes];
+    sim::encode_truth(s, buf);
+    (void)!::send(truth_, buf, sizeof buf, 0);  // nobody listening yet: ECONNREFUSED, ignored
+    next_truth_ = now + 0.005;
   }
 
   // Runs the emulator up to `t` and sends the navdata it produced to the client.
@@ -222,7 +261,9 @@ class Server {
   const Options& o_;
   sim::DroneEmulator emu_;
   std::ofstream log_;
-  int nav_ = -1, at_ = -1;
+  int nav_ = -1, at_ = -1, truth_ = -1;
+  double next_truth_ = 0;
+  uint32_t truth_sequence_ = 0;
   const Clock::time_point start_ = Clock::now();
   sockaddr_in client_{};
   bool have_client_ = false;
@@ -271,6 +312,9 @@ void add_drone_sim(CLI::App& app, Context&) {
   verb->add_option("--duration", o.duration_s, "Stop after this many wall-clock seconds (0: never)")
       ->capture_default_str();
   verb->add_flag("--quiet", o.quiet, "Only the start and stop lines");
+  verb->add_option("--truth-udp", o.truth_udp,
+                   "Also send the true state every 5 ms as UDP datagrams to ADDR:PORT "
+                   "(tandem/sim/truth_wire.hpp; for tandem sitl)");
   verb->callback([] { run(o); });
 }
 

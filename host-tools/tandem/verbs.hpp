@@ -54,5 +54,6 @@ void add_calibrate_color(CLI::App& app, Context& ctx);
 void add_pose(CLI::App& app, Context& ctx);
 void add_bench(CLI::App& app, Context& ctx);
 void add_sim(CLI::App& app, Context& ctx);
+void add_sitl(CLI::App& app, Context& ctx);
 
 }  // namespace tandem::cli

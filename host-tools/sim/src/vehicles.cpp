@@ -77,6 +77,29 @@ void Gusts::step(double dt) {
     w = a * w + b * normal();
 }
 
+std::vector<msg::ParamSet> leader_mission_params(const Scenario& s) {
+  using leader::ParamId;
+  std::vector<msg::ParamSet> v;
+  auto set = [&](ParamId id, double value) {
+    msg::ParamSet p;
+    p.index = static_cast<uint8_t>(id);
+    p.value = static_cast<int32_t>(std::lround(value));
+    v.push_back(p);
+  };
+  set(ParamId::Shape, static_cast<int>(s.shape));
+  set(ParamId::AltitudeMm, s.leader_altitude_m * 1000);
+  set(ParamId::HoverTimeS, s.leader_hover_time_s);
+  set(ParamId::SpeedMmS, s.leader_speed_m_s * 1000);
+  set(ParamId::SettleTimeMs, s.leader_settle_s * 1000);
+  if (s.leader_cycles > 0) {
+    set(s.shape == LeaderShape::Line     ? ParamId::LineCycles
+        : s.shape == LeaderShape::Circle ? ParamId::CircleRounds
+                                         : ParamId::EightRounds,
+        s.leader_cycles);
+  }
+  return v;
+}
+
 Leader::Leader(const Scenario& s, const std::string& elf, uint64_t seed) : s_(s) {
   if (s.leader_mode == LeaderMode::Fixed) {
     // The pattern origin sits 0.12 m above the leader's centre (MarkerPattern::paper()).
@@ -99,24 +122,8 @@ void Leader::advance(double dt, double wx, double wy) {
   rig_->run(dt);
   if (started_ || t_s_ < 0.5) return;
   // Link up: the mission's parameters, then start (as `tandem param set` + start would).
-  using leader::ParamId;
-  auto set = [&](ParamId id, double v) {
-    msg::ParamSet p;
-    p.index = static_cast<uint8_t>(id);
-    p.value = static_cast<int32_t>(std::lround(v));
+  for (const msg::ParamSet& p : leader_mission_params(s_))
     rig_->send(p);
-  };
-  set(ParamId::Shape, static_cast<int>(s_.shape));
-  set(ParamId::AltitudeMm, s_.leader_altitude_m * 1000);
-  set(ParamId::HoverTimeS, s_.leader_hover_time_s);
-  set(ParamId::SpeedMmS, s_.leader_speed_m_s * 1000);
-  set(ParamId::SettleTimeMs, s_.leader_settle_s * 1000);
-  if (s_.leader_cycles > 0) {
-    set(s_.shape == LeaderShape::Line     ? ParamId::LineCycles
-        : s_.shape == LeaderShape::Circle ? ParamId::CircleRounds
-                                          : ParamId::EightRounds,
-        s_.leader_cycles);
-  }
   rig_->run(0.05);
   rig_->start_mission();
   started_ = true;
@@ -216,17 +223,20 @@ void FollowerPlant::send(const msg::Command& c, uint64_t now_us) {
   proxy_.on_serial_bytes(now_us, buf, n);
 }
 
-TrueState FollowerPlant::truth_world() const {
-  TrueState t = emu_.model().truth();
-  const double c = std::cos(yaw0_rad_), s = std::sin(yaw0_rad_);
+TrueState moved_to_world(TrueState t, const Eigen::Vector3d& origin_m, double yaw0_rad) {
+  const double c = std::cos(yaw0_rad), s = std::sin(yaw0_rad);
   const double x = t.x_m, y = t.y_m, vx = t.vx_m_s, vy = t.vy_m_s;
-  t.x_m = origin_m_.x() + c * x - s * y;
-  t.y_m = origin_m_.y() + s * x + c * y;
-  t.altitude_m += origin_m_.z();
+  t.x_m = origin_m.x() + c * x - s * y;
+  t.y_m = origin_m.y() + s * x + c * y;
+  t.altitude_m += origin_m.z();
   t.vx_m_s = c * vx - s * vy;
   t.vy_m_s = s * vx + c * vy;
-  t.yaw_rad = wrap_pi(t.yaw_rad + yaw0_rad_);
+  t.yaw_rad = wrap_pi(t.yaw_rad + yaw0_rad);
   return t;
+}
+
+TrueState FollowerPlant::truth_world() const {
+  return moved_to_world(emu_.model().truth(), origin_m_, yaw0_rad_);
 }
 
 }  // namespace tandem::sim::detail

@@ -33,6 +33,14 @@ Eigen::Isometry3d world_ned_from_body(const Kinematics& k);
 
 DroneModelConfig model_config(const Scenario& s);
 
+// A model's truth (its own frame: start at the origin, yaw 0) in the simulation's world,
+// for a drone that started at `origin_m` (x, y, altitude) with yaw `yaw0_rad`.
+TrueState moved_to_world(TrueState t, const Eigen::Vector3d& origin_m, double yaw0_rad);
+
+// The leader firmware's mission parameters for a scenario (shape, height, speed, settle
+// time, cycles), as `tandem param set` would send them before MissionControl Start.
+std::vector<msg::ParamSet> leader_mission_params(const Scenario& s);
+
 // Gauss-Markov wind per axis (m/s), stepped with the loop.
 class Gusts {
  public:

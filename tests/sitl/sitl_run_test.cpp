@@ -1,0 +1,170 @@
+// tandem sitl end to end: every shipped program as its own process, in real time (SITL is
+// real time by nature: these tests wait on conditions with deadlines, never on fixed
+// sleeps). Short line missions (the leader's settle time cut to 3 s so the figure starts
+// early); the faults of docs/sitl.md, each checked for its documented outcome; and that
+// no process is left behind on exit, on SIGINT, when a child dies or when the supervisor
+// itself is killed.
+#include <signal.h>
+
+#include <catch2/catch.hpp>
+#include <cerrno>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../support/process.hpp"
+
+using nlohmann::json;
+using tandem::test::Process;
+using tandem::test::read_text;
+using tandem::test::TempDir;
+using tandem::test::wait_until;
+
+namespace {
+
+std::vector<std::string> sitl_command(const std::string& dir, double duration_s,
+                                      const std::vector<std::string>& extra) {
+  std::vector<std::string> v = {
+      TANDEM_CLI_BIN, "sitl", "line",  "--duration",       std::to_string(duration_s),
+      "--out",        dir,    "--set", "leader.settle_s=3"};
+  v.insert(v.end(), extra.begin(), extra.end());
+  return v;
+}
+
+std::vector<pid_t> run_pids(const std::string& dir) {
+  std::istringstream in(read_text(dir + "/pids.txt"));
+  std::vector<pid_t> v;
+  std::string name;
+  pid_t pid;
+  while (in >> name >> pid)
+    v.push_back(pid);
+  return v;
+}
+
+bool all_gone(const std::vector<pid_t>& pids) {
+  for (pid_t p : pids)
+    if (::kill(p, 0) == 0 || errno != ESRCH) return false;
+  return true;
+}
+
+json result(const std::string& dir) {
+  const std::string text = read_text(dir + "/result.json");
+  REQUIRE(!text.empty());
+  return json::parse(text);
+}
+
+uint64_t forged(const json& r) {
+  uint64_t n = 0;
+  for (const char* link : {"leader_link", "follower_link"})
+    for (const char* dir : {"to_controller", "to_proxy"})
+      n += r[link][dir]["frames_forged"].get<uint64_t>();
+  return n;
+}
+
+// Runs tandem sitl to its end; returns result.json.
+json fly(const std::string& dir, double duration_s, const std::vector<std::string>& extra) {
+  Process p(sitl_command(dir, duration_s, extra), dir + "-sitl.log");
+  const bool exited = p.wait_exit(duration_s + 60);
+  CAPTURE(p.log());
+  REQUIRE(exited);
+  CHECK(p.status() == 0);
+  CHECK(all_gone(run_pids(dir)));
+  return result(dir);
+}
+
+std::string faults_csv(const std::string& dir) {
+  return read_text(dir + "/faults.csv");
+}
+
+}  // namespace
+
+TEST_CASE(
+    "sitl line mission: leader firmware and proxies under emulation with the follower in real time",
+    "[sitl]") {
+  TempDir tmp("sitl-line");
+  const std::string dir = tmp.path + "/run";
+  const json r = fly(dir, 24, {});
+  CAPTURE(r.dump(2));
+  CHECK(r["leader_firmware"]["started"] == true);
+  CHECK(r["followed"] == true);
+  CHECK(r["frames"]["in_window"].get<int>() > 300);
+  CHECK(r["frames"]["pose_in_window_pct"].get<double>() > 95);
+  CHECK(r["follower_link"]["navstate_hz"].get<double>() > 12);  // demo navdata: 15 Hz
+  CHECK(r["leader_link"]["navstate_hz"].get<double>() > 12);
+  CHECK(r["leader_link"]["command_hz"].get<double>() > 20);
+  CHECK(r["paper"]["axes"][1]["rmse_cm"].get<double>() < 30);
+  CHECK(forged(r) == 0);
+  for (const auto& p : r["processes"])
+    if (p.contains("starts")) CHECK(p["starts"] == 1);
+  for (const char* f : {"/scene.csv", "/follower.csv", "/leader-sim.log", "/follower-proxy.log",
+                        "/leader-truth.csv"})
+    CHECK(!read_text(dir + f).empty());
+}
+
+TEST_CASE("sitl stops every process on SIGINT or a child's death or its own death", "[sitl]") {
+  TempDir tmp("sitl-stop");
+  const auto started = [](const std::string& dir) {
+    return [dir] { return run_pids(dir).size() >= 5 && !read_text(dir + "/follower.log").empty(); };
+  };
+  SECTION("SIGINT") {
+    const std::string dir = tmp.path + "/int";
+    Process p(sitl_command(dir, 120, {}), dir + "-sitl.log");
+    REQUIRE(wait_until(started(dir), 30));
+    ::kill(p.pid(), SIGINT);
+    REQUIRE(p.wait_exit(20));
+    CHECK(p.status() == 0);
+    CHECK(wait_until([&] { return all_gone(run_pids(dir)); }, 5));
+  }
+  SECTION("a child dies") {
+    const std::string dir = tmp.path + "/child";
+    Process p(sitl_command(dir, 120, {}), dir + "-sitl.log");
+    REQUIRE(wait_until(started(dir), 30));
+    ::kill(run_pids(dir).at(0), SIGKILL);  // the leader's emulator
+    REQUIRE(p.wait_exit(20));
+    CHECK(p.status() == 1);
+    CHECK_THAT(p.log(), Catch::Contains("leader-sim exited (signal 9)"));
+    CHECK(wait_until([&] { return all_gone(run_pids(dir)); }, 5));
+  }
+  SECTION("the supervisor is killed") {
+    const std::string dir = tmp.path + "/kill";
+    Process p(sitl_command(dir, 120, {}), dir + "-sitl.log");
+    REQUIRE(wait_until(started(dir), 30));
+    ::kill(p.pid(), SIGKILL);
+    REQUIRE(p.wait_exit(5));
+    CHECK(wait_until([&] { return all_gone(run_pids(dir)); }, 5));  // PR_SET_PDEATHSIG
+  }
+}
+
+TEST_CASE("sitl faults: proxy killed and restarted and markers occluded 0.3 s and 3 s", "[sitl]") {
+  TempDir tmp("sitl-faults1");
+  const std::string dir = tmp.path + "/run";
+  const json r =
+      fly(dir, 30, {"--kill-proxy", "follower@12+2", "--occlude", "18+0.3", "--occlude", "22+3"});
+  const std::string f = faults_csv(dir);
+  CAPTURE(f, r.dump(2));
+  CHECK_THAT(f, Catch::Contains("follower-proxy resumed"));
+  CHECK_THAT(f, Catch::Contains("restart follower-proxy,drone flying"));  // hovered meanwhile
+  CHECK_THAT(f, Catch::Contains("pose reacquired"));
+  CHECK(r["followed"] == true);
+  CHECK(forged(r) == 0);
+}
+
+TEST_CASE(
+    "sitl faults: bit errors 1e-2 with console noise and navdata loss and reordering then "
+    "the follower killed",
+    "[sitl]") {
+  TempDir tmp("sitl-faults2");
+  const std::string dir = tmp.path + "/run";
+  const json r = fly(dir, 30,
+                     {"--ber", "1e-2", "--console-noise", "10+1", "--navdata-loss", "10%",
+                      "--navdata-reorder", "5%", "--kill-follower", "20"});
+  const std::string f = faults_csv(dir);
+  CAPTURE(f, r.dump(2));
+  CHECK(forged(r) == 0);  // no corrupted frame is ever acted on
+  CHECK(r["follower_link"]["to_proxy"]["frames_rejected"].get<int>() > 0);
+  CHECK(r["leader_link"]["to_controller"]["frames_rejected"].get<int>() > 0);
+  CHECK(r["leader_firmware"]["console_noise_bytes"].get<int>() > 0);
+  CHECK(r["navdata_relays"][1]["navdata_dropped"].get<int>() > 0);
+  CHECK(r["followed"] == true);
+  CHECK_THAT(f, Catch::Contains("follower's drone landed"));
+}

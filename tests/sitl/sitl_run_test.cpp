@@ -1,6 +1,6 @@
 // tandem sitl end to end: every shipped program as its own process, in real time (SITL is
 // real time by nature: these tests wait on conditions with deadlines, never on fixed
-// sleeps). Short line missions (the leader's settle time cut to 3 s so the figure starts
+// sleeps). Short line missions (the leader's settle time cut to 6 s so the figure starts
 // early); the faults of docs/sitl.md, each checked for its documented outcome; and that
 // no process is left behind on exit, on SIGINT, when a child dies or when the supervisor
 // itself is killed.
@@ -26,7 +26,7 @@ std::vector<std::string> sitl_command(const std::string& dir, double duration_s,
                                       const std::vector<std::string>& extra) {
   std::vector<std::string> v = {
       TANDEM_CLI_BIN, "sitl", "line",  "--duration",       std::to_string(duration_s),
-      "--out",        dir,    "--set", "leader.settle_s=3"};
+      "--out",        dir,    "--set", "leader.settle_s=6"};
   v.insert(v.end(), extra.begin(), extra.end());
   return v;
 }
@@ -83,7 +83,7 @@ TEST_CASE(
     "[sitl]") {
   TempDir tmp("sitl-line");
   const std::string dir = tmp.path + "/run";
-  const json r = fly(dir, 24, {});
+  const json r = fly(dir, 28, {});
   CAPTURE(r.dump(2));
   CHECK(r["leader_firmware"]["started"] == true);
   CHECK(r["followed"] == true);
@@ -135,36 +135,66 @@ TEST_CASE("sitl stops every process on SIGINT or a child's death or its own deat
   }
 }
 
-TEST_CASE("sitl faults: proxy killed and restarted and markers occluded 0.3 s and 3 s", "[sitl]") {
-  TempDir tmp("sitl-faults1");
+TEST_CASE("sitl fault: the follower's proxy killed and restarted", "[sitl]") {
+  TempDir tmp("sitl-proxy");
   const std::string dir = tmp.path + "/run";
-  const json r =
-      fly(dir, 30, {"--kill-proxy", "follower@12+2", "--occlude", "18+0.3", "--occlude", "22+3"});
+  const json r = fly(dir, 26, {"--kill-proxy", "follower@14+2"});
   const std::string f = faults_csv(dir);
   CAPTURE(f, r.dump(2));
-  CHECK_THAT(f, Catch::Contains("follower-proxy resumed"));
-  CHECK_THAT(f, Catch::Contains("restart follower-proxy,drone flying"));  // hovered meanwhile
-  CHECK_THAT(f, Catch::Contains("pose reacquired"));
-  CHECK(r["followed"] == true);
+  CHECK_THAT(f, Catch::Contains("restart follower-proxy"));
+  CHECK_THAT(f, Catch::Contains("follower-proxy resumed,NavState again"));
+  // Documented (docs/follower.md): no NavState for navstate_timeout_ms -> the follower lands.
+  CHECK_THAT(read_text(dir + "/follower.log"), Catch::Contains("Follow -> Land (NavStateStale)"));
+  CHECK(r["processes"][3]["starts"] == 2);
   CHECK(forged(r) == 0);
 }
 
-TEST_CASE(
-    "sitl faults: bit errors 1e-2 with console noise and navdata loss and reordering then "
-    "the follower killed",
-    "[sitl]") {
-  TempDir tmp("sitl-faults2");
+TEST_CASE("sitl fault: markers occluded for 0.3 s and for 3 s", "[sitl]") {
+  TempDir tmp("sitl-occlude");
   const std::string dir = tmp.path + "/run";
-  const json r = fly(dir, 30,
-                     {"--ber", "1e-2", "--console-noise", "10+1", "--navdata-loss", "10%",
-                      "--navdata-reorder", "5%", "--kill-follower", "20"});
+  const json r = fly(dir, 28, {"--occlude", "14+0.3", "--occlude", "18+3"});
+  const std::string f = faults_csv(dir);
+  CAPTURE(f, r.dump(2));
+  // Both shorter than lost_land_ms (5 s): hover, then follow again.
+  size_t n = 0;
+  for (size_t p = f.find("pose reacquired"); p != std::string::npos;
+       p = f.find("pose reacquired", p + 1))
+    ++n;
+  CHECK(n == 2);
+  const std::string log = read_text(dir + "/follower.log");
+  CHECK_THAT(log, Catch::Contains("Follow -> Lost"));
+  CHECK_THAT(log, Catch::Contains("Lost -> Follow"));
+  CHECK_THAT(log, !Catch::Contains("Lost -> Land"));
+}
+
+TEST_CASE(
+    "sitl faults: bit errors 1e-3 with console noise and navdata loss then the follower "
+    "killed",
+    "[sitl]") {
+  TempDir tmp("sitl-noise");
+  const std::string dir = tmp.path + "/run";
+  const json r = fly(dir, 28,
+                     {"--ber", "1e-3", "--console-noise", "12+1", "--navdata-loss", "10%",
+                      "--navdata-reorder", "5%", "--kill-follower", "22"});
   const std::string f = faults_csv(dir);
   CAPTURE(f, r.dump(2));
   CHECK(forged(r) == 0);  // no corrupted frame is ever acted on
   CHECK(r["follower_link"]["to_proxy"]["frames_rejected"].get<int>() > 0);
-  CHECK(r["leader_link"]["to_controller"]["frames_rejected"].get<int>() > 0);
   CHECK(r["leader_firmware"]["console_noise_bytes"].get<int>() > 0);
   CHECK(r["navdata_relays"][1]["navdata_dropped"].get<int>() > 0);
   CHECK(r["followed"] == true);
+  // The proxy's own failsafe: hover 300 ms after the last Command, land after 2 s.
+  CHECK_THAT(f, Catch::Contains("kill follower,SIGKILL; its drone flying"));
   CHECK_THAT(f, Catch::Contains("follower's drone landed"));
+}
+
+TEST_CASE("sitl fault: bit errors 1e-2 on both lines reject frames and act on none", "[sitl]") {
+  TempDir tmp("sitl-ber");
+  const std::string dir = tmp.path + "/run";
+  const json r = fly(dir, 15, {"--ber", "1e-2"});
+  CAPTURE(r.dump(2));
+  CHECK(forged(r) == 0);
+  for (const char* link : {"leader_link", "follower_link"})
+    for (const char* d : {"to_controller", "to_proxy"})
+      CHECK(r[link][d]["frames_rejected"].get<int>() > 0);
 }

@@ -159,9 +159,12 @@ int Run::loop(const std::atomic<bool>& stop) {
     while (next_event_ < events_.size() && events_[next_event_].t_s <= t)
       apply(events_[next_event_++]);
     if (!check_children(t)) return 1;
+    if (t >= next_watch_) {  // fault outcomes to 50 ms
+      watch(t);
+      next_watch_ = t + 0.05;
+    }
     if (t >= next_status_) {
       tail_->poll();
-      watch(t);
       // Once a second on a terminal, else every 5 s; rates over the printed interval.
       if (!o_.quiet && (tty || int(t) % 5 == 0)) {
         const StatusSample now = sample(t);
@@ -177,7 +180,7 @@ int Run::loop(const std::atomic<bool>& stop) {
 }
 
 void Run::stop_all() {
-  if (follower_) follower_->stop(3.0);  // SIGTERM: it lands, then exits
+  if (follower_) follower_->stop(8.0);  // SIGTERM: it lands (about 3 s), then exits
   if (scene_) scene_->stop();
   for (auto& p : proxy_)
     if (p) p->stop(2.0);

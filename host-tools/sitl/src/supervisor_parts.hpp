@@ -111,7 +111,7 @@ class Run {
   uint64_t restart_navs_[2] = {0, 0};
   double follower_kill_t_ = -1, occlusion_end_t_ = -1;
   StatusSample last_;
-  double next_status_ = 1;
+  double next_status_ = 1, next_watch_ = 0;
 };
 
 }  // namespace tandem::sitl::detail

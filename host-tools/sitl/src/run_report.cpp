@@ -57,7 +57,11 @@ double self_cpu_s() {
 void Run::report() {
   if (!scene_ || !avr_) return;
   const double wall = loop_end_s_;  // the flight, not the shutdown after it
-  const std::vector<SceneRow> rows = scene_->rows();
+  std::vector<SceneRow> rows = scene_->rows();
+  // Frames after the flight (the follower landing on SIGTERM) are logged, not measured.
+  std::vector<SceneRow> flight;
+  for (const SceneRow& r : rows)
+    if (r.t_s <= loop_end_s_) flight.push_back(r);
   {
     std::ofstream f(o_.out_dir + "/scene.csv");
     f << scene_csv_header();
@@ -67,7 +71,7 @@ void Run::report() {
   SitlMetrics m;
   std::string metrics_error;
   try {
-    m = compute_metrics(rows, read_file(o_.out_dir + "/follower.csv"), s_.metrics_skip_s);
+    m = compute_metrics(flight, read_file(o_.out_dir + "/follower.csv"), s_.metrics_skip_s);
   } catch (const std::exception& e) {
     metrics_error = e.what();
   }

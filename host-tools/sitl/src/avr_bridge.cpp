@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <deque>
 
 #include "tandem/avrsim/simulator.hpp"
@@ -67,6 +68,11 @@ struct AvrBridge::Impl {
     msg::Ack ack;
     std::lock_guard<std::mutex> lock(mu);
     if (r.decode(st)) {
+      if (snap.mission_state != mission_name(st.state)) {
+        char at[32];
+        std::snprintf(at, sizeof at, "@%.1f ", monotonic_s() - t0);
+        snap.transitions += std::string(mission_name(st.state)) + at;
+      }
       snap.mission_state = mission_name(st.state);
       snap.flying_figure = st.state == msg::MissionState::Fly;
     } else if (r.decode(ack) && ack.acked_id == uint8_t(msg::MsgId::MissionControl) &&

@@ -76,10 +76,10 @@ void Run::watch(double t) {
     log_fault(t, "follower's drone landed", secs(t - follower_kill_t_) + " after the kill");
     follower_kill_t_ = -1;
   }
-  if (occlusion_end_t_ >= 0 && tail_->last_pose_s > occlusion_end_t_) {
-    log_fault(t, "pose reacquired",
-              secs(tail_->last_pose_s - occlusion_end_t_) + " after the occlusion; follower " +
-                  tail_->state);
+  const double pose_s = occlusion_end_t_ >= 0 ? tail_->first_pose_after(occlusion_end_t_) : -1;
+  if (pose_s >= 0) {  // the capture time of the first pose after it (the CSV lags)
+    log_fault(pose_s, "pose reacquired",
+              secs(pose_s - occlusion_end_t_) + " after the occlusion; follower " + tail_->state);
     occlusion_end_t_ = -1;
   }
 }
@@ -127,6 +127,36 @@ StatusSample Run::sample(double t) {
   return s;
 }
 
+// The lines and relays keep running while the follower lands on SIGTERM (about 3 s), so its
+// Land reaches the drone; SIGKILL after `grace_s`.
+void Run::land_follower(double grace_s) {
+  follower_->signal(SIGTERM);
+  const double end = monotonic_s() + grace_s;
+  while (follower_->running() && monotonic_s() < end)
+    pump(2);
+  follower_->stop(0);
+}
+
+void Run::pump(int timeout_ms) {
+  std::vector<pollfd> fds = {{proxy_pty_.master, POLLIN, 0}, {follower_pty_.master, POLLIN, 0}};
+  for (int i = 0; i < 2; ++i) {
+    if (!nav_relay_[i]) continue;
+    for (UdpRelay* r : {nav_relay_[i].get(), at_relay_[i].get()}) {
+      fds.push_back({r->proxy_fd(), POLLIN, 0});
+      fds.push_back({r->emulator_fd(), POLLIN, 0});
+    }
+  }
+  ::poll(fds.data(), fds.size(), timeout_ms);
+  pump_follower_line();
+  for (int i = 0; i < 2; ++i) {
+    if (!nav_relay_[i]) continue;
+    for (UdpRelay* r : {nav_relay_[i].get(), at_relay_[i].get()}) {
+      r->from_proxy();
+      r->from_emulator();
+    }
+  }
+}
+
 int Run::loop(const std::atomic<bool>& stop) {
   const bool tty = !o_.quiet && ::isatty(2);
   const double start_s = s_.follower_start_s;
@@ -134,23 +164,7 @@ int Run::loop(const std::atomic<bool>& stop) {
     const double t = monotonic_s() - t0_;
     loop_end_s_ = t;
     if (t >= end_t_) break;
-    std::vector<pollfd> fds = {{proxy_pty_.master, POLLIN, 0}, {follower_pty_.master, POLLIN, 0}};
-    for (int i = 0; i < 2; ++i) {
-      if (!nav_relay_[i]) continue;
-      for (UdpRelay* r : {nav_relay_[i].get(), at_relay_[i].get()}) {
-        fds.push_back({r->proxy_fd(), POLLIN, 0});
-        fds.push_back({r->emulator_fd(), POLLIN, 0});
-      }
-    }
-    ::poll(fds.data(), fds.size(), 2);
-    pump_follower_line();
-    for (int i = 0; i < 2; ++i) {
-      if (!nav_relay_[i]) continue;
-      for (UdpRelay* r : {nav_relay_[i].get(), at_relay_[i].get()}) {
-        r->from_proxy();
-        r->from_emulator();
-      }
-    }
+    pump(2);
     if (!started_follower_ && t >= start_s) {
       started_follower_ = follower_->say("start\n");
       if (!o_.quiet)
@@ -180,7 +194,7 @@ int Run::loop(const std::atomic<bool>& stop) {
 }
 
 void Run::stop_all() {
-  if (follower_) follower_->stop(8.0);  // SIGTERM: it lands (about 3 s), then exits
+  if (follower_) land_follower(8.0);
   if (scene_) scene_->stop();
   for (auto& p : proxy_)
     if (p) p->stop(2.0);

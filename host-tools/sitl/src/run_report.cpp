@@ -141,6 +141,7 @@ void Run::report() {
       {"leader_firmware",
        {{"mission_state", a.mission_state},
         {"started", a.started},
+        {"mission_transitions", a.transitions},
         {"console_noise_bytes", a.noise_bytes},
         {"lag_max_ms", a.lag_max_ms}}},
       {"navdata_relays", relays},

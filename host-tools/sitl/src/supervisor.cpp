@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -109,6 +110,7 @@ void FollowerTail::line(const std::string& l) {
   if (cells[c_pose_] == "1") {
     ++poses;
     last_pose_s = t;
+    pose_times_.push_back(t);
   }
   recent_.emplace_back(t, cells[c_pose_] == "1");
   while (!recent_.empty() && recent_.front().first < t - 5)
@@ -117,6 +119,11 @@ void FollowerTail::line(const std::string& l) {
     state = cells[c_state_];
     transitions.push_back({t, state});
   }
+}
+
+double FollowerTail::first_pose_after(double t) const {
+  const auto it = std::upper_bound(pose_times_.begin(), pose_times_.end(), t);
+  return it == pose_times_.end() ? -1 : *it;
 }
 
 double FollowerTail::frame_rate_hz() const {

@@ -46,9 +46,12 @@ class FollowerTail {
   double frame_rate_hz() const;
   double pose_rate_hz() const;
   double latest_s() const { return recent_.empty() ? 0 : recent_.back().first; }
+  // Run time of the first frame with a pose captured after `t` (-1: none yet).
+  double first_pose_after(double t) const;
 
  private:
   std::deque<std::pair<double, bool>> recent_;  // capture run time, pose
+  std::vector<double> pose_times_;
   void line(const std::string& l);
   std::string path_;
   double t0_s_;
@@ -77,6 +80,8 @@ class Run {
   void start_emulator(Drone d);
   void start_relays(Drone d);
   void pump_follower_line();
+  void pump(int timeout_ms);
+  void land_follower(double grace_s);
   void apply(const FaultEvent& e);
   void watch(double t);
   bool check_children(double t);

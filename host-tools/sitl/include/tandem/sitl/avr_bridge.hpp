@@ -33,7 +33,8 @@ struct AvrSnapshot {
   uint64_t noise_bytes = 0;
   double lag_max_ms = 0;  // simulated time behind the wall clock, worst case
   double cpu_s = 0;
-  std::string error;  // the firmware crashed or stopped
+  std::string error;        // the firmware crashed or stopped
+  std::string transitions;  // "Ready@1.2 FlatTrim@1.8 ...": the mission states, run time
 };
 
 class AvrBridge {

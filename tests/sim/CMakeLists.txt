@@ -1,6 +1,7 @@
 # The closed-loop simulation: scenario loader, region rendering vs the detector, short
 # closed-loop runs of every scenario, determinism, `tandem sim` exit codes.
-add_executable(sim_tests scenario_test.cpp region_detector_test.cpp closed_loop_test.cpp)
+add_executable(sim_tests scenario_test.cpp region_detector_test.cpp closed_loop_test.cpp
+                         leader_tracking_test.cpp)
 target_link_libraries(sim_tests PRIVATE tandem_sim Catch2::Catch2WithMain)
 target_compile_definitions(sim_tests PRIVATE
   TANDEM_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/host-tools/sim/scenarios"

@@ -293,6 +293,8 @@ struct Simulation::Impl {
     r.leader_done = leader.done();
     r.paper = paper_acc.table();
     r.truth = truth_acc.table();
+    if (leader.rig() && leader.rig()->frame)
+      r.leader = leader_tracking(leader_fil::tracking_samples(*leader.rig()));
     return std::move(r);
   }
 };

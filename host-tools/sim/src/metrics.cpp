@@ -28,6 +28,18 @@ ErrorTable ErrorAccumulator::table() const {
   return t;
 }
 
+LeaderTracking leader_tracking(const std::vector<leader_fil::TrackingSample>& samples) {
+  ErrorAccumulator truth, odometry;
+  for (const leader_fil::TrackingSample& s : samples) {
+    const double* sp = s.setpoint_mm;
+    truth.add((s.true_mm[0] - sp[0]) / 1000, (s.true_mm[1] - sp[1]) / 1000,
+              (s.true_mm[2] - sp[2]) / 1000);
+    odometry.add((s.estimate_mm[0] - sp[0]) / 1000, (s.estimate_mm[1] - sp[1]) / 1000,
+                 (s.estimate_mm[2] - sp[2]) / 1000);
+  }
+  return {truth.table(), odometry.table()};
+}
+
 std::array<double, 3> paper_rmse_cm(PaperTable t) {
   // Jimenez Lugo, Masselli, Zell: Tables I-IV, RMSE x / y / z in cm.
   switch (t) {

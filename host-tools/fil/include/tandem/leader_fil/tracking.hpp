@@ -4,10 +4,25 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "tandem/leader_fil/rig.hpp"
 
 namespace tandem::leader_fil {
+
+// One matched instant, in the firmware's world frame (x forward, y right at mission
+// start; z = height above ground).
+struct TrackingSample {
+  double t_s = 0;
+  double setpoint_mm[3] = {0, 0, 0};  // x, y, height
+  double estimate_mm[3] = {0, 0, 0};  // odometry x, y; measured height
+  double true_mm[3] = {0, 0, 0};      // the model's position when the NavState was taken
+  double yaw_error_mrad = 0;          // estimated - setpoint yaw, shortest turn
+};
+
+// Statuses in state Fly that follow a completely received NavState; requires rig.frame
+// (a started mission).
+std::vector<TrackingSample> tracking_samples(const Rig& rig);
 
 struct TrackingStats {
   size_t samples = 0;
@@ -18,7 +33,7 @@ struct TrackingStats {
   double max_yaw_mrad = 0;                          // |estimated yaw - setpoint yaw|
 };
 
-// Statuses in state Fly; requires rig.frame (a started mission).
+// Horizontal norms of tracking_samples(rig).
 TrackingStats tracking(const Rig& rig);
 
 }  // namespace tandem::leader_fil

@@ -68,6 +68,7 @@ struct RunResult {
   double simulated_s = 0;
   ErrorTable paper;  // vision estimate vs setpoint (Table I: vs truth), as the paper computes it
   ErrorTable truth;  // truth vs setpoint (Table I: same as paper)
+  LeaderTracking leader;  // the leader firmware's own tracking (no samples for a fixed pattern)
   size_t frames = 0, frames_ok = 0, frames_in_window = 0, frames_ok_in_window = 0;
   size_t region_frames = 0, region_redone = 0;  // rendered partially; re-rendered in full
   double region_pixels = 0;                     // summed over region frames

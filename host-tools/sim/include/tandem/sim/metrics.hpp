@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tandem/leader_fil/tracking.hpp"
 #include "tandem/sim/scenario.hpp"
 
 namespace tandem::sim {
@@ -29,6 +30,15 @@ class ErrorAccumulator {
   size_t n_ = 0;
   std::array<double, 3> sum_{0, 0, 0}, sum2_{0, 0, 0}, max_{0, 0, 0};
 };
+
+// The leader's own tracking of its figure over the Fly phase (firmware world frame: x
+// forward, y right at mission start, z height): its true position and its odometry
+// estimate, each against the commanded trajectory.
+struct LeaderTracking {
+  ErrorTable truth;     // true position - setpoint
+  ErrorTable odometry;  // odometry estimate (measured height) - setpoint
+};
+LeaderTracking leader_tracking(const std::vector<leader_fil::TrackingSample>& samples);
 
 // The paper's published RMSE per axis (cm) for a table; empty for PaperTable::None. The
 // paper's std and max columns are not reproduced here (only RMSE is quoted).

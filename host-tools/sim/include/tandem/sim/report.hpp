@@ -10,9 +10,12 @@
 
 namespace tandem::sim {
 
-// The 18 cells of one run: {paper, truth} x {rmse, std, max} x {x, y, z}, cm.
+// The 18 cells of one run: {paper, truth} x {rmse, std, max} x {x, y, z}, cm; with a
+// flying leader the same 18 for its own tracking: {truth, odometry} vs its setpoint.
 struct Cells {
   std::array<double, 18> v{};
+  std::array<double, 18> leader{};
+  bool has_leader = false;
   size_t frames_in_window = 0, frames_ok_in_window = 0;
 };
 Cells cells_of(const RunResult& r);

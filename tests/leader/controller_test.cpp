@@ -122,3 +122,42 @@ TEST_CASE("controller: yaw takes the shortest turn, altitude hold", "[controller
   CHECK(frac(control(setpoint(0, 0, 1000), at(0, 1200), p).gaz) ==
         Approx(-200.0 / 700).margin(2e-3));
 }
+
+TEST_CASE("controller: the integral grows with error x time, is bounded, freezes at the tilt limit",
+          "[controller]") {
+  const Params p = params({{ParamId::PosKpMmS2PerM, 0},
+                           {ParamId::PosKdMmS2PerMS, 0},
+                           {ParamId::FfDragMmS2PerMS, 0},
+                           {ParamId::PosKiMmS3PerM, 1000},
+                           {ParamId::PosILimitMmS2, 300},
+                           {ParamId::TiltLimitPct, 100}});
+  const ControlScale k = control_scale(p);
+  const double full = 9807.0 * 209 / 1000;
+  const uint16_t dt_q16 = 65536 / 16;  // 62.5 ms
+  ControlIntegral i;
+  // 0.2 m to the right for 1 s at 1 m/s^3 per m: 200 mm/s^2 of integral.
+  for (int n = 0; n < 16; ++n)
+    leader::control(setpoint(0, 200), at(0), k, &i, dt_q16);
+  CHECK(i.accel_mm_s2_q16[0] == 0);
+  CHECK(i.accel_mm_s2_q16[1] / 65536.0 == Approx(200).margin(0.5));
+  // No error now: the integral alone holds the tilt (what a steady bias needs).
+  CHECK(frac(leader::control(setpoint(0, 0), at(0), k, &i, dt_q16).roll) ==
+        Approx(200 / full).margin(1e-3));
+  // Anti-windup: never beyond pos_i_limit_mm_s2.
+  for (int n = 0; n < 64; ++n)
+    leader::control(setpoint(0, 200), at(0), k, &i, dt_q16);
+  CHECK(i.accel_mm_s2_q16[1] / 65536.0 == Approx(300).margin(0.01));
+  // Without an integral (nullptr) or with Ki = 0 the law is the PD one.
+  CHECK(leader::control(setpoint(0, 200), at(0), k).roll.raw() == 0);
+  ControlIntegral j;
+  leader::control(setpoint(0, 200), at(0), control_scale(params({{ParamId::PosKiMmS3PerM, 0}})), &j,
+                  dt_q16);
+  CHECK(j.accel_mm_s2_q16[1] == 0);
+  // While the tilt is at its limit the integral does not move.
+  const Params sat = params({{ParamId::PosKpMmS2PerM, 10000},
+                             {ParamId::PosKiMmS3PerM, 1000},
+                             {ParamId::TiltLimitPct, 20}});
+  ControlIntegral s;
+  leader::control(setpoint(0, 2000), at(0), control_scale(sat), &s, dt_q16);
+  CHECK(s.accel_mm_s2_q16[1] == 0);
+}

@@ -208,6 +208,7 @@ void controller(Sink& out) {
   Digest d;
   Rng r(13);
   leader::Params p;
+  leader::ControlIntegral integral;
   for (uint16_t k = 0; k < 1500; ++k) {
     leader::Setpoint s;
     s.x = MillimetresQ8::from_raw(static_cast<int32_t>(r.next() % 20000000u) - 10000000);
@@ -230,12 +231,20 @@ void controller(Sink& out) {
       set(p, ParamId::PosKpMmS2PerM, r.range(0, 10000));
       set(p, ParamId::PosKdMmS2PerMS, r.range(0, 10000));
       set(p, ParamId::TiltLimitPct, r.range(5, 100));
+      set(p, ParamId::PosKiMmS3PerM, r.range(0, 5000));
+      set(p, ParamId::PosILimitMmS2, r.range(0, 2000));
     }
-    const leader::ControlOutput c = leader::control(s, e, leader::control_scale(p));
+    // Every other step with the integral, over up to the longest interval (Q16 s).
+    const uint16_t dt_q16 = static_cast<uint16_t>(r.next() % 32769u);
+    const leader::ControlOutput c =
+        k % 2u == 0 ? leader::control(s, e, leader::control_scale(p))
+                    : leader::control(s, e, leader::control_scale(p), &integral, dt_q16);
     d.i16(c.roll.raw());
     d.i16(c.pitch.raw());
     d.i16(c.gaz.raw());
     d.i16(c.yaw_rate.raw());
+    d.i32(integral.accel_mm_s2_q16[0]);
+    d.i32(integral.accel_mm_s2_q16[1]);
   }
   d.print(out, "controller");
 }

@@ -151,7 +151,9 @@ void Leader::control_step(uint32_t now_ms) {
     e.vy = odometry_.vy();
     e.yaw = odometry_.yaw();
     e.alt = odometry_.altitude();
-    control_ = control(setpoint_, e, scale_);
+    control_ = control(setpoint_, e, scale_, &integral_, odometry_.dt_q16());
+  } else {
+    integral_ = ControlIntegral();
   }
   send_command(now_ms);
 }
@@ -278,6 +280,7 @@ msg::AckStatus Leader::start_mission(uint32_t now_ms) {
   if (r != PlanResult::Ok)
     return r == PlanResult::NoWaypoints ? msg::AckStatus::Rejected : msg::AckStatus::OutOfRange;
   odometry_.reset();  // the world frame: here, facing the current heading
+  integral_ = ControlIntegral();
   figure_us_ = 0;
   return mission_.start(now_ms, params_);
 }

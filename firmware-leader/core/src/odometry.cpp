@@ -30,6 +30,7 @@ void Odometry::rotate() {
 
 uint32_t Odometry::update(const msg::NavState& n) {
   const Angle16 yaw = angle_from_mrad(n.yaw_mrad.raw());
+  dt_q16_ = 0;
   const uint32_t t = n.drone_time_us.raw();
   uint32_t dt = t - last_time_us_;  // modular: the drone clock wraps at 2^32 us
   if (have_sample_) {
@@ -62,6 +63,7 @@ uint32_t Odometry::update(const msg::NavState& n) {
   if (whole * 15625u > num) --whole;
   const int32_t dt_q16 = static_cast<int32_t>(whole);
   dt_rem_ = static_cast<uint16_t>(num - whole * 15625u);
+  dt_q16_ = static_cast<uint16_t>(whole);
   for (uint8_t k = 0; k < 2; ++k) {
     // (v1 + v2)/2 [mm/s] * dt [Q16 s] = Q16 mm / 2 -> Q8 mm is / 2^9; |v1 + v2| <= 65534
     // and dt_q16 <= 32768 (kMaxGapUs) keep the product within 31 bits. The low 9 bits

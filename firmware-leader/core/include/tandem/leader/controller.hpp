@@ -1,8 +1,9 @@
 // Tracking controller: world-frame position error -> body-frame tilt commands.
 //
-//   a_w  = a_sp + ff_drag v_sp + Kp (p_sp - p) + Kd (v_sp - v)        (mm/s^2)
+//   a_w  = a_sp + ff_drag v_sp + Kp (p_sp - p) + Kd (v_sp - v) + I     (mm/s^2)
+//   I   += Ki (p_sp - p) dt, |I| <= pos_i_limit, frozen while the tilt saturates
 //          (feed-forward of the figure's acceleration, and of its velocity against
-//          the drone's linear drag; PD on the odometry's position and velocity)
+//          the drone's linear drag; PID on the odometry's position and velocity)
 //   a_fwd   =  a_x cos(yaw) + a_y sin(yaw)      (world -> body, yaw clockwise-positive)
 //   a_right = -a_x sin(yaw) + a_y cos(yaw)
 //   pitch = -a_fwd / (g * euler_angle_max),  roll = a_right / (g * euler_angle_max)
@@ -39,9 +40,10 @@ struct ControlOutput {
 // changes so that a control step needs no division: gains per 1000 as Q10 (x 1024 /
 // 1000; the defaults are exact), reciprocal full scales, and the limits in Q15.
 struct ControlScale {
-  enum Gain : uint8_t { kKp, kKd, kFf, kYaw, kAlt, kGains };
+  enum Gain : uint8_t { kKp, kKd, kFf, kYaw, kAlt, kKi, kGains };
   enum Axis : uint8_t { kTilt, kYawRate, kGaz, kAxes };
-  int16_t gain_q10[kGains] = {};  // pos_kp, pos_kd, ff_drag, yaw_kp, alt_kp (x 1024/1000)
+  int16_t gain_q10[kGains] = {};  // pos_kp, pos_kd, ff_drag, yaw_kp, alt_kp, pos_ki (x 1024/1000)
+  int32_t i_limit_mm_s2_q16 = 0;  // pos_i_limit_mm_s2 << 16
   // 2^23 / full scale: tilt (g euler_angle_max, mm/s^2), control_yaw (mrad/s),
   // control_vz_max (mm/s) -> a Q15 command after >> 8.
   int32_t per[kAxes] = {};
@@ -49,10 +51,18 @@ struct ControlScale {
 };
 ControlScale control_scale(const Params& p);
 
-// Stateless: a pure function of setpoint, estimate and parameters. No integral term:
-// with flat trim on the ground and the drone's own attitude loop there is no steady
-// bias for one to remove in the model, and it did not fit the 16 KiB flash budget.
-ControlOutput control(const Setpoint& sp, const Estimate& est, const ControlScale& k);
+// The position integral, world x and y, as the acceleration it commands (Q16 mm/s^2).
+// The caller zeroes it whenever the position loop is not in charge (a new mission,
+// take-off, hover, landing).
+struct ControlIntegral {
+  int32_t accel_mm_s2_q16[2] = {0, 0};
+};
+
+// A pure function of setpoint, estimate, parameters and the integral so far; with
+// `integral` it also integrates the position error over dt_q16 (Q16 s, the odometry's
+// interval). Without one (nullptr) it is the PD + feed-forward law alone.
+ControlOutput control(const Setpoint& sp, const Estimate& est, const ControlScale& k,
+                      ControlIntegral* integral = nullptr, uint16_t dt_q16 = 0);
 
 }  // namespace leader
 }  // namespace tandem

@@ -95,6 +95,7 @@ class Leader {
   bool params_loaded_ = false;
   bool boot_text_pending_ = false;
   ControlOutput control_;
+  ControlIntegral integral_;  // zero whenever the position loop is not flying
   Mission mission_;
   Params params_;
   ControlScale scale_;  // from params_, refreshed on every parameter change

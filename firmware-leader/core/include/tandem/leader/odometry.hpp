@@ -43,6 +43,8 @@ class Odometry {
   // Yaw since reset, unwrapped, in binary-angle steps (65536 per turn).
   int32_t yaw_unwrapped() const { return yaw_unwrapped_; }
   Millimetres16 altitude() const { return Millimetres16::from_raw(altitude_mm_); }
+  // The interval the last update() integrated, Q16 s (<= 32768); 0 if it integrated none.
+  uint16_t dt_q16() const { return dt_q16_; }
 
  private:
   // Rotates the last body velocity into the world frame.
@@ -61,6 +63,7 @@ class Odometry {
   int32_t pos_q8_[2] = {0, 0};
   uint16_t pos_rem_[2] = {0, 0};  // below Q8: 1/512 of a Q8 step
   uint16_t dt_rem_ = 0;           // us -> Q16 s conversion remainder (1/15625 steps)
+  uint16_t dt_q16_ = 0;
 };
 
 }  // namespace leader

@@ -51,7 +51,7 @@ namespace leader {
     "hover this long before landing (abort, reset in flight)")                                   \
   X(PosKpMmS2PerM, pos_kp_mm_s2_per_m, "mm/s^2 per m", 0, 10000, 1500, "position P gain")        \
   X(PosKdMmS2PerMS, pos_kd_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 10000, 2000, "velocity (D) gain") \
-  X(FfDragMmS2PerMS, ff_drag_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 5000, 500,                      \
+  X(FfDragMmS2PerMS, ff_drag_mm_s2_per_m_s, "mm/s^2 per m/s", 0, 5000, 580,                      \
     "velocity feed-forward (drag compensation)")                                                 \
   X(EulerAngleMaxMrad, euler_angle_max_mrad, "mrad", 52, 524, 209,                               \
     "the drone's control:euler_angle_max (full-scale roll/pitch)")                               \
@@ -67,7 +67,11 @@ namespace leader {
   X(StatusPeriodMs, status_period_ms, "ms", 20, 10000, 100, "TrajectoryStatus period")           \
   X(HeartbeatPeriodMs, heartbeat_period_ms, "ms", 100, 10000, 1000, "Heartbeat period")          \
   X(CommandPeriodMs, command_period_ms, "ms", 20, 200, 50,                                       \
-    "resend the command this often while no NavState arrives")
+    "resend the command this often while no NavState arrives")                                   \
+  X(PosKiMmS3PerM, pos_ki_mm_s3_per_m, "mm/s^3 per m", 0, 5000, 300,                             \
+    "position integral (I) gain: mm/s^2 of acceleration per m s of error")                       \
+  X(PosILimitMmS2, pos_i_limit_mm_s2, "mm/s^2", 0, 2000, 500,                                    \
+    "anti-windup: largest acceleration the integral commands")
 
 enum class ParamId : uint8_t {
 #define TANDEM_X_PARAM_ID(id, name, unit, min, max, def, doc) id,

@@ -1,7 +1,7 @@
 # The common fixed-point protocol layer: freestanding C++14 shared by the leader's AVR
 # firmware, the ARM programs on the drones and the host tools. No heap, no exceptions,
 # no RTTI, no standard library headers.
-add_library(tandem_common STATIC src/fixmath.cpp src/frame.cpp)
+add_library(tandem_common STATIC src/frame.cpp)
 target_include_directories(tandem_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 tandem_freestanding(tandem_common)
 tandem_warnings(tandem_common)

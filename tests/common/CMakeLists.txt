@@ -1,7 +1,6 @@
 # Common-layer tests. The portable ones also run on ARM under qemu (tests/arm).
 set(TANDEM_COMMON_PORTABLE_TESTS
   ${CMAKE_CURRENT_SOURCE_DIR}/fixed_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/fixmath_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/frame_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/messages_test.cpp
   PARENT_SCOPE)
@@ -9,7 +8,7 @@ if(NOT TANDEM_TARGET STREQUAL "host")
   return()
 endif()
 
-add_executable(common_tests fixed_test.cpp fixmath_test.cpp frame_test.cpp messages_test.cpp budget_test.cpp
+add_executable(common_tests fixed_test.cpp frame_test.cpp messages_test.cpp budget_test.cpp
                             protocol_doc_test.cpp)
 target_link_libraries(common_tests PRIVATE tandem_common tandem_protocol_tools Catch2::Catch2WithMain)
 target_compile_definitions(common_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -19,8 +18,7 @@ tandem_catch_tests(common_tests "host:common:")
 # The same decoder and codec tests with AddressSanitizer and UBSan: out-of-bounds
 # reads or overflow UB anywhere in common/ fail the run.
 if(TANDEM_SANITIZE)
-  add_executable(common_tests_sanitized fixed_test.cpp fixmath_test.cpp frame_test.cpp messages_test.cpp
-                                        ${PROJECT_SOURCE_DIR}/common/src/fixmath.cpp
+  add_executable(common_tests_sanitized fixed_test.cpp frame_test.cpp messages_test.cpp
                                         ${PROJECT_SOURCE_DIR}/common/src/frame.cpp)
   target_include_directories(common_tests_sanitized PRIVATE ${PROJECT_SOURCE_DIR}/common/include)
   target_link_libraries(common_tests_sanitized PRIVATE Catch2::Catch2WithMain)

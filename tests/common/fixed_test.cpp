@@ -1,4 +1,5 @@
-// Fixed-point arithmetic: rounding, saturation, conversions, against exact references.
+// Fixed-point value types: constants, saturating add/subtract, rounding to integers,
+// against exact references.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -9,7 +10,6 @@
 
 using namespace tandem;
 using Q15 = CmdFraction;
-using Q16_16 = Fixed<int32_t, 16, unit::FractionOfMax>;
 
 namespace {
 // Exact reference: round-to-nearest, ties away from zero, then clamp.
@@ -49,56 +49,14 @@ TEST_CASE("add, subtract and negate saturate instead of overflowing", "[fixed]")
   }
 }
 
-TEST_CASE("mul rounds to nearest (ties away from zero) and saturates", "[fixed]") {
+TEST_CASE("round_to_int rounds to nearest, ties away from zero", "[fixed]") {
   std::mt19937 rng(7);
-  std::uniform_int_distribution<int32_t> d16(INT16_MIN, INT16_MAX);
-  std::uniform_int_distribution<int32_t> d32(INT32_MIN, INT32_MAX);
+  std::uniform_int_distribution<int32_t> d(INT32_MIN, INT32_MAX);
   for (int i = 0; i < 100000; ++i) {
-    const auto a = Q15::from_raw(static_cast<int16_t>(d16(rng)));
-    const auto b = Q15::from_raw(static_cast<int16_t>(d16(rng)));
-    const long double exact = static_cast<long double>(a.raw()) * b.raw() / 32768.0L;
-    REQUIRE(mul<Q15>(a, b).raw() == ref_clamp<Q15>(ref_round(exact)));
-    // Mixed formats and units: Q23.8 mm times a Q7.8 gain into Q23.8 mm.
-    const auto p = MillimetresQ8::from_raw(d32(rng));
-    const auto g = Gain16::from_raw(static_cast<int16_t>(d16(rng)));
-    const long double e2 = static_cast<long double>(p.raw()) * g.raw() / 256.0L;
-    REQUIRE(mul<MillimetresQ8>(p, g).raw() == ref_clamp<MillimetresQ8>(ref_round(e2)));
-    // Result with more fraction bits than the inputs (left shift path).
-    const auto m = Millimetres16::from_raw(static_cast<int16_t>(d16(rng)));
-    const auto u = Fixed<int16_t, 0, unit::None>::from_raw(static_cast<int16_t>(d16(rng)));
-    REQUIRE(mul<MillimetresQ8>(m, u).raw() ==
-            ref_clamp<MillimetresQ8>(int64_t{m.raw()} * u.raw() * 256));
+    const auto p = MillimetresQ8::from_raw(d(rng));
+    REQUIRE(p.round_to_int() == ref_round(static_cast<long double>(p.raw()) / 256));
   }
-  CHECK(mul<Q15>(Q15::min(), Q15::min()).raw() == INT16_MAX);  // (-1)(-1) = 1 saturates
-}
-
-TEST_CASE("div rounds, saturates and defines division by zero", "[fixed]") {
-  std::mt19937 rng(11);
-  std::uniform_int_distribution<int32_t> d16(INT16_MIN, INT16_MAX);
-  for (int i = 0; i < 100000; ++i) {
-    const auto a = Q15::from_raw(static_cast<int16_t>(d16(rng)));
-    const auto b = Q15::from_raw(static_cast<int16_t>(d16(rng)));
-    if (b.raw() == 0) continue;
-    const long double exact = static_cast<long double>(a.raw()) / b.raw();
-    REQUIRE(div<Q16_16>(a, b).raw() == ref_clamp<Q16_16>(ref_round(exact * 65536.0L)));
-    REQUIRE(div<Q15>(a, b).raw() == ref_clamp<Q15>(ref_round(exact * 32768.0L)));
-  }
-  CHECK(div<Q15>(Q15::from_ratio<1, 2>(), Q15()).raw() == INT16_MAX);
-  CHECK(div<Q15>(Q15::from_ratio<-1, 2>(), Q15()).raw() == INT16_MIN);
-  CHECK(div<Q15>(Q15(), Q15()).raw() == 0);
-}
-
-TEST_CASE("convert, widen and unit_cast", "[fixed]") {
-  using Q7 = Fixed<int8_t, 7, unit::FractionOfMax>;
-  CHECK(convert<Q7>(Q15::from_raw(128)).raw() == 1);  // 128/256 = 0.5 step: tie away from zero
-  CHECK(convert<Q7>(Q15::from_raw(-128)).raw() == -1);
-  CHECK(convert<Q7>(Q15::from_raw(127)).raw() == 0);
-  CHECK(convert<Millimetres16>(MillimetresQ8::from_raw(1000 * 256 + 128)).raw() == 1001);
-  CHECK(convert<Millimetres16>(MillimetresQ8::from_int(1000000)).raw() == INT16_MAX);
-  CHECK(widen<Q16_16>(Q15::min()).raw() == -65536);
-  CHECK(widen<MillimetresQ8>(Millimetres16::from_raw(-5)).raw() == -5 * 256);
-  CHECK(unit_cast<Q15>(Fixed<int16_t, 15, unit::None>::from_raw(123)).raw() == 123);
-  CHECK(MillimetresQ8::from_raw(-384).round_to_int() == -2);  // -1.5 -> -2
-  CHECK(MillimetresQ8::from_raw(383).round_to_int() == 1);
-  CHECK(abs(Q15::min()).raw() == INT16_MAX);
+  using Q1 = Fixed<int16_t, 1, unit::FractionOfMax>;
+  CHECK(Q1::from_raw(3).round_to_int() == 2);
+  CHECK(Q1::from_raw(-3).round_to_int() == -2);
 }

@@ -18,6 +18,7 @@
 
 #include "reference_figures.hpp"
 #include "tandem/leader/angles.hpp"
+#include "tandem/leader/arith.hpp"
 #include "tandem/leader/trajectory.hpp"
 #include "test_params.hpp"
 
@@ -466,4 +467,37 @@ TEST_CASE("the quarter-sine table is what its comment says", "[trajectory][angle
     CHECK(t[i] == std::lround(16384 * s + (i > 0 && i < 64 ? 0.6 * s : 0)));
   }
   CHECK(t[65] == 16384);
+}
+
+TEST_CASE("angle conversions: mrad to binary angle and back, shortest turns", "[angles]") {
+  double within_turn = 0, any = 0, to_mrad = 0;
+  for (int32_t m = -32768; m <= 32767; ++m) {
+    const Angle16 a = angle_from_mrad(static_cast<int16_t>(m));
+    const double e =
+        std::fabs(std::remainder(a.raw() * 2 * ref::kPi / 65536 - m / 1000.0, 2 * ref::kPi));
+    any = std::max(any, e);
+    if (m >= -6283 && m <= 6283) within_turn = std::max(within_turn, e);
+  }
+  for (int32_t s = -32768; s <= 32768; ++s)
+    to_mrad = std::max(to_mrad, std::fabs(steps_to_mrad(s) - s * 2000 * ref::kPi / 65536));
+  INFO("angle_from_mrad max error " << within_turn << " / " << any << " rad, steps_to_mrad "
+                                    << to_mrad << " mrad");
+  CHECK(within_turn <= 1e-4);  // within one turn: half a 0.096 mrad step
+  CHECK(any <= 1e-3);          // each 6283 mrad reduction is 0.19 mrad short of a turn
+  CHECK(to_mrad <= 0.6);       // rounding to 1 mrad plus 3e-5 relative
+  CHECK(shortest_turn(Angle16::from_turns<-1, 8>(), Angle16::from_turns<1, 8>()) == 16384);
+  CHECK(shortest_turn(Angle16::from_turns<3, 8>(), Angle16::from_turns<-3, 8>()) == 16384);
+}
+
+TEST_CASE("isqrt32 is the exact floor of the square root", "[angles]") {
+  uint32_t s = 99;
+  for (int i = 0; i < 200000; ++i) {
+    s = s * 1664525u + 1013904223u;
+    const uint32_t v = s >> (s % 32);
+    const uint64_t r = isqrt32(v);
+    REQUIRE(r * r <= v);
+    REQUIRE((r + 1) * (r + 1) > v);
+  }
+  CHECK(isqrt32(0xFFFFFFFFu) == 65535);
+  CHECK(isqrt32(0) == 0);
 }

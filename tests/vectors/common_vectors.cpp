@@ -1,9 +1,9 @@
 // Freestanding C++14: builds for the AVR as well as for ARM and the host.
 #include "common_vectors.hpp"
 
+#include "tandem/angle16.hpp"
 #include "tandem/crc16.hpp"
 #include "tandem/fixed.hpp"
-#include "tandem/fixmath.hpp"
 #include "tandem/frame.hpp"
 #include "tandem/link.hpp"
 #include "tandem/messages.hpp"
@@ -136,8 +136,6 @@ class Checker {
 };
 
 using Q15 = CmdFraction;
-using Q16_16 = Fixed<int32_t, 16, unit::FractionOfMax>;
-using Q7 = Fixed<int8_t, 7, unit::FractionOfMax>;
 
 void group_fixed_q15(Checker& c) {
   Digest d;
@@ -148,11 +146,6 @@ void group_fixed_q15(Checker& c) {
     d.i16((a + b).raw());
     d.i16((a - b).raw());
     d.i16((-a).raw());
-    d.i16(mul<Q15>(a, b).raw());
-    d.i32(div<Q16_16>(a, b).raw());
-    d.i16(div<Q15>(a, b).raw());
-    d.u8(static_cast<uint8_t>(convert<Q7>(a).raw()));
-    d.i32(widen<Q16_16>(a).raw());
     d.i32(a.round_to_int());
   }
   c.group("fixed_q15", d);
@@ -163,17 +156,12 @@ void group_fixed_units(Checker& c) {
   Rng rng(0xBADC0DEu);
   for (int i = 0; i < 600; ++i) {
     const MillimetresQ8 pos = MillimetresQ8::from_raw(rng.scaled(31));
-    const Gain16 gain = Gain16::from_raw(rng.i16());
-    const Millimetres16 mm = Millimetres16::from_raw(rng.i16());
-    const MmPerS16 v = MmPerS16::from_raw(rng.i16());
-    d.i32(mul<MillimetresQ8>(pos, gain).raw());
-    d.i16(mul<Millimetres16>(mm, gain).raw());
-    d.i16(convert<Millimetres16>(pos).raw());
-    d.i32(convert<MillimetresQ8>(mm).raw());
-    d.i16(unit_cast<Q15>(mul<Fixed<int16_t, 0, unit::MillimetrePerSecond>>(v, gain)).raw());
+    const MillimetresQ8 step = MillimetresQ8::from_raw(rng.scaled(31));
+    d.i32((pos + step).raw());
+    d.i32((pos - step).raw());
     d.i32(Millimetres32::from_int(rng.scaled(31)).raw());
+    d.i32(MillimetresQ8::from_int(rng.scaled(23)).raw());
     d.i32(pos.round_to_int());
-    d.i16(abs(mm).raw());
   }
   c.group("fixed_units", d);
 }
@@ -185,122 +173,39 @@ void group_fixed_edges(Checker& c) {
   c.expect((mn - mx).raw() == mn.raw(), "sub saturates low", (mn - mx).raw());
   c.expect((mx + mx).raw() == mx.raw(), "add saturates high", (mx + mx).raw());
   c.expect((-mn).raw() == mx.raw(), "neg of min saturates", (-mn).raw());
-  c.expect(mul<Q15>(mn, mn).raw() == mx.raw(), "(-1)*(-1) saturates", mul<Q15>(mn, mn).raw());
-  c.expect(div<Q15>(mx, Q15()).raw() == mx.raw(), "x/0 saturates", div<Q15>(mx, Q15()).raw());
-  c.expect(div<Q15>(mn, Q15()).raw() == mn.raw(), "-x/0 saturates", div<Q15>(mn, Q15()).raw());
-  c.expect(div<Q15>(Q15(), Q15()).raw() == 0, "0/0 is 0", div<Q15>(Q15(), Q15()).raw());
   c.expect(Q15::from_ratio<-4, 5>().raw() == -26214, "from_ratio -0.8",
            Q15::from_ratio<-4, 5>().raw());
   c.expect(Q15::from_ratio<1, 2>().raw() == 16384, "from_ratio 0.5", Q15::from_ratio<1, 2>().raw());
-  const Q15 half = Q15::from_ratio<1, 2>();
-  c.expect(mul<Q15>(half, half).raw() == 8192, "0.5*0.5", mul<Q15>(half, half).raw());
-  // Ties round away from zero: 3 * 0.5 raw steps.
+  // Ties round away from zero: 1.5 and -1.5.
   using Q1 = Fixed<int16_t, 1, unit::FractionOfMax>;
-  c.expect(convert<Fixed<int16_t, 0, unit::FractionOfMax>>(Q1::from_raw(3)).raw() == 2, "tie +1.5",
-           0);
-  c.expect(convert<Fixed<int16_t, 0, unit::FractionOfMax>>(Q1::from_raw(-3)).raw() == -2,
-           "tie -1.5", 0);
-  d.i16(mul<Q15>(mn, mx).raw());
-  d.i16(div<Q15>(mn, mx).raw());
-  d.i16(div<Q15>(mx, mn).raw());
+  c.expect(Q1::from_raw(3).round_to_int() == 2, "tie +1.5", Q1::from_raw(3).round_to_int());
+  c.expect(Q1::from_raw(-3).round_to_int() == -2, "tie -1.5", Q1::from_raw(-3).round_to_int());
   d.i32(Millimetres32::from_int(INT32_MAX).raw());
   d.i16(Millimetres16::from_int(100000).raw());
   d.i16(Millimetres16::from_int(-100000).raw());
   c.group("fixed_edges", d);
 }
 
-void group_sin_cos(Checker& c) {
-  Digest d;
-  for (uint32_t raw = 0; raw < 65536u; ++raw) {
-    const Angle16 a = Angle16::from_raw(static_cast<uint16_t>(raw));
-    d.i16(sin(a).raw());
-    d.i16(cos(a).raw());
-  }
-  c.expect(sin(Angle16::from_turns<1, 4>()).raw() == 16384, "sin 90 deg",
-           sin(Angle16::from_turns<1, 4>()).raw());
-  c.expect(sin(Angle16()).raw() == 0, "sin 0", sin(Angle16()).raw());
-  c.expect(cos(Angle16()).raw() == 16384, "cos 0", cos(Angle16()).raw());
-  c.expect(sin(Angle16::from_turns<-1, 4>()).raw() == -16384, "sin -90",
-           sin(Angle16::from_turns<-1, 4>()).raw());
-  const int16_t s30 = sin(Angle16::from_turns<1, 12>()).raw();
-  c.expect(s30 >= 8191 && s30 <= 8193, "sin 30 deg", s30);
-  c.group("sin_cos", d);
-}
-
-void group_atan2(Checker& c) {
-  Digest d;
-  Rng rng(0xA7A2u);
-  for (int i = 0; i < 3000; ++i) {
-    const int32_t y = rng.scaled(31);
-    const int32_t x = rng.scaled(31);
-    d.u16(atan2(y, x).raw());
-  }
-  const int32_t edges[] = {0, 1, -1, 2, 1000, -1000, INT32_MAX, INT32_MIN, 65535, 65536, -65536};
-  for (int32_t y : edges) {
-    for (int32_t x : edges)
-      d.u16(atan2(y, x).raw());
-  }
-  c.expect(atan2(1, 1).raw() == 8192, "atan2(1,1)", atan2(1, 1).raw());
-  c.expect(atan2(0, -5).raw() == 32768u, "atan2(0,-5)", atan2(0, -5).raw());
-  c.expect(atan2(-7, 0).raw() == 49152u, "atan2(-7,0)", atan2(-7, 0).raw());
-  c.expect(atan2(0, 0).raw() == 0, "atan2(0,0)", atan2(0, 0).raw());
-  c.group("atan2", d);
-}
-
-void group_sqrt(Checker& c) {
-  Digest d;
-  Rng rng(0x5097u);
-  for (int i = 0; i < 3000; ++i) {
-    const uint32_t raw = rng.next();
-    const uint32_t v = raw >> (rng.next() % 32u);
-    d.u16(isqrt32(v));
-  }
-  for (int i = 0; i < 300; ++i) {
-    // One draw per statement: argument evaluation order is unspecified.
-    const uint64_t hi = rng.next();
-    const uint64_t v = (hi << 32) | rng.next();
-    const uint32_t shift = rng.next() % 64u;
-    d.u32(isqrt64(v >> shift));
-    const int32_t hx = rng.scaled(31);
-    const int32_t hy = rng.scaled(31);
-    d.u32(hypot_floor(hx, hy));
-  }
-  c.expect(isqrt32(0xFFFFFFFFul) == 65535u, "isqrt32 max", isqrt32(0xFFFFFFFFul));
-  c.expect(isqrt32(0) == 0, "isqrt32 0", isqrt32(0));
-  c.expect(isqrt32(99) == 9 && isqrt32(100) == 10, "isqrt32 100", isqrt32(100));
-  c.expect(hypot_floor(3000, -4000) == 5000u, "hypot 3-4-5",
-           static_cast<int32_t>(hypot_floor(3000, -4000)));
-  c.expect(hypot_floor(INT32_MIN, INT32_MIN) == 3037000499ul, "hypot extreme", 0);
-  c.group("sqrt", d);
-}
-
-void group_angles(Checker& c) {
+// The binary-angle type: wrapping arithmetic and the shortest turn (the maths on angles
+// is the leader core's, in tests/vectors/leader_vectors.cpp).
+void group_angle16(Checker& c) {
   Digest d;
   Rng rng(0x7A11u);
   for (int i = 0; i < 3000; ++i) {
-    const int32_t mrad = rng.scaled(31);
-    d.i16(wrap_mrad(mrad).raw());
-    d.u16(Angle16::from_mrad(mrad).raw());
-    d.i16(Angle16::from_raw(static_cast<uint16_t>(rng.next())).to_mrad().raw());
     const Angle16 from = Angle16::from_raw(static_cast<uint16_t>(rng.next()));
     const Angle16 to = Angle16::from_raw(static_cast<uint16_t>(rng.next()));
+    d.u16((from + to).raw());
+    d.u16((from - to).raw());
+    d.u16((-from).raw());
     d.i16(shortest_turn(from, to));
   }
-  const int32_t edges[] = {INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 1, -3142, 3142,
-                           -6283,     6283,          0};
-  for (int32_t e : edges) {
-    d.i16(wrap_mrad(e).raw());
-    d.u16(Angle16::from_mrad(e).raw());
-  }
-  c.expect(wrap_mrad(3142).raw() == 3142 || wrap_mrad(3142).raw() == -3141, "wrap pi",
-           wrap_mrad(3142).raw());
-  c.expect(wrap_mrad(6283).raw() == 0, "wrap 2pi", wrap_mrad(6283).raw());
-  c.expect(wrap_mrad(-4712).raw() == 1571, "wrap -3pi/2", wrap_mrad(-4712).raw());
-  c.expect(Angle16::from_mrad(1571).raw() == 16385u || Angle16::from_mrad(1571).raw() == 16386u,
-           "90 deg in steps", Angle16::from_mrad(1571).raw());
-  c.expect(Angle16::from_turns<1, 4>().to_mrad().raw() == 1571, "quarter turn mrad",
-           Angle16::from_turns<1, 4>().to_mrad().raw());
-  c.group("angles", d);
+  c.expect(Angle16::from_turns<1, 4>().raw() == 16384u, "quarter turn",
+           Angle16::from_turns<1, 4>().raw());
+  c.expect(Angle16::from_turns<-1, 8>().raw() == 57344u, "-1/8 turn",
+           Angle16::from_turns<-1, 8>().raw());
+  c.expect(shortest_turn(Angle16::from_turns<3, 8>(), Angle16::from_turns<-3, 8>()) == 16384,
+           "across pi", shortest_turn(Angle16::from_turns<3, 8>(), Angle16::from_turns<-3, 8>()));
+  c.group("angle16", d);
 }
 
 void group_crc_frame(Checker& c) {
@@ -423,10 +328,7 @@ int run_all(Sink& out) {
   group_fixed_q15(c);
   group_fixed_units(c);
   group_fixed_edges(c);
-  group_sin_cos(c);
-  group_atan2(c);
-  group_sqrt(c);
-  group_angles(c);
+  group_angle16(c);
   group_crc_frame(c);
   group_messages(c);
   return c.failures();

@@ -3,6 +3,7 @@
 
 #include "tandem/crc16.hpp"
 #include "tandem/leader/angles.hpp"
+#include "tandem/leader/arith.hpp"
 #include "tandem/leader/controller.hpp"
 #include "tandem/leader/leader.hpp"
 #include "tandem/leader/mission.hpp"
@@ -105,6 +106,26 @@ class Digest {
 
 void set(leader::Params& p, ParamId id, int32_t v) {
   p.set(static_cast<uint8_t>(id), v);
+}
+
+// The leader's angle and integer maths: the one sine (every binary angle), the mrad
+// conversions and the square root.
+void maths(Sink& out) {
+  Digest d;
+  for (uint32_t raw = 0; raw < 65536u; ++raw) {
+    const Angle16 a = Angle16::from_raw(static_cast<uint16_t>(raw));
+    d.i16(leader::sin_q14(a));
+    d.i16(leader::cos_q14(a));
+  }
+  Rng r(29);
+  for (uint16_t k = 0; k < 3000; ++k) {
+    d.u16(leader::angle_from_mrad(static_cast<int16_t>(r.next() >> 16)).raw());
+    d.i16(leader::steps_to_mrad(static_cast<int16_t>(r.next() >> 16)));
+    const uint32_t v = r.next() >> (r.next() % 32u);
+    d.u16(leader::isqrt32(v));
+  }
+  d.u16(leader::isqrt32(0xFFFFFFFFul));
+  d.print(out, "maths");
 }
 
 void profile(Sink& out) {
@@ -352,6 +373,7 @@ void params_image(Sink& out) {
 }  // namespace
 
 void run_all(Sink& out) {
+  maths(out);
   profile(out);
   figures(out);
   odometry(out);

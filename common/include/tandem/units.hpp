@@ -1,6 +1,6 @@
 // Units as tag types and the named per-quantity fixed-point types used on the wire
 // and in the fixed-point cores. A value's unit is part of its type, so adding mm to
-// mm/s does not compile; conversions are explicit (mul/div/convert/unit_cast).
+// mm/s does not compile; the raw integer is reached only through raw() and from_raw().
 #pragma once
 
 #include <stdint.h>

@@ -61,6 +61,23 @@ int32_t mul_q7(int16_t a, int16_t b) {
   return (2 * (static_cast<int32_t>(a) * b) + 128) >> 8;
 }
 
+uint16_t isqrt32(uint32_t v) {
+  uint32_t root = 0;
+  uint32_t bit = 1ul << 30;
+  while (bit > v)
+    bit >>= 2;
+  while (bit != 0) {
+    if (v >= root + bit) {
+      v -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
+    }
+    bit >>= 2;
+  }
+  return static_cast<uint16_t>(root);
+}
+
 int32_t clamp_abs(int32_t v, int32_t limit) {
   return v > limit ? limit : v < -limit ? -limit : v;
 }

@@ -1,8 +1,9 @@
 #include "tandem/leader/motion_profile.hpp"
 
-#include "tandem/fixmath.hpp"
+#include "tandem/angle16.hpp"
 #include "tandem/leader/angles.hpp"
 #include "tandem/leader/arith.hpp"
+#include "tandem/units.hpp"
 
 namespace tandem {
 namespace leader {

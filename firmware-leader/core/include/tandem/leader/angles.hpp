@@ -4,7 +4,8 @@
 
 #include <stdint.h>
 
-#include "tandem/fixmath.hpp"
+#include "tandem/angle16.hpp"
+#include "tandem/units.hpp"
 
 namespace tandem {
 namespace leader {
@@ -15,10 +16,10 @@ Angle16 angle_from_mrad(int16_t mrad);
 // A signed binary-angle difference (steps, |steps| <= 32768) in milliradians.
 int16_t steps_to_mrad(int32_t steps);
 
-// sin and cos in Q14 (16384 = 1), for the AVR's hot path: a 65-entry quarter-wave table in
-// flash with linear interpolation (a byte shift), about 130 cycles on the AVR where
-// fixmath.hpp's polynomial takes 1800. Max error 8.7e-5 (asserted by tests/leader);
-// sin(90 deg) = 1 exactly.
+// sin and cos in Q14 (16384 = 1): the project's one fixed-point sine. A 65-entry
+// quarter-wave table in flash with linear interpolation (a byte shift), about 130 cycles
+// on the AVR (a 7th-order polynomial took 1800). Max error 8.7e-5 against double over
+// every binary angle (asserted by tests/leader); sin(90 deg) = 1 exactly.
 int16_t sin_q14(Angle16 a);
 // The table itself (66 entries, in flash on the AVR), for its test.
 const int16_t* quarter_sine_table();

@@ -32,6 +32,9 @@ int16_t q14(int32_t v);
 // a byte shift: -Os makes a shift by 7 a loop on the AVR.
 int32_t mul_q7(int16_t a, int16_t b);
 
+// floor(sqrt(v)), exact: digit by digit, shifts and adds only (no division).
+uint16_t isqrt32(uint32_t v);
+
 // Clamp to [-limit, limit], limit >= 0.
 int32_t clamp_abs(int32_t v, int32_t limit);
 // Saturate to int16.

@@ -16,7 +16,7 @@
 
 #include <stdint.h>
 
-#include "tandem/fixmath.hpp"
+#include "tandem/angle16.hpp"
 #include "tandem/leader/params.hpp"
 #include "tandem/leader/trajectory.hpp"
 #include "tandem/units.hpp"

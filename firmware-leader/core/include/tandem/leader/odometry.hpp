@@ -15,7 +15,7 @@
 
 #include <stdint.h>
 
-#include "tandem/fixmath.hpp"
+#include "tandem/angle16.hpp"
 #include "tandem/messages.hpp"
 #include "tandem/units.hpp"
 

@@ -34,7 +34,7 @@
 
 #include <stdint.h>
 
-#include "tandem/fixmath.hpp"
+#include "tandem/angle16.hpp"
 #include "tandem/leader/motion_profile.hpp"
 #include "tandem/leader/params.hpp"
 #include "tandem/leader/waypoint_list.hpp"

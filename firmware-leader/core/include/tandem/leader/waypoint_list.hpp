@@ -4,8 +4,9 @@
 
 #include <stdint.h>
 
-#include "tandem/fixmath.hpp"
+#include "tandem/angle16.hpp"
 #include "tandem/messages.hpp"
+#include "tandem/units.hpp"
 
 namespace tandem {
 namespace leader {

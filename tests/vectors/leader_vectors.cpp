@@ -3,6 +3,7 @@
 
 #include "tandem/crc16.hpp"
 #include "tandem/leader/angles.hpp"
+#include "tandem/leader/arith.hpp"
 #include "tandem/leader/controller.hpp"
 #include "tandem/leader/leader.hpp"
 #include "tandem/leader/mission.hpp"
@@ -107,6 +108,26 @@ void set(leader::Params& p, ParamId id, int32_t v) {
   p.set(static_cast<uint8_t>(id), v);
 }
 
+// The leader's angle and integer maths: the one sine (every binary angle), the mrad
+// conversions and the square root.
+void maths(Sink& out) {
+  Digest d;
+  for (uint32_t raw = 0; raw < 65536u; ++raw) {
+    const Angle16 a = Angle16::from_raw(static_cast<uint16_t>(raw));
+    d.i16(leader::sin_q14(a));
+    d.i16(leader::cos_q14(a));
+  }
+  Rng r(29);
+  for (uint16_t k = 0; k < 3000; ++k) {
+    d.u16(leader::angle_from_mrad(static_cast<int16_t>(r.next() >> 16)).raw());
+    d.i16(leader::steps_to_mrad(static_cast<int16_t>(r.next() >> 16)));
+    const uint32_t v = r.next() >> (r.next() % 32u);
+    d.u16(leader::isqrt32(v));
+  }
+  d.u16(leader::isqrt32(0xFFFFFFFFul));
+  d.print(out, "maths");
+}
+
 void profile(Sink& out) {
   Digest d;
   const uint32_t lengths_mm[] = {5, 300, 1500, 31416, 100000};
@@ -208,6 +229,7 @@ void controller(Sink& out) {
   Digest d;
   Rng r(13);
   leader::Params p;
+  leader::ControlIntegral integral;
   for (uint16_t k = 0; k < 1500; ++k) {
     leader::Setpoint s;
     s.x = MillimetresQ8::from_raw(static_cast<int32_t>(r.next() % 20000000u) - 10000000);
@@ -230,12 +252,20 @@ void controller(Sink& out) {
       set(p, ParamId::PosKpMmS2PerM, r.range(0, 10000));
       set(p, ParamId::PosKdMmS2PerMS, r.range(0, 10000));
       set(p, ParamId::TiltLimitPct, r.range(5, 100));
+      set(p, ParamId::PosKiMmS3PerM, r.range(0, 5000));
+      set(p, ParamId::PosILimitMmS2, r.range(0, 2000));
     }
-    const leader::ControlOutput c = leader::control(s, e, leader::control_scale(p));
+    // Every other step with the integral, over up to the longest interval (Q16 s).
+    const uint16_t dt_q16 = static_cast<uint16_t>(r.next() % 32769u);
+    const leader::ControlOutput c =
+        k % 2u == 0 ? leader::control(s, e, leader::control_scale(p))
+                    : leader::control(s, e, leader::control_scale(p), &integral, dt_q16);
     d.i16(c.roll.raw());
     d.i16(c.pitch.raw());
     d.i16(c.gaz.raw());
     d.i16(c.yaw_rate.raw());
+    d.i32(integral.accel_mm_s2_q16[0]);
+    d.i32(integral.accel_mm_s2_q16[1]);
   }
   d.print(out, "controller");
 }
@@ -343,6 +373,7 @@ void params_image(Sink& out) {
 }  // namespace
 
 void run_all(Sink& out) {
+  maths(out);
   profile(out);
   figures(out);
   odometry(out);

@@ -110,7 +110,9 @@ Bytes pcap(const std::vector<Bytes>& frames, bool truncate_last) {
     le(b, static_cast<uint32_t>(f.size()), 4);
     b.insert(b.end(), f.begin(), f.end());
   }
-  if (truncate_last) b.resize(b.size() - 10);
+  // erase, not resize(size - 10): g++ 12 at -O1 (asan preset) cannot see size >= 10 and
+  // warns about resize's growing path (-Wstringop-overflow, a false positive).
+  if (truncate_last) b.erase(b.end() - 10, b.end());
   return b;
 }
 

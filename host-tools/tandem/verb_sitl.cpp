@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "data_root.hpp"
 #include "tandem/sim/closed_loop.hpp"
 #include "tandem/sitl/supervisor.hpp"
-#include "data_root.hpp"
 #include "verbs.hpp"
 
 namespace tandem::cli {
@@ -82,9 +82,8 @@ void run(SitlArgs& a, Context& ctx) {
   try {
     s = sim::load_scenario(a.o.scenario, a.dir, sets);
     fc = sim::follower_config_for(s, data_root());
-    const std::string path = s.follower_config[0] == '/'
-                                 ? s.follower_config
-                                 : data_root() + "/" + s.follower_config;
+    const std::string path =
+        s.follower_config[0] == '/' ? s.follower_config : data_root() + "/" + s.follower_config;
     yaml = sitl::follower_yaml_with_variant(read_text(path), s.controller);
     a.o.faults = faults(a);
   } catch (const std::invalid_argument& e) {  // ScenarioError, FaultError

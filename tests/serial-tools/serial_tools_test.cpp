@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "../support/process.hpp"
-#include "tandem/test/pty.hpp"
 #include "tandem/link.hpp"
 #include "tandem/serial/message_text.hpp"
+#include "tandem/test/pty.hpp"
 
 using namespace tandem;
 

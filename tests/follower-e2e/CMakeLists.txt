@@ -3,7 +3,7 @@
 # armhf build under qemu-arm -cpu cortex-a8 (label arm) when TANDEM_ARMHF_FOLLOWER is on.
 add_executable(follower_e2e_tests follower_end_to_end_test.cpp)
 target_link_libraries(follower_e2e_tests PRIVATE tandem_common tandem_render tandem_imageio
-                      tandem_geometry tandem_test_support Catch2::Catch2WithMain util)
+                      tandem_geometry tandem_sitl tandem_test_support Catch2::Catch2WithMain util)
 target_compile_definitions(follower_e2e_tests PRIVATE
   TANDEM_FOLLOWER_BIN="$<TARGET_FILE:follower>" TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>"
   TANDEM_CLI_BIN="$<TARGET_FILE:tandem>" TANDEM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/follower/config")

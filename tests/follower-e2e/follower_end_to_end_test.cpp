@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <termios.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "tandem/link.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scene.hpp"
+#include "tandem/sitl/metrics.hpp"
 #include "tandem/test/pty.hpp"
 
 using namespace tandem;
@@ -89,34 +91,12 @@ struct Relay {
   }
 };
 
-// The follower's CSV log: header names -> column, rows as strings.
-struct Csv {
-  std::vector<std::string> names;
-  std::vector<std::vector<std::string>> rows;
-  explicit Csv(const std::string& text) {
-    std::istringstream in(text);
-    std::string line;
-    bool header = true;
-    while (std::getline(in, line)) {
-      std::vector<std::string> cells;
-      std::string cell;
-      std::istringstream l(line);
-      while (std::getline(l, cell, ','))
-        cells.push_back(cell);
-      if (!line.empty() && line.back() == ',') cells.emplace_back();
-      if (header) {
-        names = cells;
-        header = false;
-      } else {
-        rows.push_back(cells);
-      }
-    }
-  }
-  size_t col(const std::string& n) const {
-    for (size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return i;
-    FAIL("no column " << n);
-    return 0;
+// The follower's CSV log, read by the SITL's CSV reader. The log is complete when it is
+// read (the follower has exited), so every data line must be a row: none may be torn.
+struct Csv : sitl::CsvTable {
+  explicit Csv(const std::string& text) : sitl::CsvTable(sitl::parse_csv(text)) {
+    const auto lines = std::count(text.begin(), text.end(), '\n');
+    REQUIRE(size_t(lines) == rows.size() + 1);  // the header and one row per line
   }
   std::string at(size_t row, const std::string& n) const { return rows.at(row).at(col(n)); }
   double num(size_t row, const std::string& n) const { return std::stod(at(row, n)); }

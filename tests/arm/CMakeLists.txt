@@ -19,6 +19,7 @@ add_test(NAME arm:common:tests COMMAND common_tests_arm)
 add_executable(common_vectors_arm ${PROJECT_SOURCE_DIR}/tests/vectors/vectors_main.cpp
                                   ${PROJECT_SOURCE_DIR}/tests/vectors/common_vectors.cpp)
 target_link_libraries(common_vectors_arm PRIVATE tandem_common)
+target_include_directories(common_vectors_arm PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/include)
 tandem_hosted(common_vectors_arm)
 tandem_arm_binary_check(common_vectors_arm)
 add_test(NAME arm:common:vectors COMMAND common_vectors_arm)

@@ -1,9 +1,10 @@
-// The common-layer test vectors on the AVR; output goes to UART0.
-#include "../vectors/common_vectors.hpp"
+// A vector suite (common_vectors.cpp or leader_vectors.cpp, whichever is linked) on the
+// AVR; output goes to UART0.
 #include "avr_test_io.hpp"
+#include "tandem/test/vectors.hpp"
 
 namespace {
-class UartSink final : public tandem::vectors::Sink {
+class UartSink final : public tandem::test::Sink {
  public:
   void line(const char* text) override { tandem::avrtest::uart_puts(text); }
 };
@@ -12,6 +13,6 @@ class UartSink final : public tandem::vectors::Sink {
 int main() {
   tandem::avrtest::uart_init();
   UartSink sink;
-  const int failures = tandem::vectors::run_all(sink);
+  const int failures = tandem::test::run_vectors(sink);
   tandem::avrtest::finish(failures == 0);
 }

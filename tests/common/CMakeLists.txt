@@ -32,7 +32,7 @@ endif()
 # Test vectors, natively: the reference the AVR and ARM runs must match byte for byte.
 add_executable(common_vectors ${PROJECT_SOURCE_DIR}/tests/vectors/vectors_main.cpp
                               ${PROJECT_SOURCE_DIR}/tests/vectors/common_vectors.cpp)
-target_link_libraries(common_vectors PRIVATE tandem_common)
+target_link_libraries(common_vectors PRIVATE tandem_common tandem_test_support)
 tandem_hosted(common_vectors)
 add_test(NAME host:common:vectors COMMAND common_vectors)
 set_tests_properties(host:common:vectors PROPERTIES LABELS host)

@@ -21,6 +21,7 @@
 
 #include "tandem/leader/params.hpp"
 #include "tandem/leader_fil/rig.hpp"
+#include "tandem/test/waypoints.hpp"
 
 using namespace tandem;
 using namespace tandem::leader;
@@ -145,17 +146,10 @@ Result measure(const char* elf, const char* name, double navdata_hz, int shape,
   }
   rig.run(0.5);
   if (shape == 4) {
-    const int wp[4][4] = {
-        {1000, 0, 1000, 0}, {1000, 1000, 1400, 1571}, {0, 1000, 1000, 3141}, {0, 0, 1000, 0}};
-    for (uint8_t i = 0; i < 4; ++i) {
-      msg::Waypoint w;
-      w.index = i;
-      w.count = 4;
-      w.x_mm = Millimetres16::from_raw(static_cast<int16_t>(wp[i][0]));
-      w.y_mm = Millimetres16::from_raw(static_cast<int16_t>(wp[i][1]));
-      w.alt_mm = Millimetres16::from_raw(static_cast<int16_t>(wp[i][2]));
-      w.yaw_mrad = Milliradians16::from_raw(static_cast<int16_t>(wp[i][3]));
-      w.hold_ms = Milliseconds16::from_raw(500);
+    for (const msg::Waypoint& w : test::waypoint_list({{1000, 0, 1000, 0, 0, 500},
+                                                       {1000, 1000, 1400, 1571, 0, 500},
+                                                       {0, 1000, 1000, 3141, 0, 500},
+                                                       {0, 0, 1000, 0, 0, 500}})) {
       rig.send(w);
       rig.run(0.02);
     }

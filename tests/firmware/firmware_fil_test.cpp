@@ -25,6 +25,7 @@
 #include "tandem/leader/trajectory.hpp"
 #include "tandem/leader_fil/rig.hpp"
 #include "tandem/leader_fil/tracking.hpp"
+#include "tandem/test/waypoints.hpp"
 
 using namespace tandem;
 using namespace tandem::leader;
@@ -257,21 +258,9 @@ TEST_CASE("figure-eight mission at 50 Hz navdata", "[fil]") {
 TEST_CASE("waypoint mission uploaded over the protocol", "[fil]") {
   Rig rig(options());
   rig.run(0.5);
-  struct Wp {
-    int x, y, alt, yaw, speed, hold;
-  };
-  const Wp wps[] = {
+  const std::vector<test::WaypointSpec> wps = {
       {1000, 0, 1000, 0, 0, 1000}, {1000, 1000, 1400, 1571, 300, 500}, {0, 0, 1000, 0, 600, 0}};
-  for (uint8_t i = 0; i < 3; ++i) {
-    msg::Waypoint w;
-    w.index = i;
-    w.count = 3;
-    w.x_mm = Millimetres16::from_raw(static_cast<int16_t>(wps[i].x));
-    w.y_mm = Millimetres16::from_raw(static_cast<int16_t>(wps[i].y));
-    w.alt_mm = Millimetres16::from_raw(static_cast<int16_t>(wps[i].alt));
-    w.yaw_mrad = Milliradians16::from_raw(static_cast<int16_t>(wps[i].yaw));
-    w.speed_mm_s = MmPerS16::from_raw(static_cast<int16_t>(wps[i].speed));
-    w.hold_ms = Milliseconds16::from_raw(static_cast<uint16_t>(wps[i].hold));
+  for (const msg::Waypoint& w : test::waypoint_list(wps)) {
     rig.send(w);
     rig.run(0.05);
   }
@@ -285,12 +274,12 @@ TEST_CASE("waypoint mission uploaded over the protocol", "[fil]") {
   const TrackingStats t = report("waypoints", rig);
   CHECK(t.max_estimate_mm <= kTrackEstimateMm);
   // It visited each waypoint (estimate within the tracking bound, while holding there).
-  for (const Wp& w : wps) {
+  for (const test::WaypointSpec& w : wps) {
     double best = 1e9;
     for (const auto& s : rig.statuses)
       if (s.msg.state == msg::MissionState::Fly)
-        best = std::min(
-            best, std::hypot(s.msg.estimate_x_mm.raw() - w.x, s.msg.estimate_y_mm.raw() - w.y));
+        best = std::min(best, std::hypot(s.msg.estimate_x_mm.raw() - w.x_mm,
+                                         s.msg.estimate_y_mm.raw() - w.y_mm));
     CHECK(best <= kTrackEstimateMm);
   }
 }

@@ -11,7 +11,7 @@ add_executable(leader_tests
   params_test.cpp
   trajectory_test.cpp
 )
-target_link_libraries(leader_tests PRIVATE tandem_leader_core tandem_leader_tools tandem_flash Catch2::Catch2WithMain util)
+target_link_libraries(leader_tests PRIVATE tandem_leader_core tandem_leader_tools tandem_flash tandem_test_support Catch2::Catch2WithMain util)
 target_compile_definitions(leader_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tandem_hosted(leader_tests)
 tandem_catch_tests(leader_tests "host:leader:")
@@ -32,7 +32,7 @@ set_tests_properties(host:leader:flash-verb-refusals PROPERTIES LABELS host)
 
 # Leader-core test vectors, natively: the reference the simavr runs (tests/avr, compared in
 # tests/cross as avr:leader:vectors*) must match byte for byte.
-add_executable(leader_vectors ${PROJECT_SOURCE_DIR}/tests/vectors/leader_vectors_main.cpp
+add_executable(leader_vectors ${PROJECT_SOURCE_DIR}/tests/vectors/vectors_main.cpp
                               ${PROJECT_SOURCE_DIR}/tests/vectors/leader_vectors.cpp)
-target_link_libraries(leader_vectors PRIVATE tandem_leader_core)
+target_link_libraries(leader_vectors PRIVATE tandem_leader_core tandem_test_support)
 tandem_hosted(leader_vectors)

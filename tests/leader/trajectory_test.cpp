@@ -20,12 +20,13 @@
 #include "tandem/leader/angles.hpp"
 #include "tandem/leader/arith.hpp"
 #include "tandem/leader/trajectory.hpp"
+#include "tandem/test/waypoints.hpp"
 #include "test_params.hpp"
 
 using namespace tandem;
 using namespace tandem::leader;
 namespace ref = tandem::leader::reference;
-using test::params;
+using leader::test::params;
 using Shape = msg::TrajectoryShape;
 
 namespace {
@@ -345,23 +346,10 @@ TEST_CASE("hover holds the origin at the flight height for hover_time_s", "[traj
 TEST_CASE("waypoints: rest-to-rest segments through every point, holds, speeds",
           "[trajectory][waypoints]") {
   WaypointList list;
-  struct Wp {
-    int x, y, alt, yaw_mrad, speed, hold;
-  };
-  const Wp wps[] = {
+  const std::vector<tandem::test::WaypointSpec> wps = {
       {1000, 0, 1000, 0, 400, 500}, {1000, 1000, 1500, 1571, 0, 0}, {0, 0, 1000, -3000, 800, 1000}};
-  for (uint8_t i = 0; i < 3; ++i) {
-    msg::Waypoint w;
-    w.index = i;
-    w.count = 3;
-    w.x_mm = Millimetres16::from_raw(static_cast<int16_t>(wps[i].x));
-    w.y_mm = Millimetres16::from_raw(static_cast<int16_t>(wps[i].y));
-    w.alt_mm = Millimetres16::from_raw(static_cast<int16_t>(wps[i].alt));
-    w.yaw_mrad = Milliradians16::from_raw(static_cast<int16_t>(wps[i].yaw_mrad));
-    w.speed_mm_s = MmPerS16::from_raw(static_cast<int16_t>(wps[i].speed));
-    w.hold_ms = Milliseconds16::from_raw(static_cast<uint16_t>(wps[i].hold));
+  for (const msg::Waypoint& w : tandem::test::waypoint_list(wps))
     REQUIRE(list.accept(w) == msg::AckStatus::Ok);
-  }
   REQUIRE(list.complete());
   Trajectory tr;
   Params p = params({{ParamId::Shape, 4},
@@ -376,7 +364,7 @@ TEST_CASE("waypoints: rest-to-rest segments through every point, holds, speeds",
   const double speeds[] = {400, 600, 800};
   double t_end = 0;
   for (int i = 0; i < 3; ++i)
-    t_end += ref::Profile(lengths[i], speeds[i], 500).duration() + wps[i].hold * 1e-3;
+    t_end += ref::Profile(lengths[i], speeds[i], 500).duration() + wps[i].hold_ms * 1e-3;
   CHECK(tr.duration_us() * 1e-6 == Approx(t_end).epsilon(1e-4));
   const auto s = run(tr);
   check_continuity(s, 800 + 1.0, 500 + tolerance(400, 500).a);
@@ -386,15 +374,15 @@ TEST_CASE("waypoints: rest-to-rest segments through every point, holds, speeds",
     const double t1 = t0 + ref::Profile(lengths[i], speeds[i], 500).duration();
     // 20 ms before the end of the move: braking, within 0.01 mm of the waypoint.
     const Sample at = sample(tr, static_cast<uint32_t>((t1 - 0.02) * 1e6));
-    CHECK(at.x == Approx(wps[i].x).margin(2.0));
-    CHECK(at.y == Approx(wps[i].y).margin(2.0));
-    CHECK(at.alt == Approx(wps[i].alt).margin(2.0));
+    CHECK(at.x == Approx(wps[i].x_mm).margin(2.0));
+    CHECK(at.y == Approx(wps[i].y_mm).margin(2.0));
+    CHECK(at.alt == Approx(wps[i].alt_mm).margin(2.0));
     CHECK(wrap_mrad(at.yaw - wps[i].yaw_mrad) == Approx(0).margin(1.0));
     CHECK(at.rep == i);
     for (const Sample& q : s) {
       if (q.t > t0 + 0.2 && q.t < t1 - 0.2) CHECK(std::hypot(q.vx, q.vy) <= speeds[i] * 1.01 + 1);
     }
-    t0 = t1 + wps[i].hold * 1e-3;
+    t0 = t1 + wps[i].hold_ms * 1e-3;
   }
   CHECK(s.back().x == Approx(0).margin(0.5));
   CHECK(s.back().done);

@@ -1,112 +1,26 @@
+// Test vectors of the common layer, run identically on x86, under qemu-arm and under
+// simavr. Each group prints one line "group <name> n=<count> crc=<crc16 of results>";
+// the host test requires the three targets' lines to be byte-identical, which proves
+// the fixed-point results bit-exact across 8-, 32- and 64-bit targets. Self-checks
+// against known values print "FAIL ..." lines; the last line is the verdict.
 // Freestanding C++14: builds for the AVR as well as for ARM and the host.
-#include "common_vectors.hpp"
-
 #include "tandem/angle16.hpp"
 #include "tandem/crc16.hpp"
 #include "tandem/fixed.hpp"
 #include "tandem/frame.hpp"
 #include "tandem/link.hpp"
 #include "tandem/messages.hpp"
+#include "tandem/test/vectors.hpp"
 #include "tandem/units.hpp"
 
 namespace tandem {
 namespace vectors {
 namespace {
 
-// Deterministic inputs: xorshift32, fixed seed per group.
-class Rng {
- public:
-  explicit Rng(uint32_t seed) : s_(seed) {}
-  uint32_t next() {
-    s_ ^= s_ << 13;
-    s_ ^= s_ >> 17;
-    s_ ^= s_ << 5;
-    return s_;
-  }
-  int16_t i16() { return static_cast<int16_t>(static_cast<uint16_t>(next() >> 16) - 32768); }
-  int32_t i32() {
-    const uint32_t u = next();
-    return u >= 0x80000000ul ? -static_cast<int32_t>(~u) - 1 : static_cast<int32_t>(u);
-  }
-  // A signed value with a random magnitude of 0..bits bits, so small and large both occur.
-  int32_t scaled(uint8_t max_bits) {
-    const uint8_t bits = static_cast<uint8_t>(next() % (max_bits + 1u));
-    const int32_t v = i32();
-    return bits >= 31 ? v : v % (static_cast<int32_t>(1) << bits);
-  }
-
- private:
-  uint32_t s_;
-};
-
-// CRC-16 digest of a stream of results, fed least significant byte first.
-class Digest {
- public:
-  void u8(uint8_t v) {
-    crc_ = crc16_update(crc_, v);
-    ++count_;
-  }
-  void u16(uint16_t v) {
-    crc_ = crc16_update(crc_, static_cast<uint8_t>(v & 0xFFu));
-    crc_ = crc16_update(crc_, static_cast<uint8_t>(v >> 8));
-    ++count_;
-  }
-  void u32(uint32_t v) {
-    for (uint8_t i = 0; i < 4; ++i)
-      crc_ = crc16_update(crc_, static_cast<uint8_t>((v >> (8 * i)) & 0xFFu));
-    ++count_;
-  }
-  void i16(int16_t v) { u16(static_cast<uint16_t>(v)); }
-  void i32(int32_t v) { u32(static_cast<uint32_t>(v)); }
-  uint16_t crc() const { return crc_; }
-  uint32_t count() const { return count_; }
-
- private:
-  uint16_t crc_ = kCrc16Init;
-  uint32_t count_ = 0;
-};
-
-// Minimal formatting: no printf on the AVR.
-class Line {
- public:
-  Line& str(const char* s) {
-    while (*s != '\0' && n_ < sizeof buf_ - 1)
-      buf_[n_++] = *s++;
-    buf_[n_] = '\0';
-    return *this;
-  }
-  Line& hex(uint32_t v, uint8_t digits) {
-    for (int8_t i = static_cast<int8_t>(digits - 1); i >= 0; --i) {
-      const uint8_t d = static_cast<uint8_t>((v >> (4 * i)) & 0xFu);
-      put(static_cast<char>(d < 10 ? '0' + d : 'a' + d - 10));
-    }
-    return *this;
-  }
-  Line& dec(int32_t v) {
-    char tmp[12];
-    uint8_t k = 0;
-    uint32_t u = v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
-    do {
-      tmp[k++] = static_cast<char>('0' + u % 10u);
-      u /= 10u;
-    } while (u != 0 && k < sizeof tmp);
-    if (v < 0) put('-');
-    while (k > 0)
-      put(tmp[--k]);
-    return *this;
-  }
-  const char* c_str() const { return buf_; }
-
- private:
-  void put(char c) {
-    if (n_ < sizeof buf_ - 1) {
-      buf_[n_++] = c;
-      buf_[n_] = '\0';
-    }
-  }
-  char buf_[72] = {};
-  uint8_t n_ = 0;
-};
+using test::Digest;
+using test::Line;
+using test::Rng;
+using test::Sink;
 
 class Checker {
  public:
@@ -119,14 +33,7 @@ class Checker {
     out_.line(l.c_str());
   }
   void group(const char* name, const Digest& d) {
-    Line l;
-    l.str("group ")
-        .str(name)
-        .str(" n=")
-        .dec(static_cast<int32_t>(d.count()))
-        .str(" crc=")
-        .hex(d.crc(), 4);
-    out_.line(l.c_str());
+    test::print_group(out_, name, d.values(), d.crc());
   }
   int failures() const { return failures_; }
 
@@ -316,8 +223,6 @@ void group_messages(Checker& c) {
   c.group("messages", d);
 }
 
-}  // namespace
-
 int run_all(Sink& out) {
   Checker c(out);
   {
@@ -334,5 +239,11 @@ int run_all(Sink& out) {
   return c.failures();
 }
 
+}  // namespace
 }  // namespace vectors
+
+int test::run_vectors(test::Sink& out) {
+  return vectors::run_all(out);
+}
+
 }  // namespace tandem

@@ -1,6 +1,10 @@
+// Test vectors of the leader core, run natively and under simavr: each group prints
+// "group <name> n=<count> crc=<crc16 of the results>"; a host test requires the AVR's
+// lines to equal the native ones byte for byte. That proves the core's integer maths
+// (16-bit int, 32-bit double on the AVR) gives exactly the results the host unit tests
+// checked, for every figure, the odometry, the controller, the mission, the parameter
+// image and the whole application's output bytes.
 // Freestanding C++14: the same source runs on the AVR and on the host.
-#include "leader_vectors.hpp"
-
 #include "tandem/crc16.hpp"
 #include "tandem/leader/angles.hpp"
 #include "tandem/leader/arith.hpp"
@@ -12,6 +16,7 @@
 #include "tandem/leader/params.hpp"
 #include "tandem/leader/trajectory.hpp"
 #include "tandem/link.hpp"
+#include "tandem/test/vectors.hpp"
 
 namespace tandem {
 namespace leader_vectors {
@@ -19,90 +24,28 @@ namespace {
 
 using leader::ParamId;
 
-class Rng {  // xorshift32, fixed seeds
- public:
-  explicit Rng(uint32_t seed) : s_(seed) {}
-  uint32_t next() {
-    s_ ^= s_ << 13;
-    s_ ^= s_ >> 17;
-    s_ ^= s_ << 5;
-    return s_;
-  }
-  int16_t range(int16_t lo, int16_t hi) {
-    return static_cast<int16_t>(lo +
-                                static_cast<int32_t>(next() % static_cast<uint32_t>(hi - lo + 1)));
-  }
+using test::Digest;
+using test::Rng;
+using test::Sink;
 
- private:
-  uint32_t s_;
-};
+void digest(Digest& d, const leader::Setpoint& s) {
+  d.i32(s.x.raw());
+  d.i32(s.y.raw());
+  d.i16(s.vx.raw());
+  d.i16(s.vy.raw());
+  d.i16(s.ax.raw());
+  d.i16(s.ay.raw());
+  d.i16(s.alt.raw());
+  d.u16(s.yaw.raw());
+  d.i16(s.yaw_rate.raw());
+  d.u8(s.repetition);
+  d.u8(s.done ? 1 : 0);
+}
 
-class Digest {
- public:
-  void u8(uint8_t v) {
-    crc_ = crc16_update(crc_, v);
-    ++n_;
-  }
-  void u16(uint16_t v) {
-    u8(static_cast<uint8_t>(v & 0xFFu));
-    u8(static_cast<uint8_t>(v >> 8));
-  }
-  void u32(uint32_t v) {
-    u16(static_cast<uint16_t>(v & 0xFFFFu));
-    u16(static_cast<uint16_t>(v >> 16));
-  }
-  void i16(int16_t v) { u16(static_cast<uint16_t>(v)); }
-  void i32(int32_t v) { u32(static_cast<uint32_t>(v)); }
-  void setpoint(const leader::Setpoint& s) {
-    i32(s.x.raw());
-    i32(s.y.raw());
-    i16(s.vx.raw());
-    i16(s.vy.raw());
-    i16(s.ax.raw());
-    i16(s.ay.raw());
-    i16(s.alt.raw());
-    u16(s.yaw.raw());
-    i16(s.yaw_rate.raw());
-    u8(s.repetition);
-    u8(s.done ? 1 : 0);
-  }
-  void print(Sink& out, const char* name) const {
-    char buf[48];
-    uint8_t k = 0;
-    const char* prefix = "group ";
-    for (const char* p = prefix; *p != '\0';)
-      buf[k++] = *p++;
-    for (const char* p = name; *p != '\0' && k < 24;)
-      buf[k++] = *p++;
-    const char* mid = " n=";
-    for (const char* p = mid; *p != '\0';)
-      buf[k++] = *p++;
-    k = put_dec(buf, k, n_);
-    const char* crc = " crc=";
-    for (const char* p = crc; *p != '\0';)
-      buf[k++] = *p++;
-    const char* hex = "0123456789abcdef";
-    for (int8_t sh = 12; sh >= 0; sh = static_cast<int8_t>(sh - 4))
-      buf[k++] = hex[(crc_ >> sh) & 0xFu];
-    buf[k] = '\0';
-    out.line(buf);
-  }
-
- private:
-  static uint8_t put_dec(char* buf, uint8_t k, uint32_t v) {
-    char tmp[11];
-    uint8_t n = 0;
-    do {
-      tmp[n++] = static_cast<char>('0' + v % 10u);
-      v /= 10u;
-    } while (v != 0);
-    while (n > 0)
-      buf[k++] = tmp[--n];
-    return k;
-  }
-  uint16_t crc_ = kCrc16Init;
-  uint32_t n_ = 0;
-};
+// The leader groups count bytes (the common ones count values).
+void print(Sink& out, const Digest& d, const char* name) {
+  test::print_group(out, name, d.bytes(), d.crc());
+}
 
 void set(leader::Params& p, ParamId id, int32_t v) {
   p.set(static_cast<uint8_t>(id), v);
@@ -125,7 +68,7 @@ void maths(Sink& out) {
     d.u16(leader::isqrt32(v));
   }
   d.u16(leader::isqrt32(0xFFFFFFFFul));
-  d.print(out, "maths");
+  print(out, d, "maths");
 }
 
 void profile(Sink& out) {
@@ -145,7 +88,7 @@ void profile(Sink& out) {
         for (uint32_t k = 0; k <= 40; ++k)
           d.u32(m.at(m.duration_us() / 40u * k + k * 7u));
       }
-  d.print(out, "profile");
+  print(out, d, "profile");
 }
 
 void figure(Sink& out, const char* name, const leader::Params& p, const leader::WaypointList* w) {
@@ -155,8 +98,8 @@ void figure(Sink& out, const char* name, const leader::Params& p, const leader::
   d.u32(t.duration_us());
   const uint32_t n = 300;
   for (uint32_t k = 0; k <= n; ++k)
-    d.setpoint(t.at(t.duration_us() / n * k + (k % 3u) * 12345u));
-  d.print(out, name);
+    digest(d, t.at(t.duration_us() / n * k + (k % 3u) * 12345u));
+  print(out, d, name);
 }
 
 void figures(Sink& out) {
@@ -222,7 +165,7 @@ void odometry(Sink& out) {
     d.i32(o.yaw_unwrapped());
     if (k % 500u == 0) o.reset();
   }
-  d.print(out, "odometry");
+  print(out, d, "odometry");
 }
 
 void controller(Sink& out) {
@@ -267,7 +210,7 @@ void controller(Sink& out) {
     d.i32(integral.accel_mm_s2_q16[0]);
     d.i32(integral.accel_mm_s2_q16[1]);
   }
-  d.print(out, "controller");
+  print(out, d, "controller");
 }
 
 // The whole application: a scripted session (parameters, start, a flight's worth of
@@ -356,7 +299,7 @@ void application(Sink& out) {
         app.feed(b, now);
     }
   }
-  d.print(out, "application");
+  print(out, d, "application");
 }
 
 void params_image(Sink& out) {
@@ -367,12 +310,14 @@ void params_image(Sink& out) {
   for (uint8_t b : image)
     d.u8(b);
   d.u16(leader::kParamTableCrc);
-  d.print(out, "param-image");
+  print(out, d, "param-image");
 }
 
 }  // namespace
+}  // namespace leader_vectors
 
-void run_all(Sink& out) {
+int test::run_vectors(test::Sink& out) {
+  using namespace leader_vectors;
   maths(out);
   profile(out);
   figures(out);
@@ -380,7 +325,7 @@ void run_all(Sink& out) {
   controller(out);
   params_image(out);
   application(out);
+  return 0;  // no self-checks: the host compares the lines
 }
 
-}  // namespace leader_vectors
 }  // namespace tandem

@@ -1,10 +1,11 @@
-// The common-layer test vectors on a hosted target (x86 natively, ARM under qemu-arm).
+// A vector suite (common_vectors.cpp or leader_vectors.cpp, whichever is linked) on a
+// hosted target: x86 natively, ARM under qemu-arm. The AVR side is tests/avr/vectors_avr_main.cpp.
 #include <cstdio>
 
-#include "common_vectors.hpp"
+#include "tandem/test/vectors.hpp"
 
 namespace {
-class StdoutSink final : public tandem::vectors::Sink {
+class StdoutSink final : public tandem::test::Sink {
  public:
   void line(const char* text) override { std::printf("%s\r\n", text); }
 };
@@ -12,7 +13,7 @@ class StdoutSink final : public tandem::vectors::Sink {
 
 int main() {
   StdoutSink sink;
-  const int failures = tandem::vectors::run_all(sink);
+  const int failures = tandem::test::run_vectors(sink);
   std::printf("@@TANDEM-VERDICT %s\r\n", failures == 0 ? "PASS" : "FAIL");
   return failures == 0 ? 0 : 1;
 }

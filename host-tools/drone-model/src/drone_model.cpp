@@ -85,17 +85,35 @@ void DroneModel::step(double dt_s) {
     substep(h);
 }
 
+void DroneModel::enter(FlightPhase p) {
+  truth_.phase = p;
+  phase_time_s_ = 0;
+}
+
 void DroneModel::substep(double h) {
-  const DroneModelConfig& c = config_;
-  TrueState& s = truth_;
   time_s_ += h;
   phase_time_s_ += h;
+  advance_phase();
+  drain_battery(h);
+  if (!airborne()) {
+    hold_on_ground();
+    truth_.altitude_m = 0;
+    return;
+  }
+  if (truth_.phase == FlightPhase::Emergency) {
+    fall(h);
+  } else {
+    fly(h, control_targets());
+  }
+  move(h);
+  touch_down();
+  wander_odometry(h);
+}
 
-  // Phase transitions (Parrot's state machine, simplified).
-  auto enter = [&](FlightPhase p) {
-    s.phase = p;
-    phase_time_s_ = 0;
-  };
+// Phase transitions (Parrot's state machine, simplified).
+void DroneModel::advance_phase() {
+  const DroneModelConfig& c = config_;
+  const TrueState& s = truth_;
   switch (s.phase) {
     case FlightPhase::Landed:
       if (takeoff_bit_ && battery_pct_ > c.battery_critical_pct) enter(FlightPhase::SpinningUp);
@@ -113,7 +131,7 @@ void DroneModel::substep(double h) {
       } else if (s.altitude_m >= c.takeoff_height_m - 0.02) {
         // Parrot's take-off ends in its own altitude hold at the take-off height: without
         // this the slow gaz response (vz_tau_s) would coast the last climb rate upwards.
-        s.vz_up_m_s = 0;
+        truth_.vz_up_m_s = 0;
         enter(FlightPhase::Flying);
       }
       break;
@@ -124,90 +142,108 @@ void DroneModel::substep(double h) {
     case FlightPhase::Emergency:
       break;
   }
+}
 
-  // Battery.
-  battery_pct_ = std::max(0.0, battery_pct_ - h * (airborne() && s.phase != FlightPhase::Emergency
-                                                       ? c.battery_drain_flying_pct_s
-                                                       : c.battery_drain_idle_pct_s));
+void DroneModel::drain_battery(double h) {
+  const DroneModelConfig& c = config_;
+  battery_pct_ =
+      std::max(0.0, battery_pct_ - h * (airborne() && truth_.phase != FlightPhase::Emergency
+                                            ? c.battery_drain_flying_pct_s
+                                            : c.battery_drain_idle_pct_s));
+}
 
-  if (!airborne()) {
-    // On the ground: nothing moves.
-    s.vx_m_s = s.vy_m_s = s.vz_up_m_s = 0;
-    s.roll_rad = s.pitch_rad = 0;
-    s.yaw_rate_rad_s = 0;
-    s.altitude_m = 0;
-    return;
-  }
+// On the ground: no motion, level, no turn.
+void DroneModel::hold_on_ground() {
+  TrueState& s = truth_;
+  s.vx_m_s = s.vy_m_s = s.vz_up_m_s = 0;
+  s.roll_rad = s.pitch_rad = 0;
+  s.yaw_rate_rad_s = 0;
+}
 
+// Motors off: ballistic fall with drag, no control.
+void DroneModel::fall(double h) {
+  const DroneModelConfig& c = config_;
+  TrueState& s = truth_;
+  s.vz_up_m_s -= kG * h;
+  s.vx_m_s -= c.drag_per_s * s.vx_m_s * h;
+  s.vy_m_s -= c.drag_per_s * s.vy_m_s * h;
+}
+
+// What the drone's controllers aim for this substep: the pilot's PCMD when flying in
+// progressive mode, else its own hover; the automatic take-off and landing climb rates.
+DroneModel::Targets DroneModel::control_targets() const {
+  const DroneModelConfig& c = config_;
+  const TrueState& s = truth_;
   const double cy = std::cos(s.yaw_rad), sy = std::sin(s.yaw_rad);
   // Body velocity (forward u, right v).
   const double u = s.vx_m_s * cy + s.vy_m_s * sy;
   const double v = -s.vx_m_s * sy + s.vy_m_s * cy;
-
-  if (s.phase == FlightPhase::Emergency) {
-    // Motors off: ballistic fall with drag, no control.
-    s.vz_up_m_s -= kG * h;
-    s.vx_m_s -= c.drag_per_s * s.vx_m_s * h;
-    s.vy_m_s -= c.drag_per_s * s.vy_m_s * h;
+  Targets t;
+  if (s.phase == FlightPhase::Flying && progressive_) {
+    const double bias = trimmed_ ? 0.0 : c.untrimmed_tilt_bias_rad;
+    t.roll_rad = cmd_roll_ * c.euler_angle_max_rad + bias;
+    t.pitch_rad = cmd_pitch_ * c.euler_angle_max_rad - bias;
+    t.vz_m_s = cmd_gaz_ * c.vz_max_m_s;
+    t.yaw_rate_rad_s = cmd_yaw_ * c.yaw_rate_max_rad_s;
   } else {
-    double roll_cmd, pitch_cmd, vz_cmd = 0, yaw_rate_cmd = 0;
-    const bool manual = s.phase == FlightPhase::Flying && progressive_;
-    if (manual) {
-      const double bias = trimmed_ ? 0.0 : c.untrimmed_tilt_bias_rad;
-      roll_cmd = cmd_roll_ * c.euler_angle_max_rad + bias;
-      pitch_cmd = cmd_pitch_ * c.euler_angle_max_rad - bias;
-      vz_cmd = cmd_gaz_ * c.vz_max_m_s;
-      yaw_rate_cmd = cmd_yaw_ * c.yaw_rate_max_rad_s;
-    } else {
-      // The drone's own hover: tilt against the velocity (nose up brakes forward motion).
-      roll_cmd =
-          std::clamp(-c.hover_gain_rad_per_m_s * v, -c.euler_angle_max_rad, c.euler_angle_max_rad);
-      pitch_cmd =
-          std::clamp(c.hover_gain_rad_per_m_s * u, -c.euler_angle_max_rad, c.euler_angle_max_rad);
-    }
-    // The automatic take-off slows down as it nears its height instead of overshooting.
-    if (s.phase == FlightPhase::TakingOff) {
-      vz_cmd = std::min(c.takeoff_climb_m_s, 2.5 * (c.takeoff_height_m - s.altitude_m) + 0.05);
-    }
-    if (s.phase == FlightPhase::Landing) vz_cmd = -c.landing_descent_m_s;
-    // Approach altitude_max smoothly (the drone's altitude loop does not overshoot it).
-    vz_cmd = std::min(vz_cmd, 2.0 * (c.altitude_max_m - s.altitude_m));
-
-    s.roll_rad += (roll_cmd - s.roll_rad) * h / c.attitude_tau_s;
-    s.pitch_rad += (pitch_cmd - s.pitch_rad) * h / c.attitude_tau_s;
-    // Take-off and landing are Parrot's own programs, faster than the gaz response.
-    const bool automatic = s.phase == FlightPhase::TakingOff || s.phase == FlightPhase::Landing;
-    s.vz_up_m_s += (vz_cmd - s.vz_up_m_s) * h / (automatic ? c.auto_vz_tau_s : c.vz_tau_s);
-    s.vz_up_m_s = std::min(s.vz_up_m_s, 2.0 * (c.altitude_max_m - s.altitude_m));
-    s.yaw_rate_rad_s += (yaw_rate_cmd - s.yaw_rate_rad_s) * h / c.yaw_tau_s;
-
-    // Tilt accelerates: pitch nose-up pushes backwards, roll right pushes right.
-    const double a_u = -kG * std::tan(s.pitch_rad);
-    const double a_v = kG * std::tan(s.roll_rad);
-    const double ax = a_u * cy - a_v * sy - c.drag_per_s * (s.vx_m_s - c.wind_x_m_s);
-    const double ay = a_u * sy + a_v * cy - c.drag_per_s * (s.vy_m_s - c.wind_y_m_s);
-    s.vx_m_s += ax * h;
-    s.vy_m_s += ay * h;
+    // The drone's own hover: tilt against the velocity (nose up brakes forward motion).
+    t.roll_rad =
+        std::clamp(-c.hover_gain_rad_per_m_s * v, -c.euler_angle_max_rad, c.euler_angle_max_rad);
+    t.pitch_rad =
+        std::clamp(c.hover_gain_rad_per_m_s * u, -c.euler_angle_max_rad, c.euler_angle_max_rad);
   }
+  // The automatic take-off slows down as it nears its height instead of overshooting.
+  if (s.phase == FlightPhase::TakingOff) {
+    t.vz_m_s = std::min(c.takeoff_climb_m_s, 2.5 * (c.takeoff_height_m - s.altitude_m) + 0.05);
+  }
+  if (s.phase == FlightPhase::Landing) t.vz_m_s = -c.landing_descent_m_s;
+  // Approach altitude_max smoothly (the drone's altitude loop does not overshoot it).
+  t.vz_m_s = std::min(t.vz_m_s, 2.0 * (c.altitude_max_m - s.altitude_m));
+  return t;
+}
+
+// First-order responses to the targets, then tilt accelerates the drone against drag.
+void DroneModel::fly(double h, const Targets& t) {
+  const DroneModelConfig& c = config_;
+  TrueState& s = truth_;
+  const double cy = std::cos(s.yaw_rad), sy = std::sin(s.yaw_rad);
+  s.roll_rad += (t.roll_rad - s.roll_rad) * h / c.attitude_tau_s;
+  s.pitch_rad += (t.pitch_rad - s.pitch_rad) * h / c.attitude_tau_s;
+  // Take-off and landing are Parrot's own programs, faster than the gaz response.
+  const bool automatic = s.phase == FlightPhase::TakingOff || s.phase == FlightPhase::Landing;
+  s.vz_up_m_s += (t.vz_m_s - s.vz_up_m_s) * h / (automatic ? c.auto_vz_tau_s : c.vz_tau_s);
+  s.vz_up_m_s = std::min(s.vz_up_m_s, 2.0 * (c.altitude_max_m - s.altitude_m));
+  s.yaw_rate_rad_s += (t.yaw_rate_rad_s - s.yaw_rate_rad_s) * h / c.yaw_tau_s;
+
+  // Tilt accelerates: pitch nose-up pushes backwards, roll right pushes right.
+  const double a_u = -kG * std::tan(s.pitch_rad);
+  const double a_v = kG * std::tan(s.roll_rad);
+  const double ax = a_u * cy - a_v * sy - c.drag_per_s * (s.vx_m_s - c.wind_x_m_s);
+  const double ay = a_u * sy + a_v * cy - c.drag_per_s * (s.vy_m_s - c.wind_y_m_s);
+  s.vx_m_s += ax * h;
+  s.vy_m_s += ay * h;
+}
+
+void DroneModel::move(double h) {
+  TrueState& s = truth_;
   s.x_m += s.vx_m_s * h;
   s.y_m += s.vy_m_s * h;
   s.altitude_m += s.vz_up_m_s * h;
   s.yaw_rad = wrap_pi(s.yaw_rad + s.yaw_rate_rad_s * h);
+}
 
-  if (s.altitude_m <= 0) {
-    s.altitude_m = 0;
-    if (s.phase == FlightPhase::Landing) {
-      s.phase = FlightPhase::Landed;
-      phase_time_s_ = 0;
-    }
-    if (s.phase != FlightPhase::TakingOff) {
-      s.vx_m_s = s.vy_m_s = s.vz_up_m_s = 0;
-      s.roll_rad = s.pitch_rad = 0;
-      s.yaw_rate_rad_s = 0;
-    }
-  }
+// At or below the ground: a landing ends; anything but a take-off stops.
+void DroneModel::touch_down() {
+  TrueState& s = truth_;
+  if (s.altitude_m > 0) return;
+  s.altitude_m = 0;
+  if (s.phase == FlightPhase::Landing) enter(FlightPhase::Landed);
+  if (s.phase != FlightPhase::TakingOff) hold_on_ground();
+}
 
-  // The odometry bias wanders while flying (texture and lighting under the drone change).
+// The odometry bias wanders while flying (texture and lighting under the drone change).
+void DroneModel::wander_odometry(double h) {
+  const DroneModelConfig& c = config_;
   const double walk = c.velocity_bias_walk_m_s * std::sqrt(h);
   bias_u_m_s_ = std::clamp(bias_u_m_s_ + walk * unit_normal_(rng_), -c.velocity_bias_max_m_s,
                            c.velocity_bias_max_m_s);

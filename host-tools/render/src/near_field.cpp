@@ -147,6 +147,314 @@ bool prim_rect(const camera::CameraModel& cam, const Eigen::Isometry3d& cl, cons
   return true;
 }
 
+// Grows `r` to cover `q` (both x0, y0, x1, y1 inclusive).
+void cover(Eigen::Vector4i* r, const Eigen::Vector4i& q) {
+  *r = Eigen::Vector4i(std::min((*r)[0], q[0]), std::min((*r)[1], q[1]), std::max((*r)[2], q[2]),
+                       std::max((*r)[3], q[3]));
+}
+
+// A ball in the camera frame; `band` (rad) marks the ring around its silhouette that is
+// supersampled.
+void pose_ball(const Prim& p, const Eigen::Vector3d& cc, double band, Posed* q) {
+  const double r = p.semi.x(), d = cc.norm();
+  q->c = cc.cast<float>();
+  q->r = float(r);
+  q->c2mr2 = float(cc.squaredNorm() - r * r);
+  q->chat = (cc / d).cast<float>();
+  const double alpha = std::asin(std::min(1.0, r / d));
+  q->cos_in = float(std::cos(alpha));
+  q->cos_lo = float(std::cos(std::min(M_PI, alpha + band)));
+  q->cos_hi = float(std::cos(std::max(0.0, alpha - band)));
+}
+
+// An ellipsoid or tube as the transform of a camera ray into its unit local frame
+// (`lc`: leader_from_camera rotation, `cam_in_leader`: the camera's position).
+void pose_hull(const Prim& p, const Eigen::Isometry3d& cl, const Eigen::Matrix3d& lc,
+               const Eigen::Vector3d& cam_in_leader, Posed* q) {
+  const Eigen::Vector3d inv_semi =
+      p.kind == Kind::Ellipsoid ? Eigen::Vector3d(p.semi.cwiseInverse()) : Eigen::Vector3d::Ones();
+  const Eigen::Matrix3d to_local = inv_semi.asDiagonal() * p.rot.transpose();
+  q->m = (to_local * lc).cast<float>();
+  q->o = (to_local * (cam_in_leader - p.centre)).cast<float>();
+  q->oo1 = q->o.squaredNorm() - 1.0f;
+  // Local normal -> camera: a gradient transforms with the inverse transpose.
+  q->n_to_cam = (cl.linear() * p.rot * inv_semi.asDiagonal()).cast<float>();
+}
+
+// Ray parameter of the first hit of `bd` (unit bearing, camera frame) on a primitive, or
+// false.
+inline bool intersect(const Prim& p, const Posed& q, const Vec3f& bd, float* tt) {
+  if (p.kind == Kind::Ball) {
+    const float tb = bd.dot(q.c);
+    const float disc = tb * tb - q.c2mr2;
+    if (disc < 0) return false;
+    *tt = tb - std::sqrt(disc);
+    return *tt > 0;
+  }
+  const Vec3f d = mul(q.m, bd);
+  if (p.kind == Kind::Ellipsoid) {
+    const float a = d.squaredNorm(), hb = q.o.dot(d);
+    const float disc = hb * hb - a * q.oo1;
+    if (disc < 0) return false;
+    *tt = (-hb - std::sqrt(disc)) / a;
+    return *tt > 0;
+  }
+  const float a = d.x() * d.x() + d.y() * d.y();
+  if (a < 1e-12f) return false;
+  const float hb = q.o.x() * d.x() + q.o.y() * d.y();
+  const float cc = q.o.x() * q.o.x() + q.o.y() * q.o.y() - p.semi.x() * p.semi.x();
+  const float disc = hb * hb - a * cc;
+  if (disc < 0) return false;
+  const float sq = std::sqrt(disc);
+  const float half = float(p.semi.z());
+  float t1 = (-hb - sq) / a;
+  if (!(t1 > 0 && std::fabs(q.o.z() + t1 * d.z()) <= half)) {
+    t1 = (-hb + sq) / a;
+    if (!(t1 > 0 && std::fabs(q.o.z() + t1 * d.z()) <= half)) return false;
+  }
+  *tt = t1;
+  return true;
+}
+
+// The scene's lighting as the shader uses it.
+struct Shading {
+  Vec3f kk;  // radiance per unit albedo and shade
+  float amb, dif, fill, spec, shin;
+  Vec3f light[kMaxSub], fill_light[kMaxSub];  // camera frame, per sub-frame
+};
+
+// Outward surface normal (camera frame) where `bd` meets the primitive at `tt`.
+inline Vec3f normal_at(const Prim& p, const Posed& q, const Vec3f& bd, float tt) {
+  if (p.kind == Kind::Ball) return (tt * bd - q.c) / q.r;
+  const Vec3f d = mul(q.m, bd);
+  Vec3f lp = q.o + tt * d;
+  if (p.kind == Kind::Tube) {
+    lp.z() = 0;
+    if (lp.dot(d) > 0) lp = -lp;  // the inner wall faces the other way
+  }
+  return mul(q.n_to_cam, lp).normalized();
+}
+
+// Ambient + diffuse (key and fill light) + the balls' specular highlight, at sub-frame t.
+inline Vec3f shade(const Shading& sh, const Prim& p, const Posed& q, const Vec3f& bd, float tt,
+                   int t) {
+  const Vec3f nrm = normal_at(p, q, bd, tt);
+  const float nl = nrm.dot(sh.light[t]);
+  float level = sh.amb + sh.dif * std::max(0.0f, nl);
+  if (sh.fill > 0) level += sh.fill * std::max(0.0f, nrm.dot(sh.fill_light[t]));
+  Vec3f col = sh.kk.cwiseProduct(p.albedo.cast<float>()) * level;
+  if (p.kind == Kind::Ball && sh.spec > 0 && nl > 0) {
+    const Vec3f refl = 2.0f * nl * nrm - sh.light[t];
+    const float rv = -refl.dot(bd);
+    if (rv > 0) col += sh.kk * (sh.spec * std::pow(rv, sh.shin));
+  }
+  return col;
+}
+
+// Sample layouts. Near a ball's edge: a centred g x g grid at every sub-frame (g = 4 for
+// one sub-frame, 3 for two, 2 beyond), so that no sub-frame favours a side of the pixel
+// (a spatial offset correlated with time would shorten the blur). Elsewhere one sample
+// per sub-frame, on a 2x2 pattern when there are several.
+struct SampleLayout {
+  explicit SampleLayout(int n_sub)
+      : grid(n_sub == 1   ? 4
+             : n_sub == 2 ? 3
+                          : 2),
+        per_sub(grid * grid),
+        n_edge(n_sub * per_sub),
+        off_edge(static_cast<size_t>(per_sub)) {
+    for (int j = 0; j < per_sub; ++j) {
+      off_edge[size_t(j)][0] = (float(j % grid) + 0.5f) / float(grid) - 0.5f;
+      off_edge[size_t(j)][1] = (float(j / grid) + 0.5f) / float(grid) - 0.5f;
+    }
+  }
+  int grid, per_sub, n_edge;
+  std::vector<std::array<float, 2>> off_edge;
+  static constexpr float kOff4[4][2] = {
+      {-0.25f, -0.25f}, {0.25f, -0.25f}, {-0.25f, 0.25f}, {0.25f, 0.25f}};
+};
+
+// The leader ray-cast over the exposure: its primitives posed at every sub-frame, then
+// each pixel of their rectangles sampled and shaded over the far field.
+class LeaderPass {
+ public:
+  LeaderPass(const Scene& s, const std::vector<Prim>& prims, const std::vector<double>& tau,
+             const Buffers& b)
+      : prims_(prims),
+        n_sub_(std::clamp(int(tau.size()), 1, kMaxSub)),
+        np_(int(prims.size())),
+        posed_(size_t(np_)),
+        rects_(size_t(np_), Eigen::Vector4i(b.w, b.h, -1, -1)),
+        layout_(n_sub_) {
+    const double f = std::max(s.camera.intrinsics().fx, s.camera.intrinsics().fy);
+    const double band = 2.5 / f;  // rad: supersample within ~2.5 px of a ball's silhouette
+    for (int k = 0; k < n_sub_; ++k)
+      pose_subframe(s, k, tau[size_t(k)], band);
+    shading_.kk = radiance_scale(s);
+    shading_.amb = float(s.lighting.ambient);
+    shading_.dif = float(s.lighting.diffuse);
+    shading_.fill = float(s.lighting.fill);
+    shading_.spec = float(s.lighting.ball_specular);
+    shading_.shin = float(s.lighting.ball_shininess);
+  }
+
+  // The pixels to draw: the primitives' rectangles, only where the PSF will read (the
+  // whole frame unless a region is drawn); empty when x0 > x1 or y0 > y1.
+  Eigen::Vector4i rect(const Buffers& b) const {
+    Eigen::Vector4i all(b.w, b.h, -1, -1);
+    for (const auto& r : rects_) {
+      if (r[0] > r[2]) continue;
+      cover(&all, r);
+    }
+    return Eigen::Vector4i(std::max(all[0], b.psf[0]), std::max(all[1], b.psf[1]),
+                           std::min(all[2], b.psf[2]), std::min(all[3], b.psf[3]));
+  }
+
+  void draw(const Eigen::Vector4i& all, Buffers* b, NearResult* res) const {
+    std::vector<int> row_cands;
+    for (int y = all[1]; y <= all[3]; ++y) {
+      row_cands.clear();
+      for (int i = 0; i < np_; ++i) {
+        const auto& r = rects_[size_t(i)];
+        if (r[0] <= r[2] && y >= r[1] && y <= r[3]) row_cands.push_back(i);
+      }
+      if (row_cands.empty()) continue;
+      for (int x = all[0]; x <= all[2]; ++x)
+        draw_pixel(x, y, row_cands, b, res);
+    }
+  }
+
+ private:
+  // Primitives whose rectangle holds (x, y), at most 64; `hull`: one of them is not a
+  // ball; `edge`: (x, y) lies near a ball's silhouette at the first or last sub-frame, or
+  // the ball covers it at one and not the other.
+  struct Candidates {
+    int index[64];
+    int n = 0;
+    bool hull = false, edge = false;
+  };
+
+  void pose_subframe(const Scene& s, int k, double tau, double band) {
+    const Eigen::Isometry3d wc = pose_at(s.world_from_camera, s.camera_twist, tau);
+    const Eigen::Isometry3d wl = pose_at(s.world_from_leader, s.leader_twist, tau);
+    const Eigen::Isometry3d cl = wc.inverse() * wl;  // camera_from_leader
+    shading_.light[k] =
+        (wc.linear().transpose() * s.lighting.to_light_world.normalized()).cast<float>();
+    shading_.fill_light[k] =
+        (wc.linear().transpose() * s.lighting.fill_to_light_world.normalized()).cast<float>();
+    const Eigen::Matrix3d lc = cl.linear().transpose();  // leader_from_camera rotation
+    const Eigen::Vector3d cam_in_leader = -(lc * cl.translation());
+    for (int i = 0; i < np_; ++i) {
+      const Prim& p = prims_[size_t(i)];
+      Posed& q = posed_[size_t(i)][size_t(k)];
+      const Eigen::Vector3d cc = cl * p.centre;
+      if (k == 0 || k == n_sub_ - 1 || k == n_sub_ / 2) {
+        Eigen::Vector4i q2;
+        if (prim_rect(s.camera, cl, p, &q2)) cover(&rects_[size_t(i)], q2);
+      }
+      if (p.kind == Kind::Ball) {
+        pose_ball(p, cc, band, &q);
+      } else {
+        pose_hull(p, cl, lc, cam_in_leader, &q);
+      }
+    }
+  }
+
+  void candidates(int x, const Vec3f& b0, const std::vector<int>& row_cands, Candidates* c) const {
+    for (int i : row_cands) {
+      const auto& r = rects_[size_t(i)];
+      if (x < r[0] || x > r[2] || c->n >= 64) continue;
+      c->index[c->n++] = i;
+      if (prims_[size_t(i)].kind != Kind::Ball) {
+        c->hull = true;
+        continue;
+      }
+      const Posed& q0 = posed_[size_t(i)][0];
+      const Posed& q1 = posed_[size_t(i)][size_t(n_sub_ - 1)];
+      const float d0 = b0.dot(q0.chat), d1 = b0.dot(q1.chat);
+      if ((d0 > q0.cos_lo && d0 < q0.cos_hi) || (d1 > q1.cos_lo && d1 < q1.cos_hi) ||
+          ((d0 > q0.cos_in) != (d1 > q1.cos_in))) {
+        c->edge = true;
+      }
+    }
+  }
+
+  void draw_pixel(int x, int y, const std::vector<int>& row_cands, Buffers* b,
+                  NearResult* res) const {
+    const float* bp = b->bearing_px(x, y);
+    const Vec3f b0(bp[0], bp[1], bp[2]);
+    Candidates c;
+    candidates(x, b0, row_cands, &c);
+    if (c.n == 0) return;
+    // Supersampling only where it matters: 16 samples near a ball's silhouette; the hull
+    // gets one sample per sub-frame (spread over the pixel when there are several).
+    const int n = c.edge ? layout_.n_edge : n_sub_;
+    const size_t pix = size_t(y) * size_t(b->w) + size_t(x);
+    const Vec3f far(b->plane[0][pix], b->plane[1][pix], b->plane[2][pix]);
+    Vec3f acc = Vec3f::Zero();
+    const float wgt = 1.0f / float(n);
+    for (int k = 0; k < n; ++k) {
+      int t;
+      Vec3f bd;
+      if (c.edge) {
+        t = k / layout_.per_sub;
+        const auto& o = layout_.off_edge[size_t(k % layout_.per_sub)];
+        bd = b->bearing_at(x, y, o[0], o[1]);
+      } else if (c.hull && n_sub_ > 1) {
+        t = k;
+        bd = b->bearing_at(x, y, SampleLayout::kOff4[k & 3][0], SampleLayout::kOff4[k & 3][1]);
+      } else {
+        t = k;
+        bd = b0;
+      }
+      acc += sample(c, bd, t, wgt, far, res);
+    }
+    acc *= wgt;
+    for (int ch = 0; ch < 3; ++ch)
+      b->plane[size_t(ch)][pix] = acc[ch];
+  }
+
+  // The radiance along `bd` at sub-frame t: the nearest candidate shaded, or the far
+  // field. Counts the balls' hits and, where no other ball or the hull is in front, their
+  // visibility (weight `wgt`).
+  Vec3f sample(const Candidates& c, const Vec3f& bd, int t, float wgt, const Vec3f& far,
+               NearResult* res) const {
+    float best = 1e30f, best_solid = 1e30f;  // nearest of all; of all but the mast rods
+    int win = -1, win_solid = -1;
+    float win_aux = 0;
+    for (int ci = 0; ci < c.n; ++ci) {
+      const int i = c.index[ci];
+      const Prim& p = prims_[size_t(i)];
+      float tt;
+      if (!intersect(p, posed_[size_t(i)][size_t(t)], bd, &tt)) continue;
+      if (p.kind == Kind::Ball) res->hit[size_t(p.ball)] += wgt;
+      if (tt < best) {
+        best = tt;
+        win = i;
+        win_aux = tt;
+      }
+      if (!p.mast && tt < best_solid) {
+        best_solid = tt;
+        win_solid = i;
+      }
+    }
+    // Visibility: a ball behind its own mast rod counts as seen (the rod is part of the
+    // marker); behind another ball or the hull it does not.
+    if (win_solid >= 0 && prims_[size_t(win_solid)].kind == Kind::Ball) {
+      res->front[size_t(prims_[size_t(win_solid)].ball)] += wgt;
+    }
+    if (win < 0) return far;
+    return shade(shading_, prims_[size_t(win)], posed_[size_t(win)][size_t(t)], bd, win_aux, t);
+  }
+
+  const std::vector<Prim>& prims_;
+  int n_sub_, np_;
+  std::vector<std::array<Posed, kMaxSub>> posed_;
+  std::vector<Eigen::Vector4i> rects_;
+  SampleLayout layout_;
+  Shading shading_;
+};
+
 }  // namespace
 
 Eigen::Vector4i leader_rect(const Scene& s) {
@@ -155,8 +463,7 @@ Eigen::Vector4i leader_rect(const Scene& s) {
   for (const Prim& p : leader_prims(s)) {
     Eigen::Vector4i q;
     if (!prim_rect(s.camera, cl, p, &q)) continue;
-    r = Eigen::Vector4i(std::min(r[0], q[0]), std::min(r[1], q[1]), std::max(r[2], q[2]),
-                        std::max(r[3], q[3]));
+    cover(&r, q);
   }
   return r;
 }
@@ -165,226 +472,11 @@ NearResult render_leader(const Scene& s, const std::vector<double>& tau, Buffers
   NearResult res;
   const std::vector<Prim> prims = leader_prims(s);
   if (prims.empty()) return res;
-  const int n_sub = std::clamp(int(tau.size()), 1, kMaxSub);
-  const int np = int(prims.size());
-  std::vector<std::array<Posed, kMaxSub>> posed{size_t(np)};
-  std::vector<Eigen::Vector4i> rects(size_t(np), Eigen::Vector4i(b->w, b->h, -1, -1));
-  Vec3f light[kMaxSub], fill_light[kMaxSub];
-  const double f = std::max(s.camera.intrinsics().fx, s.camera.intrinsics().fy);
-  const double band = 2.5 / f;  // rad: supersample within ~2.5 px of a ball's silhouette
-  for (int k = 0; k < n_sub; ++k) {
-    const Eigen::Isometry3d wc = pose_at(s.world_from_camera, s.camera_twist, tau[size_t(k)]);
-    const Eigen::Isometry3d wl = pose_at(s.world_from_leader, s.leader_twist, tau[size_t(k)]);
-    const Eigen::Isometry3d cl = wc.inverse() * wl;  // camera_from_leader
-    light[k] = (wc.linear().transpose() * s.lighting.to_light_world.normalized()).cast<float>();
-    fill_light[k] =
-        (wc.linear().transpose() * s.lighting.fill_to_light_world.normalized()).cast<float>();
-    const Eigen::Matrix3d lc = cl.linear().transpose();  // leader_from_camera rotation
-    const Eigen::Vector3d cam_in_leader = -(lc * cl.translation());
-    for (int i = 0; i < np; ++i) {
-      const Prim& p = prims[size_t(i)];
-      Posed& q = posed[size_t(i)][size_t(k)];
-      const Eigen::Vector3d cc = cl * p.centre;
-      if (k == 0 || k == n_sub - 1 || k == n_sub / 2) {
-        Eigen::Vector4i q2;
-        if (prim_rect(s.camera, cl, p, &q2)) {
-          Eigen::Vector4i& r = rects[size_t(i)];
-          r = Eigen::Vector4i(std::min(r[0], q2[0]), std::min(r[1], q2[1]), std::max(r[2], q2[2]),
-                              std::max(r[3], q2[3]));
-        }
-      }
-      if (p.kind == Kind::Ball) {
-        const double r = p.semi.x(), d = cc.norm();
-        q.c = cc.cast<float>();
-        q.r = float(r);
-        q.c2mr2 = float(cc.squaredNorm() - r * r);
-        q.chat = (cc / d).cast<float>();
-        const double alpha = std::asin(std::min(1.0, r / d));
-        q.cos_in = float(std::cos(alpha));
-        q.cos_lo = float(std::cos(std::min(M_PI, alpha + band)));
-        q.cos_hi = float(std::cos(std::max(0.0, alpha - band)));
-      } else {
-        const Eigen::Vector3d inv_semi = p.kind == Kind::Ellipsoid
-                                             ? Eigen::Vector3d(p.semi.cwiseInverse())
-                                             : Eigen::Vector3d::Ones();
-        const Eigen::Matrix3d to_local = inv_semi.asDiagonal() * p.rot.transpose();
-        q.m = (to_local * lc).cast<float>();
-        q.o = (to_local * (cam_in_leader - p.centre)).cast<float>();
-        q.oo1 = q.o.squaredNorm() - 1.0f;
-        // Local normal -> camera: a gradient transforms with the inverse transpose.
-        q.n_to_cam = (cl.linear() * p.rot * inv_semi.asDiagonal()).cast<float>();
-      }
-    }
-  }
-  Eigen::Vector4i all(b->w, b->h, -1, -1);
-  for (const auto& r : rects) {
-    if (r[0] > r[2]) continue;
-    all = Eigen::Vector4i(std::min(all[0], r[0]), std::min(all[1], r[1]), std::max(all[2], r[2]),
-                          std::max(all[3], r[3]));
-  }
-  // Only where the PSF will read (the whole frame unless a region is drawn).
-  all = Eigen::Vector4i(std::max(all[0], b->psf[0]), std::max(all[1], b->psf[1]),
-                        std::min(all[2], b->psf[2]), std::min(all[3], b->psf[3]));
+  const LeaderPass pass(s, prims, tau, *b);
+  const Eigen::Vector4i all = pass.rect(*b);
   if (all[0] > all[2] || all[1] > all[3]) return res;
   res.rect = all;
-  const Vec3f kk = radiance_scale(s);
-  const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
-  const float fill = float(s.lighting.fill);
-  const float spec = float(s.lighting.ball_specular), shin = float(s.lighting.ball_shininess);
-  // Sample layouts. Near a ball's edge: a centred g x g grid at every sub-frame (g = 4 for
-  // one sub-frame, 3 for two, 2 beyond), so that no sub-frame favours a side of the pixel
-  // (a spatial offset correlated with time would shorten the blur). Elsewhere one sample
-  // per sub-frame, on a 2x2 pattern when there are several.
-  const int grid = n_sub == 1 ? 4 : n_sub == 2 ? 3 : 2;
-  const int per_sub = grid * grid;
-  const int n_edge = n_sub * per_sub;
-  std::vector<std::array<float, 2>> off_edge(static_cast<size_t>(per_sub));
-  for (int j = 0; j < per_sub; ++j) {
-    off_edge[size_t(j)][0] = (float(j % grid) + 0.5f) / float(grid) - 0.5f;
-    off_edge[size_t(j)][1] = (float(j / grid) + 0.5f) / float(grid) - 0.5f;
-  }
-  const float off4[4][2] = {{-0.25f, -0.25f}, {0.25f, -0.25f}, {-0.25f, 0.25f}, {0.25f, 0.25f}};
-
-  std::vector<int> row_cands;
-  int cands[64];
-  for (int y = all[1]; y <= all[3]; ++y) {
-    row_cands.clear();
-    for (int i = 0; i < np; ++i) {
-      const auto& r = rects[size_t(i)];
-      if (r[0] <= r[2] && y >= r[1] && y <= r[3]) row_cands.push_back(i);
-    }
-    if (row_cands.empty()) continue;
-    for (int x = all[0]; x <= all[2]; ++x) {
-      int nc = 0;
-      bool hull = false, edge = false;
-      const float* bp = b->bearing_px(x, y);
-      const Vec3f b0(bp[0], bp[1], bp[2]);
-      for (int i : row_cands) {
-        const auto& r = rects[size_t(i)];
-        if (x < r[0] || x > r[2] || nc >= 64) continue;
-        cands[nc++] = i;
-        if (prims[size_t(i)].kind != Kind::Ball) {
-          hull = true;
-          continue;
-        }
-        const Posed& q0 = posed[size_t(i)][0];
-        const Posed& q1 = posed[size_t(i)][size_t(n_sub - 1)];
-        const float d0 = b0.dot(q0.chat), d1 = b0.dot(q1.chat);
-        if ((d0 > q0.cos_lo && d0 < q0.cos_hi) || (d1 > q1.cos_lo && d1 < q1.cos_hi) ||
-            ((d0 > q0.cos_in) != (d1 > q1.cos_in))) {
-          edge = true;
-        }
-      }
-      if (nc == 0) continue;
-      // Supersampling only where it matters: 16 samples near a ball's silhouette; the hull
-      // gets one sample per sub-frame (spread over the pixel when there are several).
-      const int n = edge ? n_edge : n_sub;
-      const size_t pix = size_t(y) * size_t(b->w) + size_t(x);
-      const Vec3f far(b->plane[0][pix], b->plane[1][pix], b->plane[2][pix]);
-      Vec3f acc = Vec3f::Zero();
-      const float wgt = 1.0f / float(n);
-      for (int k = 0; k < n; ++k) {
-        int t;
-        Vec3f bd;
-        if (edge) {
-          t = k / per_sub;
-          const auto& o = off_edge[size_t(k % per_sub)];
-          bd = b->bearing_at(x, y, o[0], o[1]);
-        } else if (hull && n_sub > 1) {
-          t = k;
-          bd = b->bearing_at(x, y, off4[k & 3][0], off4[k & 3][1]);
-        } else {
-          t = k;
-          bd = b0;
-        }
-        float best = 1e30f, best_solid = 1e30f;  // nearest of all; of all but the mast rods
-        int win = -1, win_solid = -1;
-        float win_aux = 0;
-        for (int ci = 0; ci < nc; ++ci) {
-          const int i = cands[ci];
-          const Prim& p = prims[size_t(i)];
-          const Posed& q = posed[size_t(i)][size_t(t)];
-          float tt;
-          if (p.kind == Kind::Ball) {
-            const float tb = bd.dot(q.c);
-            const float disc = tb * tb - q.c2mr2;
-            if (disc < 0) continue;
-            tt = tb - std::sqrt(disc);
-            if (tt <= 0) continue;
-            res.hit[size_t(p.ball)] += wgt;
-          } else if (p.kind == Kind::Ellipsoid) {
-            const Vec3f d = mul(q.m, bd);
-            const float a = d.squaredNorm(), hb = q.o.dot(d);
-            const float disc = hb * hb - a * q.oo1;
-            if (disc < 0) continue;
-            tt = (-hb - std::sqrt(disc)) / a;
-            if (tt <= 0) continue;
-          } else {
-            const Vec3f d = mul(q.m, bd);
-            const float a = d.x() * d.x() + d.y() * d.y();
-            if (a < 1e-12f) continue;
-            const float hb = q.o.x() * d.x() + q.o.y() * d.y();
-            const float cc = q.o.x() * q.o.x() + q.o.y() * q.o.y() - p.semi.x() * p.semi.x();
-            const float disc = hb * hb - a * cc;
-            if (disc < 0) continue;
-            const float sq = std::sqrt(disc);
-            const float half = float(p.semi.z());
-            float t1 = (-hb - sq) / a;
-            if (!(t1 > 0 && std::fabs(q.o.z() + t1 * d.z()) <= half)) {
-              t1 = (-hb + sq) / a;
-              if (!(t1 > 0 && std::fabs(q.o.z() + t1 * d.z()) <= half)) continue;
-            }
-            tt = t1;
-          }
-          if (tt < best) {
-            best = tt;
-            win = i;
-            win_aux = tt;
-          }
-          if (!p.mast && tt < best_solid) {
-            best_solid = tt;
-            win_solid = i;
-          }
-        }
-        // Visibility: a ball behind its own mast rod counts as seen (the rod is part of
-        // the marker); behind another ball or the hull it does not.
-        if (win_solid >= 0 && prims[size_t(win_solid)].kind == Kind::Ball) {
-          res.front[size_t(prims[size_t(win_solid)].ball)] += wgt;
-        }
-        if (win < 0) {
-          acc += far;
-          continue;
-        }
-        const Prim& p = prims[size_t(win)];
-        const Posed& q = posed[size_t(win)][size_t(t)];
-        Vec3f nrm;
-        if (p.kind == Kind::Ball) {
-          nrm = (win_aux * bd - q.c) / q.r;
-        } else {
-          const Vec3f d = mul(q.m, bd);
-          Vec3f lp = q.o + win_aux * d;
-          if (p.kind == Kind::Tube) {
-            lp.z() = 0;
-            if (lp.dot(d) > 0) lp = -lp;  // the inner wall faces the other way
-          }
-          nrm = mul(q.n_to_cam, lp).normalized();
-        }
-        const float nl = nrm.dot(light[t]);
-        float shade = amb + dif * std::max(0.0f, nl);
-        if (fill > 0) shade += fill * std::max(0.0f, nrm.dot(fill_light[t]));
-        Vec3f col = kk.cwiseProduct(p.albedo.cast<float>()) * shade;
-        if (p.kind == Kind::Ball && spec > 0 && nl > 0) {
-          const Vec3f refl = 2.0f * nl * nrm - light[t];
-          const float rv = -refl.dot(bd);
-          if (rv > 0) col += kk * (spec * std::pow(rv, shin));
-        }
-        acc += col;
-      }
-      acc *= wgt;
-      for (int c = 0; c < 3; ++c)
-        b->plane[size_t(c)][pix] = acc[c];
-    }
-  }
+  pass.draw(all, b, &res);
   return res;
 }
 

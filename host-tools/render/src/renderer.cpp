@@ -124,6 +124,119 @@ void set_rects(const Scene& s, Buffers* b) {
   const int blur = far_field_shift(s, &shift) ? int(std::ceil(shift.norm())) + 2 : 0;
   b->far = grown(b->psf, blur, w, h);
 }
+// camera_from_leader at time tau (s) from mid-exposure.
+Eigen::Isometry3d cam_from_leader(const Scene& s, double tau) {
+  return detail::pose_at(s.world_from_camera, s.camera_twist, tau).inverse() *
+         detail::pose_at(s.world_from_leader, s.leader_twist, tau);
+}
+
+// The sub-frame times over the exposure `te` (s): the image motion of the balls (or the
+// hull), `*motion` in px, decides how many.
+std::vector<double> subframe_times(const Scene& s, double te, double* motion) {
+  const Eigen::Vector3d ball_pat[3] = {s.pattern.left, s.pattern.middle, s.pattern.right};
+  const Eigen::Isometry3d cl_a = cam_from_leader(s, -0.5 * te), cl_b = cam_from_leader(s, 0.5 * te);
+  *motion = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p =
+        i < 3 ? s.pattern.leader_from_pattern * ball_pat[i] : Eigen::Vector3d::Zero();
+    Eigen::Vector2d pa, pb;
+    if (s.camera.project(cl_a * p, &pa) && s.camera.project(cl_b * p, &pb)) {
+      *motion = std::max(*motion, (pb - pa).norm());
+    }
+  }
+  const int n_sub = *motion < 0.1 ? 1 : std::clamp(int(std::ceil(*motion / 0.5)) + 1, 2, 16);
+  std::vector<double> tau(static_cast<size_t>(n_sub));
+  for (int i = 0; i < n_sub; ++i)
+    tau[size_t(i)] = te * ((i + 0.5) / n_sub - 0.5);
+  return tau;
+}
+
+// The truth of ball i (`pb` in the leader frame) over the exposure: the rendered blob is
+// the mean of the sub-frame silhouettes; visibility from the near field's sample counts.
+void ball_truth(const Scene& s, const Eigen::Vector3d& pb, const std::vector<double>& tau,
+                double te, double hit, double front, BallTruth* bt) {
+  const auto& k = s.camera.intrinsics();
+  const double r = s.pattern.ball_radius_m;
+  const Eigen::Vector3d c = cam_from_leader(s, 0.0) * pb;
+  bt->centre_camera_m = c;
+  bt->distance_m = c.norm();
+  s.camera.project(c, &bt->centre_px);
+  const SphereSilhouette sil = sphere_silhouette(s.camera, c, r);
+  if (!sil.valid) return;
+  bt->ellipse_centre_px = sil.ellipse_centre_px;
+  bt->silhouette_centroid_px = sil.centroid_px;
+  bt->radius_px = std::sqrt(sil.area_px2 / M_PI);
+  bt->semi_axes_px = sil.semi_axes_n * k.fx;
+  Eigen::Vector2d acc = Eigen::Vector2d::Zero();
+  Eigen::Vector4d box = sil.bbox_px;
+  std::vector<double> times = tau;
+  times.push_back(-0.5 * te);
+  times.push_back(0.5 * te);
+  for (size_t j = 0; j < times.size(); ++j) {
+    const SphereSilhouette sj = sphere_silhouette(s.camera, cam_from_leader(s, times[j]) * pb, r);
+    if (!sj.valid) return;
+    if (j < tau.size()) acc += sj.centroid_px;
+    box = Eigen::Vector4d(std::min(box[0], sj.bbox_px[0]), std::min(box[1], sj.bbox_px[1]),
+                          std::max(box[2], sj.bbox_px[2]), std::max(box[3], sj.bbox_px[3]));
+  }
+  bt->exposure_centroid_px = acc / double(tau.size());
+  bt->bbox_px = box;
+  bt->in_image = box[0] >= 0 && box[1] >= 0 && box[2] <= k.width - 1 && box[3] <= k.height - 1;
+  bt->unoccluded_fraction = hit > 0 ? front / hit : 0.0;
+  bt->visible = s.show_pattern && bt->in_image && bt->unoccluded_fraction >= 0.99;
+}
+
+// The frame's ground truth: image, exposure, the pattern's and the follower's pose, and
+// (unless the scene turns it off) each ball's.
+GroundTruth ground_truth(const Scene& s, const std::vector<double>& tau, double te, double motion,
+                         int clutter_objects, const detail::NearResult& near) {
+  const auto& k = s.camera.intrinsics();
+  GroundTruth t;
+  t.width = k.width;
+  t.height = k.height;
+  t.format = s.sensor.format;
+  t.seed = s.seed;
+  t.pattern_present = s.show_pattern;
+  t.exposure_s = te;
+  t.psf_sigma_px = s.sensor.psf_sigma_px;
+  t.motion_blur_px = motion;
+  t.subframes = int(tau.size());
+  t.clutter_objects = clutter_objects;
+  const Eigen::Isometry3d cp = cam_from_leader(s, 0.0) * s.pattern.leader_from_pattern;
+  t.camera_from_pattern = cp;
+  t.camera_in_pattern_m = cp.inverse().translation();
+  if (s.world_from_follower) {
+    const Eigen::Isometry3d wp = s.world_from_leader * s.pattern.leader_from_pattern;
+    t.follower_in_pattern_m = wp.inverse() * s.world_from_follower->translation();
+    double dy = yaw_of(s.world_from_follower->linear()) - yaw_of(s.world_from_leader.linear());
+    t.relative_yaw_rad = std::remainder(dy, 2 * M_PI);
+  }
+  if (!s.ball_ground_truth) return t;
+  static const char* kNames[3] = {"left", "middle", "right"};
+  const Eigen::Vector3d ball_pat[3] = {s.pattern.left, s.pattern.middle, s.pattern.right};
+  for (int i = 0; i < 3; ++i) {
+    BallTruth& bt = t.balls[size_t(i)];
+    bt.name = kNames[i];
+    ball_truth(s, s.pattern.leader_from_pattern * ball_pat[i], tau, te, near.hit[size_t(i)],
+               near.front[size_t(i)], &bt);
+  }
+  return t;
+}
+
+// The leader's pixel rectangle at mid-exposure, or empty when it is not drawn.
+Eigen::Vector4i shown_leader_rect(const Scene& s) {
+  const auto& k = s.camera.intrinsics();
+  return s.show_pattern || s.show_hull ? detail::leader_rect(s)
+                                       : Eigen::Vector4i(k.width, k.height, -1, -1);
+}
+
+// Clutter stays behind the leader (0.35 m beyond it), or beyond 0.5 m without one.
+std::vector<ClutterObject> scene_clutter(const Scene& s, Rng* rng) {
+  const bool leader_shown = s.show_pattern || s.show_hull;
+  const double leader_dist = cam_from_leader(s, 0.0).translation().norm();
+  return detail::place_clutter(s, rng, shown_leader_rect(s),
+                               leader_shown ? leader_dist + 0.35 : 0.5);
+}
 }  // namespace
 
 GroundTruth Renderer::render(const Scene& s, uint8_t* out, size_t out_bytes) {
@@ -137,36 +250,11 @@ GroundTruth Renderer::render(const Scene& s, uint8_t* out, size_t out_bytes) {
   set_rects(s, &b);
   Rng rng(s.seed);
   const double te = std::max(0.0, s.sensor.exposure_s);
-
-  // Image motion of the balls (or the hull) over the exposure decides the sub-frames.
-  const Eigen::Vector3d ball_pat[3] = {s.pattern.left, s.pattern.middle, s.pattern.right};
-  auto cam_from_leader = [&](double tau) {
-    return detail::pose_at(s.world_from_camera, s.camera_twist, tau).inverse() *
-           detail::pose_at(s.world_from_leader, s.leader_twist, tau);
-  };
-  const Eigen::Isometry3d cl_mid = cam_from_leader(0.0);
-  const Eigen::Isometry3d cl_a = cam_from_leader(-0.5 * te), cl_b = cam_from_leader(0.5 * te);
   double motion = 0;
-  for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p =
-        i < 3 ? s.pattern.leader_from_pattern * ball_pat[i] : Eigen::Vector3d::Zero();
-    Eigen::Vector2d pa, pb;
-    if (s.camera.project(cl_a * p, &pa) && s.camera.project(cl_b * p, &pb)) {
-      motion = std::max(motion, (pb - pa).norm());
-    }
-  }
-  const int n_sub = motion < 0.1 ? 1 : std::clamp(int(std::ceil(motion / 0.5)) + 1, 2, 16);
-  std::vector<double> tau(static_cast<size_t>(n_sub));
-  for (int i = 0; i < n_sub; ++i)
-    tau[size_t(i)] = te * ((i + 0.5) / n_sub - 0.5);
+  const std::vector<double> tau = subframe_times(s, te, &motion);
 
   // Far field.
-  const Eigen::Vector4i lrect = s.show_pattern || s.show_hull
-                                    ? detail::leader_rect(s)
-                                    : Eigen::Vector4i(k.width, k.height, -1, -1);
-  const double leader_dist = cl_mid.translation().norm();
-  const bool leader_shown = s.show_pattern || s.show_hull;
-  impl_->clutter = detail::place_clutter(s, &rng, lrect, leader_shown ? leader_dist + 0.35 : 0.5);
+  impl_->clutter = scene_clutter(s, &rng);
   impl_->clutter.insert(impl_->clutter.end(), s.extra_clutter.begin(), s.extra_clutter.end());
   detail::render_room(s, s.world_from_camera, &b);
   detail::render_clutter(s, s.world_from_camera, impl_->clutter, &b);
@@ -179,83 +267,12 @@ GroundTruth Renderer::render(const Scene& s, uint8_t* out, size_t out_bytes) {
   const detail::NearResult near = detail::render_leader(s, tau, &b);
   detail::gaussian_blur(s.sensor.psf_sigma_px, &b);
   detail::expose(s, impl_->fpn, &rng, b, out);
-
-  // Ground truth.
-  GroundTruth t;
-  t.width = k.width;
-  t.height = k.height;
-  t.format = s.sensor.format;
-  t.seed = s.seed;
-  t.pattern_present = s.show_pattern;
-  t.exposure_s = te;
-  t.psf_sigma_px = s.sensor.psf_sigma_px;
-  t.motion_blur_px = motion;
-  t.subframes = n_sub;
-  t.clutter_objects = int(impl_->clutter.size());
-  const Eigen::Isometry3d cp = cl_mid * s.pattern.leader_from_pattern;
-  t.camera_from_pattern = cp;
-  t.camera_in_pattern_m = cp.inverse().translation();
-  if (s.world_from_follower) {
-    const Eigen::Isometry3d wp = s.world_from_leader * s.pattern.leader_from_pattern;
-    t.follower_in_pattern_m = wp.inverse() * s.world_from_follower->translation();
-    double dy = yaw_of(s.world_from_follower->linear()) - yaw_of(s.world_from_leader.linear());
-    t.relative_yaw_rad = std::remainder(dy, 2 * M_PI);
-  }
-  if (!s.ball_ground_truth) return t;
-  static const char* kNames[3] = {"left", "middle", "right"};
-  const double r = s.pattern.ball_radius_m;
-  for (int i = 0; i < 3; ++i) {
-    BallTruth& bt = t.balls[size_t(i)];
-    bt.name = kNames[i];
-    const Eigen::Vector3d pb = s.pattern.leader_from_pattern * ball_pat[i];
-    const Eigen::Vector3d c = cl_mid * pb;
-    bt.centre_camera_m = c;
-    bt.distance_m = c.norm();
-    s.camera.project(c, &bt.centre_px);
-    const SphereSilhouette sil = sphere_silhouette(s.camera, c, r);
-    if (!sil.valid) continue;
-    bt.ellipse_centre_px = sil.ellipse_centre_px;
-    bt.silhouette_centroid_px = sil.centroid_px;
-    bt.radius_px = std::sqrt(sil.area_px2 / M_PI);
-    bt.semi_axes_px = sil.semi_axes_n * k.fx;
-    // Over the exposure: the rendered blob is the mean of the sub-frame silhouettes.
-    Eigen::Vector2d acc = Eigen::Vector2d::Zero();
-    Eigen::Vector4d box = sil.bbox_px;
-    bool ok = true;
-    std::vector<double> times = tau;
-    times.push_back(-0.5 * te);
-    times.push_back(0.5 * te);
-    for (size_t j = 0; j < times.size(); ++j) {
-      const SphereSilhouette sj = sphere_silhouette(s.camera, cam_from_leader(times[j]) * pb, r);
-      if (!sj.valid) {
-        ok = false;
-        break;
-      }
-      if (j < tau.size()) acc += sj.centroid_px;
-      box = Eigen::Vector4d(std::min(box[0], sj.bbox_px[0]), std::min(box[1], sj.bbox_px[1]),
-                            std::max(box[2], sj.bbox_px[2]), std::max(box[3], sj.bbox_px[3]));
-    }
-    if (!ok) continue;
-    bt.exposure_centroid_px = acc / double(tau.size());
-    bt.bbox_px = box;
-    bt.in_image = box[0] >= 0 && box[1] >= 0 && box[2] <= k.width - 1 && box[3] <= k.height - 1;
-    const double hit = near.hit[size_t(i)], front = near.front[size_t(i)];
-    bt.unoccluded_fraction = hit > 0 ? front / hit : 0.0;
-    bt.visible = s.show_pattern && bt.in_image && bt.unoccluded_fraction >= 0.99;
-  }
-  return t;
+  return ground_truth(s, tau, te, motion, int(impl_->clutter.size()), near);
 }
 
 std::vector<ClutterObject> random_clutter(const Scene& s) {
   Rng rng(s.seed);
-  const bool leader_shown = s.show_pattern || s.show_hull;
-  const Eigen::Vector4i lrect =
-      leader_shown
-          ? detail::leader_rect(s)
-          : Eigen::Vector4i(s.camera.intrinsics().width, s.camera.intrinsics().height, -1, -1);
-  const double leader_dist =
-      (s.world_from_camera.inverse() * s.world_from_leader).translation().norm();
-  return detail::place_clutter(s, &rng, lrect, leader_shown ? leader_dist + 0.35 : 0.5);
+  return scene_clutter(s, &rng);
 }
 
 int GroundTruth::visible_balls() const {

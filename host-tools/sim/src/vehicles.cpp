@@ -1,6 +1,7 @@
 #include "tandem/sim/vehicles.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "tandem/leader/params.hpp"
@@ -8,7 +9,7 @@
 namespace tandem::sim::detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 double wrap_pi(double a) {
   return std::remainder(a, 2 * kPi);

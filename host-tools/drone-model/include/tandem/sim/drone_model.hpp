@@ -117,7 +117,24 @@ class DroneModel {
   const DroneModelConfig& config() const { return config_; }
 
  private:
+  // What the drone's own controllers aim for in one substep.
+  struct Targets {
+    double roll_rad = 0, pitch_rad = 0, vz_m_s = 0, yaw_rate_rad_s = 0;
+  };
+  // One integration step of h <= 1 ms, in this order: phase, battery, then on the ground
+  // nothing moves; in the air a fall (emergency) or the controllers' response, the move,
+  // the touch-down, the odometry's wander.
   void substep(double h);
+  void enter(FlightPhase p);
+  void advance_phase();
+  void drain_battery(double h);
+  void hold_on_ground();
+  void fall(double h);
+  Targets control_targets() const;
+  void fly(double h, const Targets& t);
+  void move(double h);
+  void touch_down();
+  void wander_odometry(double h);
   bool airborne() const;
 
   DroneModelConfig config_;

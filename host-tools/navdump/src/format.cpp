@@ -83,6 +83,117 @@ std::vector<std::string> state_bit_names(uint32_t state) {
   return out;
 }
 
+namespace {
+
+// The options the packet carries, in order; the tags this parser does not know again apart.
+void add_option_list(const ardrone::NavdataPacket& p, ordered_json* j) {
+  ordered_json opts = ordered_json::array(), unknown = ordered_json::array();
+  for (size_t i = 0; i < p.option_count; ++i) {
+    const auto& o = p.options[i];
+    const char* name = ardrone::option_name(o.tag);
+    ordered_json e;
+    e["tag"] = o.tag;
+    e["name"] = name ? name : "unknown";
+    e["size"] = o.size;
+    opts.push_back(e);
+    if (!name) unknown.push_back({{"tag", o.tag}, {"size", o.size}});
+  }
+  (*j)["options"] = opts;
+  if (!unknown.empty()) (*j)["unknown_options"] = unknown;
+}
+
+ordered_json demo_json(const ardrone::DemoOption& m) {
+  const uint32_t major = m.ctrl_state >> 16;
+  return {{"ctrl_state", hex32(m.ctrl_state)},
+          {"ctrl_major", major < 10 ? kMajor[major] : "unknown"},
+          {"ctrl_minor", m.ctrl_state & 0xFFFFu},
+          {"battery_percent", m.battery_percent},
+          {"theta_mdeg", num(m.theta_mdeg)},
+          {"phi_mdeg", num(m.phi_mdeg)},
+          {"psi_mdeg", num(m.psi_mdeg)},
+          {"altitude_mm", m.altitude_mm},
+          {"vx_mm_s", num(m.vx_mm_s)},
+          {"vy_mm_s", num(m.vy_mm_s)},
+          {"vz_mm_s", num(m.vz_mm_s)},
+          {"num_frames", m.num_frames}};
+}
+
+ordered_json raw_measures_json(const ardrone::RawMeasures& m) {
+  return {{"raw_accs", arr(m.raw_accs)},
+          {"raw_gyros", arr(m.raw_gyros)},
+          {"raw_gyros_110", arr(m.raw_gyros_110)},
+          {"vbat_raw_mv", m.vbat_raw_mv},
+          {"us_debut_echo", m.us_debut_echo},
+          {"us_fin_echo", m.us_fin_echo},
+          {"us_association_echo", m.us_association_echo},
+          {"us_distance_echo", m.us_distance_echo},
+          {"us_courbe_temps", m.us_courbe_temps},
+          {"us_courbe_valeur", m.us_courbe_valeur},
+          {"us_courbe_ref", m.us_courbe_ref},
+          {"flag_echo_ini", m.flag_echo_ini},
+          {"nb_echo", m.nb_echo},
+          {"sum_echo", m.sum_echo},
+          {"alt_temp_raw", m.alt_temp_raw},
+          {"gradient", m.gradient}};
+}
+
+ordered_json phys_measures_json(const ardrone::PhysMeasures& m) {
+  return {{"accs_temp", num(m.accs_temp)},
+          {"gyro_temp", m.gyro_temp},
+          {"phys_accs_mg", arr(m.phys_accs)},
+          {"phys_gyros_deg_s", arr(m.phys_gyros)},
+          {"alim3v3", m.alim3v3},
+          {"vref_epson", m.vref_epson},
+          {"vref_idg", m.vref_idg}};
+}
+
+ordered_json altitude_json(const ardrone::Altitude& a) {
+  return {{"altitude_vision_mm", a.altitude_vision_mm},
+          {"altitude_vz_mm_s", num(a.altitude_vz_mm_s)},
+          {"altitude_ref_mm", a.altitude_ref_mm},
+          {"altitude_raw_mm", a.altitude_raw_mm},
+          {"obs_acc_z", num(a.obs_acc_z)},
+          {"obs_alt", num(a.obs_alt)},
+          {"obs_x", arr(a.obs_x)},
+          {"obs_state", a.obs_state},
+          {"est_vb", arr(a.est_vb)},
+          {"est_state", a.est_state}};
+}
+
+// Every decoded option the packet has, under its name, and the checksum's verdict.
+void add_options(const ardrone::NavdataPacket& p, ordered_json* out) {
+  ordered_json& j = *out;
+  if (p.has_demo) j["demo"] = demo_json(p.demo);
+  if (p.has_time) {
+    j["time"] = {{"raw", hex32(p.time.raw)},
+                 {"seconds", p.time.raw >> 21},
+                 {"microseconds", p.time.raw & 0x1FFFFFu},
+                 {"ms", static_cast<double>(p.time.to_us()) / 1000.0}};
+  }
+  if (p.has_raw_measures) j["raw_measures"] = raw_measures_json(p.raw_measures);
+  if (p.has_phys_measures) j["phys_measures"] = phys_measures_json(p.phys_measures);
+  if (p.has_gyros_offsets) j["gyros_offsets"] = arr(p.gyros_offsets.offset);
+  if (p.has_euler_angles)
+    j["euler_angles"] = {{"theta_a_mdeg", num(p.euler_angles.theta_a_mdeg)},
+                         {"phi_a_mdeg", num(p.euler_angles.phi_a_mdeg)}};
+  if (p.has_trims)
+    j["trims"] = {{"angular_rates_trim_r", num(p.trims.angular_rates_trim_r)},
+                  {"euler_angles_trim_theta", num(p.trims.euler_angles_trim_theta)},
+                  {"euler_angles_trim_phi", num(p.trims.euler_angles_trim_phi)}};
+  if (p.has_altitude) j["altitude"] = altitude_json(p.altitude);
+  if (p.has_watchdog) j["watchdog"] = p.watchdog;
+  if (p.has_wifi) j["wifi_link_quality"] = p.wifi_link_quality;
+  if (p.has_checksum) {
+    j["checksum"] = {{"stored", p.checksum_stored},
+                     {"computed", p.checksum_computed},
+                     {"valid", p.checksum_stored == p.checksum_computed}};
+  } else {
+    j["checksum"] = {{"valid", false}};
+  }
+}
+
+}  // namespace
+
 ordered_json to_json(const std::string& file, size_t index, const Datagram& d,
                      ardrone::NavdataError error, const ardrone::NavdataPacket& p) {
   ordered_json j;
@@ -103,100 +214,8 @@ ordered_json to_json(const std::string& file, size_t index, const Datagram& d,
   j["state_bits"] = state_bit_names(p.state);
   j["sequence"] = p.sequence;
   j["vision_defined"] = p.vision_defined;
-  ordered_json opts = ordered_json::array(), unknown = ordered_json::array();
-  for (size_t i = 0; i < p.option_count; ++i) {
-    const auto& o = p.options[i];
-    const char* name = ardrone::option_name(o.tag);
-    ordered_json e;
-    e["tag"] = o.tag;
-    e["name"] = name ? name : "unknown";
-    e["size"] = o.size;
-    opts.push_back(e);
-    if (!name) unknown.push_back({{"tag", o.tag}, {"size", o.size}});
-  }
-  j["options"] = opts;
-  if (!unknown.empty()) j["unknown_options"] = unknown;
-  if (p.has_demo) {
-    const auto& m = p.demo;
-    const uint32_t major = m.ctrl_state >> 16;
-    j["demo"] = {{"ctrl_state", hex32(m.ctrl_state)},
-                 {"ctrl_major", major < 10 ? kMajor[major] : "unknown"},
-                 {"ctrl_minor", m.ctrl_state & 0xFFFFu},
-                 {"battery_percent", m.battery_percent},
-                 {"theta_mdeg", num(m.theta_mdeg)},
-                 {"phi_mdeg", num(m.phi_mdeg)},
-                 {"psi_mdeg", num(m.psi_mdeg)},
-                 {"altitude_mm", m.altitude_mm},
-                 {"vx_mm_s", num(m.vx_mm_s)},
-                 {"vy_mm_s", num(m.vy_mm_s)},
-                 {"vz_mm_s", num(m.vz_mm_s)},
-                 {"num_frames", m.num_frames}};
-  }
-  if (p.has_time) {
-    j["time"] = {{"raw", hex32(p.time.raw)},
-                 {"seconds", p.time.raw >> 21},
-                 {"microseconds", p.time.raw & 0x1FFFFFu},
-                 {"ms", static_cast<double>(p.time.to_us()) / 1000.0}};
-  }
-  if (p.has_raw_measures) {
-    const auto& m = p.raw_measures;
-    j["raw_measures"] = {{"raw_accs", arr(m.raw_accs)},
-                         {"raw_gyros", arr(m.raw_gyros)},
-                         {"raw_gyros_110", arr(m.raw_gyros_110)},
-                         {"vbat_raw_mv", m.vbat_raw_mv},
-                         {"us_debut_echo", m.us_debut_echo},
-                         {"us_fin_echo", m.us_fin_echo},
-                         {"us_association_echo", m.us_association_echo},
-                         {"us_distance_echo", m.us_distance_echo},
-                         {"us_courbe_temps", m.us_courbe_temps},
-                         {"us_courbe_valeur", m.us_courbe_valeur},
-                         {"us_courbe_ref", m.us_courbe_ref},
-                         {"flag_echo_ini", m.flag_echo_ini},
-                         {"nb_echo", m.nb_echo},
-                         {"sum_echo", m.sum_echo},
-                         {"alt_temp_raw", m.alt_temp_raw},
-                         {"gradient", m.gradient}};
-  }
-  if (p.has_phys_measures) {
-    const auto& m = p.phys_measures;
-    j["phys_measures"] = {{"accs_temp", num(m.accs_temp)},
-                          {"gyro_temp", m.gyro_temp},
-                          {"phys_accs_mg", arr(m.phys_accs)},
-                          {"phys_gyros_deg_s", arr(m.phys_gyros)},
-                          {"alim3v3", m.alim3v3},
-                          {"vref_epson", m.vref_epson},
-                          {"vref_idg", m.vref_idg}};
-  }
-  if (p.has_gyros_offsets) j["gyros_offsets"] = arr(p.gyros_offsets.offset);
-  if (p.has_euler_angles)
-    j["euler_angles"] = {{"theta_a_mdeg", num(p.euler_angles.theta_a_mdeg)},
-                         {"phi_a_mdeg", num(p.euler_angles.phi_a_mdeg)}};
-  if (p.has_trims)
-    j["trims"] = {{"angular_rates_trim_r", num(p.trims.angular_rates_trim_r)},
-                  {"euler_angles_trim_theta", num(p.trims.euler_angles_trim_theta)},
-                  {"euler_angles_trim_phi", num(p.trims.euler_angles_trim_phi)}};
-  if (p.has_altitude) {
-    const auto& a = p.altitude;
-    j["altitude"] = {{"altitude_vision_mm", a.altitude_vision_mm},
-                     {"altitude_vz_mm_s", num(a.altitude_vz_mm_s)},
-                     {"altitude_ref_mm", a.altitude_ref_mm},
-                     {"altitude_raw_mm", a.altitude_raw_mm},
-                     {"obs_acc_z", num(a.obs_acc_z)},
-                     {"obs_alt", num(a.obs_alt)},
-                     {"obs_x", arr(a.obs_x)},
-                     {"obs_state", a.obs_state},
-                     {"est_vb", arr(a.est_vb)},
-                     {"est_state", a.est_state}};
-  }
-  if (p.has_watchdog) j["watchdog"] = p.watchdog;
-  if (p.has_wifi) j["wifi_link_quality"] = p.wifi_link_quality;
-  if (p.has_checksum) {
-    j["checksum"] = {{"stored", p.checksum_stored},
-                     {"computed", p.checksum_computed},
-                     {"valid", p.checksum_stored == p.checksum_computed}};
-  } else {
-    j["checksum"] = {{"valid", false}};
-  }
+  add_option_list(p, &j);
+  add_options(p, &j);
   return j;
 }
 
@@ -229,26 +248,10 @@ std::string f(float v) {
 }
 }  // namespace
 
-std::string to_csv(const std::string& file, size_t index, const Datagram& d,
-                   ardrone::NavdataError error, const ardrone::NavdataPacket& p) {
-  std::ostringstream o;
-  const bool head = d.bytes.size() >= ardrone::kHeaderSize;
-  o << csv_quote(file) << ',' << index << ',' << (d.time_s >= 0 ? d.frame : d.offset) << ',';
-  if (d.time_s >= 0) {
-    o.precision(6);
-    o << std::fixed << d.time_s << std::defaultfloat;
-  }
-  o << ',' << d.bytes.size() << ',' << (error == ardrone::NavdataError::None ? 1 : 0) << ','
-    << (error == ardrone::NavdataError::None ? "" : csv_quote(ardrone::to_string(error))) << ',';
-  if (head) {
-    std::string bits;
-    for (const auto& b : state_bit_names(p.state))
-      bits += (bits.empty() ? "" : "|") + b;
-    o << hex32(p.header) << ',' << hex32(p.state) << ',' << bits << ',' << p.sequence << ','
-      << p.vision_defined << ',';
-  } else {
-    o << ",,,,,";
-  }
+namespace {
+// The columns of the decoded options, demo to checksum (empty where the packet lacks one).
+// Writes into `o` as it is: the capture time's precision carries over, as it always has.
+void csv_options(const ardrone::NavdataPacket& p, std::ostringstream& o) {
   if (p.has_demo) {
     const uint32_t major = p.demo.ctrl_state >> 16;
     o << (major < 10 ? kMajor[major] : "unknown") << ',' << (p.demo.ctrl_state & 0xFFFFu) << ','
@@ -291,6 +294,30 @@ std::string to_csv(const std::string& file, size_t index, const Datagram& d,
   } else {
     o << ",,0,";
   }
+}
+}  // namespace
+
+std::string to_csv(const std::string& file, size_t index, const Datagram& d,
+                   ardrone::NavdataError error, const ardrone::NavdataPacket& p) {
+  std::ostringstream o;
+  const bool head = d.bytes.size() >= ardrone::kHeaderSize;
+  o << csv_quote(file) << ',' << index << ',' << (d.time_s >= 0 ? d.frame : d.offset) << ',';
+  if (d.time_s >= 0) {
+    o.precision(6);
+    o << std::fixed << d.time_s << std::defaultfloat;
+  }
+  o << ',' << d.bytes.size() << ',' << (error == ardrone::NavdataError::None ? 1 : 0) << ','
+    << (error == ardrone::NavdataError::None ? "" : csv_quote(ardrone::to_string(error))) << ',';
+  if (head) {
+    std::string bits;
+    for (const auto& b : state_bit_names(p.state))
+      bits += (bits.empty() ? "" : "|") + b;
+    o << hex32(p.header) << ',' << hex32(p.state) << ',' << bits << ',' << p.sequence << ','
+      << p.vision_defined << ',';
+  } else {
+    o << ",,,,,";
+  }
+  csv_options(p, o);
   // The option list varies per packet: its count, and tag:size items joined by '|' as
   // state_bits are (the JSON output has them as objects).
   std::string opts;

@@ -128,170 +128,229 @@ void render_room(const Scene& s, const Eigen::Isometry3d& wc, Buffers* b) {
   }
 }
 
+namespace {
+
+// A clutter object in the camera frame.
+struct ClutterView {
+  ClutterShape shape;
+  Vec3f c, n, u, v;  // centre (m), normal, in-plane axes
+  float su, sv;      // half sizes along u and v (m); a sphere's radius in su
+};
+
+// The surface normal facing the camera where `bd` meets the object, or false.
+inline bool hit_clutter(const ClutterView& o, const Vec3f& bd, Vec3f* normal) {
+  if (o.shape == ClutterShape::Sphere) {
+    const float tb = bd.dot(o.c);
+    const float disc = tb * tb - o.c.squaredNorm() + o.su * o.su;
+    if (disc < 0) return false;
+    const float t = tb - std::sqrt(disc);
+    if (t <= 0) return false;
+    *normal = (t * bd - o.c) / o.su;
+    return true;
+  }
+  const float den = o.n.dot(bd);
+  if (std::fabs(den) < 1e-6f) return false;
+  const float t = o.n.dot(o.c) / den;
+  if (t <= 0) return false;
+  const Vec3f qv = t * bd - o.c;
+  const float a = qv.dot(o.u), bb = qv.dot(o.v);
+  bool inside;
+  if (o.shape == ClutterShape::Disc) {
+    inside = a * a + bb * bb <= o.su * o.su;
+  } else if (o.shape == ClutterShape::Rectangle) {
+    inside = std::fabs(a) <= o.su && std::fabs(bb) <= o.sv;
+  } else {  // isosceles triangle, apex at +v
+    inside = bb >= -o.sv && bb <= o.sv && std::fabs(a) <= o.su * (o.sv - bb) / (2 * o.sv);
+  }
+  if (!inside) return false;
+  *normal = den > 0 ? Vec3f(-o.n) : o.n;
+  return true;
+}
+
+// The lighting in the camera frame, as the clutter shader uses it.
+struct FarLight {
+  Vec3f l, lf, k;  // key and fill light directions, radiance scale
+  float amb, dif, fill;
+};
+
+// Draws one object over what is already there: 2x2 samples a pixel, the ones that miss
+// keep the pixel's radiance.
+void draw_clutter_object(const ClutterView& o, const Vec3f& col, const FarLight& lt,
+                         const Eigen::Vector4i& r, Buffers* b) {
+  const int w = b->w;
+  for (int y = r[1]; y <= r[3]; ++y) {
+    for (int x = r[0]; x <= r[2]; ++x) {
+      Vec3f acc = Vec3f::Zero();
+      int hits = 0;
+      for (int q = 0; q < 4; ++q) {
+        const Vec3f bd = b->bearing_at(x, y, (q & 1) ? 0.25f : -0.25f, (q & 2) ? 0.25f : -0.25f);
+        Vec3f normal;
+        if (!hit_clutter(o, bd, &normal)) continue;
+        const float shade = lt.amb + lt.dif * std::max(0.0f, normal.dot(lt.l)) +
+                            lt.fill * std::max(0.0f, normal.dot(lt.lf));
+        acc += col * shade;
+        ++hits;
+      }
+      if (hits == 0) continue;
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      for (int ch = 0; ch < 3; ++ch) {
+        float& p = b->plane[size_t(ch)][i];
+        p = (acc[ch] + float(4 - hits) * p) * 0.25f;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
                     const std::vector<ClutterObject>& objects, Buffers* b) {
   const Eigen::Isometry3d cw = wc.inverse();
   const Eigen::Matrix3d rcw = cw.linear();
-  const Vec3f l = (rcw * s.lighting.to_light_world.normalized()).cast<float>();
-  const Vec3f lf = (rcw * s.lighting.fill_to_light_world.normalized()).cast<float>();
-  const Vec3f k = radiance_scale(s);
-  const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
-  const float fill = float(s.lighting.fill);
+  FarLight lt;
+  lt.l = (rcw * s.lighting.to_light_world.normalized()).cast<float>();
+  lt.lf = (rcw * s.lighting.fill_to_light_world.normalized()).cast<float>();
+  lt.k = radiance_scale(s);
+  lt.amb = float(s.lighting.ambient);
+  lt.dif = float(s.lighting.diffuse);
+  lt.fill = float(s.lighting.fill);
   // Painter's order: farthest first.
   std::vector<std::pair<double, const ClutterObject*>> order;
   for (const auto& o : objects)
     order.emplace_back((cw * o.centre_world).norm(), &o);
   std::sort(order.begin(), order.end(),
             [](const auto& a, const auto& b2) { return a.first > b2.first; });
-  const int w = b->w;
   for (const auto& [dist, obj] : order) {
     const Eigen::Vector3d cd = cw * obj->centre_world;
-    const Vec3f c = cd.cast<float>();
-    const Vec3f n = (rcw * obj->normal_world).normalized().cast<float>();
-    const Vec3f u = (rcw * obj->u_world).normalized().cast<float>();
-    const Vec3f v = n.cross(u);
-    const float su = float(obj->size_u_m), sv = float(obj->size_v_m);
+    ClutterView o;
+    o.shape = obj->shape;
+    o.c = cd.cast<float>();
+    o.n = (rcw * obj->normal_world).normalized().cast<float>();
+    o.u = (rcw * obj->u_world).normalized().cast<float>();
+    o.v = o.n.cross(o.u);
+    o.su = float(obj->size_u_m);
+    o.sv = float(obj->size_v_m);
     const double bound = obj->shape == ClutterShape::Sphere
                              ? obj->size_u_m
                              : std::hypot(obj->size_u_m, obj->size_v_m);
     int x0, y0, x1, y1;
     if (!sphere_rect(s.camera, cd, bound, &x0, &y0, &x1, &y1)) continue;
-    x0 = std::max(x0, b->far[0]);
-    y0 = std::max(y0, b->far[1]);
-    x1 = std::min(x1, b->far[2]);
-    y1 = std::min(y1, b->far[3]);
-    const Vec3f col = k.cwiseProduct(obj->albedo.cast<float>());
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        Vec3f acc = Vec3f::Zero();
-        int hits = 0;
-        for (int q = 0; q < 4; ++q) {
-          const Vec3f bd = b->bearing_at(x, y, (q & 1) ? 0.25f : -0.25f, (q & 2) ? 0.25f : -0.25f);
-          Vec3f normal;
-          if (obj->shape == ClutterShape::Sphere) {
-            const float tb = bd.dot(c);
-            const float disc = tb * tb - c.squaredNorm() + su * su;
-            if (disc < 0) continue;
-            const float t = tb - std::sqrt(disc);
-            if (t <= 0) continue;
-            normal = (t * bd - c) / su;
-          } else {
-            const float den = n.dot(bd);
-            if (std::fabs(den) < 1e-6f) continue;
-            const float t = n.dot(c) / den;
-            if (t <= 0) continue;
-            const Vec3f qv = t * bd - c;
-            const float a = qv.dot(u), bb = qv.dot(v);
-            bool inside;
-            if (obj->shape == ClutterShape::Disc) {
-              inside = a * a + bb * bb <= su * su;
-            } else if (obj->shape == ClutterShape::Rectangle) {
-              inside = std::fabs(a) <= su && std::fabs(bb) <= sv;
-            } else {  // isosceles triangle, apex at +v
-              inside = bb >= -sv && bb <= sv && std::fabs(a) <= su * (sv - bb) / (2 * sv);
-            }
-            if (!inside) continue;
-            normal = den > 0 ? Vec3f(-n) : n;
-          }
-          const float shade =
-              amb + dif * std::max(0.0f, normal.dot(l)) + fill * std::max(0.0f, normal.dot(lf));
-          acc += col * shade;
-          ++hits;
-        }
-        if (hits == 0) continue;
-        const size_t i = size_t(y) * size_t(w) + size_t(x);
-        for (int ch = 0; ch < 3; ++ch) {
-          float& p = b->plane[size_t(ch)][i];
-          p = (acc[ch] + float(4 - hits) * p) * 0.25f;
-        }
-      }
-    }
+    const Eigen::Vector4i r(std::max(x0, b->far[0]), std::max(y0, b->far[1]),
+                            std::min(x1, b->far[2]), std::min(y1, b->far[3]));
+    draw_clutter_object(o, lt.k.cwiseProduct(obj->albedo.cast<float>()), lt, r, b);
   }
 }
 
-std::vector<ClutterObject> place_clutter(const Scene& s, Rng* rng, const Eigen::Vector4i& keep,
-                                         double min_distance_m) {
-  // Orange-ish colours that are not the balls' (hue in raw camera RGB 3-15 deg for the
-  // reds and pinks, 50-70 deg for yellows, browns and skin; the balls are at 32 deg),
-  // the balls' own orange (only on shapes that are not round), and neutral colours.
+namespace {
+
+// Shape and size (m) of a clutter object: spheres, discs, rectangles, triangles.
+void draw_shape(Rng* rng, ClutterObject* o) {
+  const double shape_draw = rng->uniform();
+  o->shape = shape_draw < 0.25   ? ClutterShape::Sphere
+             : shape_draw < 0.45 ? ClutterShape::Disc
+             : shape_draw < 0.80 ? ClutterShape::Rectangle
+                                 : ClutterShape::Triangle;
+  switch (o->shape) {
+    case ClutterShape::Sphere:
+      o->size_u_m = o->size_v_m = rng->uniform(0.02, 0.15);
+      break;
+    case ClutterShape::Disc:
+      o->size_u_m = o->size_v_m = rng->uniform(0.02, 0.20);
+      break;
+    case ClutterShape::Rectangle:
+      o->size_u_m = rng->uniform(0.02, 0.30);
+      o->size_v_m = o->size_u_m * rng->uniform(0.1, 1.0);
+      break;
+    case ClutterShape::Triangle:
+      o->size_u_m = rng->uniform(0.04, 0.20);
+      o->size_v_m = rng->uniform(0.04, 0.25);
+      break;
+  }
+}
+
+// The object's colour: orange-ish ones that are not the balls' (hue in raw camera RGB
+// 3-15 deg for the reds and pinks, 50-70 deg for yellows, browns and skin; the balls are
+// at 32 deg), the balls' own orange (only on shapes that are not round), and neutral ones.
+void draw_colour(const Scene& s, Rng* rng, ClutterObject* o) {
   static const Albedo kOrangeish[] = {{0.70, 0.06, 0.05}, {0.85, 0.18, 0.04}, {0.90, 0.60, 0.05},
                                       {0.85, 0.75, 0.08}, {0.45, 0.30, 0.12}, {0.45, 0.30, 0.16},
                                       {0.62, 0.45, 0.35}, {0.85, 0.35, 0.40}};
   static const Albedo kNeutral[] = {{0.80, 0.80, 0.78}, {0.40, 0.40, 0.40}, {0.05, 0.05, 0.05},
                                     {0.10, 0.20, 0.60}, {0.15, 0.50, 0.15}, {0.10, 0.45, 0.50}};
-  std::vector<ClutterObject> out;
-  const Eigen::Isometry3d& wc = s.world_from_camera;
+  const bool round = o->shape == ClutterShape::Sphere || o->shape == ClutterShape::Disc;
+  const double colour_draw = rng->uniform();
+  const double bright = rng->uniform(0.7, 1.05);
+  if (colour_draw < s.clutter.orange_fraction) {
+    const bool own_orange = !round && rng->uniform() < 0.3;
+    if (own_orange) {
+      o->albedo = s.ball_albedo;
+      // Elongated: strips of tape, cables, the side of a box.
+      if (o->shape == ClutterShape::Rectangle) o->size_v_m = o->size_u_m * rng->uniform(0.1, 0.4);
+    } else {
+      o->albedo = kOrangeish[rng->below(8)];
+    }
+  } else {
+    o->albedo = kNeutral[rng->below(6)];
+  }
+  o->albedo = (o->albedo * bright).cwiseMin(0.95);
+}
+
+bool inside_room(const ClutterObject& o) {
+  const Eigen::Vector3d& p = o.centre_world;
+  const double r_in = o.shape == ClutterShape::Sphere ? o.size_u_m : 0.02;
+  return !(p.x() < -6 + r_in || p.x() > 6 - r_in || p.y() < -5 + r_in || p.y() > 5 - r_in ||
+           p.z() < -3 + r_in || p.z() > -r_in);
+}
+
+// Flat shapes face the camera (`to_cam`, world) within 60 degrees, at a random in-plane angle.
+void draw_orientation(Rng* rng, const Eigen::Vector3d& to_cam, ClutterObject* o) {
+  Eigen::Vector3d axis = to_cam.unitOrthogonal();
+  axis = Eigen::AngleAxisd(rng->uniform(0, 2 * M_PI), to_cam) * axis;
+  o->normal_world = Eigen::AngleAxisd(rng->uniform(0, M_PI / 3), axis) * to_cam;
+  o->u_world = Eigen::AngleAxisd(rng->uniform(0, 2 * M_PI), o->normal_world) *
+               o->normal_world.unitOrthogonal();
+}
+
+// Whether the object at `c_cam` (camera frame) would cover the leader's rectangle `keep`
+// grown by `m` px.
+bool covers(const camera::CameraModel& cam, const ClutterObject& o, const Eigen::Vector3d& c_cam,
+            const Eigen::Vector4i& keep, int m) {
+  int x0, y0, x1, y1;
+  const double bound =
+      o.shape == ClutterShape::Sphere ? o.size_u_m : std::hypot(o.size_u_m, o.size_v_m);
+  return sphere_rect(cam, c_cam, bound, &x0, &y0, &x1, &y1) && x1 >= keep[0] - m &&
+         x0 <= keep[2] + m && y1 >= keep[1] - m && y0 <= keep[3] + m;
+}
+
+// One attempt at an object: a random pixel and distance, shape, colour; false when it
+// lands outside the room or on the leader (the draws made so far stay drawn).
+bool try_clutter(const Scene& s, Rng* rng, const Eigen::Vector4i& keep, bool keep_out,
+                 double min_distance_m, ClutterObject* o) {
   const int w = s.camera.intrinsics().width, h = s.camera.intrinsics().height;
-  const int m = s.clutter.keep_out_margin_px;
+  const double pu = rng->uniform(0, w), pv = rng->uniform(0, h);
+  const Eigen::Vector3d bearing = s.camera.pixel_to_bearing({pu, pv});
+  const double dist =
+      rng->uniform(min_distance_m, std::max(min_distance_m + 0.1, s.clutter.max_distance_m));
+  draw_shape(rng, o);
+  draw_colour(s, rng, o);
+  const Eigen::Vector3d c_cam = bearing * dist;
+  const Eigen::Isometry3d& wc = s.world_from_camera;
+  o->centre_world = wc * c_cam;
+  if (!inside_room(*o)) return false;
+  draw_orientation(rng, -(wc.linear() * bearing), o);
+  return !(keep_out && covers(s.camera, *o, c_cam, keep, s.clutter.keep_out_margin_px));
+}
+
+}  // namespace
+
+std::vector<ClutterObject> place_clutter(const Scene& s, Rng* rng, const Eigen::Vector4i& keep,
+                                         double min_distance_m) {
+  std::vector<ClutterObject> out;
   const bool keep_out = s.clutter.keep_out_leader && keep[0] <= keep[2];
   for (int i = 0; i < s.clutter.count; ++i) {
     for (int attempt = 0; attempt < 30; ++attempt) {
       ClutterObject o;
-      const double pu = rng->uniform(0, w), pv = rng->uniform(0, h);
-      const Eigen::Vector3d bearing = s.camera.pixel_to_bearing({pu, pv});
-      const double dist =
-          rng->uniform(min_distance_m, std::max(min_distance_m + 0.1, s.clutter.max_distance_m));
-      const double shape_draw = rng->uniform();
-      o.shape = shape_draw < 0.25   ? ClutterShape::Sphere
-                : shape_draw < 0.45 ? ClutterShape::Disc
-                : shape_draw < 0.80 ? ClutterShape::Rectangle
-                                    : ClutterShape::Triangle;
-      const bool round = o.shape == ClutterShape::Sphere || o.shape == ClutterShape::Disc;
-      switch (o.shape) {
-        case ClutterShape::Sphere:
-          o.size_u_m = o.size_v_m = rng->uniform(0.02, 0.15);
-          break;
-        case ClutterShape::Disc:
-          o.size_u_m = o.size_v_m = rng->uniform(0.02, 0.20);
-          break;
-        case ClutterShape::Rectangle:
-          o.size_u_m = rng->uniform(0.02, 0.30);
-          o.size_v_m = o.size_u_m * rng->uniform(0.1, 1.0);
-          break;
-        case ClutterShape::Triangle:
-          o.size_u_m = rng->uniform(0.04, 0.20);
-          o.size_v_m = rng->uniform(0.04, 0.25);
-          break;
-      }
-      const double colour_draw = rng->uniform();
-      const double bright = rng->uniform(0.7, 1.05);
-      if (colour_draw < s.clutter.orange_fraction) {
-        const bool own_orange = !round && rng->uniform() < 0.3;
-        if (own_orange) {
-          o.albedo = s.ball_albedo;
-          // Elongated: strips of tape, cables, the side of a box.
-          if (o.shape == ClutterShape::Rectangle) o.size_v_m = o.size_u_m * rng->uniform(0.1, 0.4);
-        } else {
-          o.albedo = kOrangeish[rng->below(8)];
-        }
-      } else {
-        o.albedo = kNeutral[rng->below(6)];
-      }
-      o.albedo = (o.albedo * bright).cwiseMin(0.95);
-      const Eigen::Vector3d c_cam = bearing * dist;
-      o.centre_world = wc * c_cam;
-      const Eigen::Vector3d& p = o.centre_world;
-      const double r_in = o.shape == ClutterShape::Sphere ? o.size_u_m : 0.02;
-      if (p.x() < -6 + r_in || p.x() > 6 - r_in || p.y() < -5 + r_in || p.y() > 5 - r_in ||
-          p.z() < -3 + r_in || p.z() > -r_in) {
-        continue;  // outside the room
-      }
-      // Flat shapes face the camera within 60 degrees, at a random in-plane angle.
-      const Eigen::Vector3d to_cam = -(wc.linear() * bearing);
-      Eigen::Vector3d axis = to_cam.unitOrthogonal();
-      axis = Eigen::AngleAxisd(rng->uniform(0, 2 * M_PI), to_cam) * axis;
-      o.normal_world = Eigen::AngleAxisd(rng->uniform(0, M_PI / 3), axis) * to_cam;
-      o.u_world = Eigen::AngleAxisd(rng->uniform(0, 2 * M_PI), o.normal_world) *
-                  o.normal_world.unitOrthogonal();
-      if (keep_out) {
-        int x0, y0, x1, y1;
-        const double bound =
-            o.shape == ClutterShape::Sphere ? o.size_u_m : std::hypot(o.size_u_m, o.size_v_m);
-        if (sphere_rect(s.camera, c_cam, bound, &x0, &y0, &x1, &y1) && x1 >= keep[0] - m &&
-            x0 <= keep[2] + m && y1 >= keep[1] - m && y0 <= keep[3] + m) {
-          continue;
-        }
-      }
+      if (!try_clutter(s, rng, keep, keep_out, min_distance_m, &o)) continue;
       out.push_back(o);
       break;
     }

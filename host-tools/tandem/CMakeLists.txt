@@ -49,7 +49,7 @@ else()
   set(TANDEM_DEFAULT_FOLLOWER_ARMHF "${CMAKE_SOURCE_DIR}/build/host/sub-armhf/bin/follower")
 endif()
 # Scenarios, follower/config and scripts are found through data_root(): the install's
-# share/tandem, else this source tree.
+# share/tandem, else this source tree; the leader ELF through default_leader_elf().
 target_compile_definitions(tandem PRIVATE
   TANDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TANDEM_DEFAULT_LEADER_ELF="${TANDEM_DEFAULT_LEADER_ELF}"
@@ -83,5 +83,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/host-tools/sim/scenarios
         DESTINATION share/tandem/host-tools/sim)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/follower/config DESTINATION share/tandem/follower)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot-follower-log DESTINATION share/tandem/scripts)
+# The leader ELF `tandem sim` flies (default_leader_elf()), when this build has one: the AVR
+# sub-build's, or build/avr's without the sub-builds.
+install(FILES ${TANDEM_DEFAULT_LEADER_ELF} DESTINATION share/tandem/firmware OPTIONAL)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tandem-data "tandem ${PROJECT_VERSION}: data for an installed tandem\n")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tandem-data DESTINATION share/tandem)

@@ -5,16 +5,27 @@
 
 namespace tandem::cli {
 
-std::string data_root() {
+namespace {
+// <prefix>/share/tandem when this tandem runs from an install (bin/tandem -> share/tandem;
+// the marker is written by the install rules only), else empty.
+std::string install_share() {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    // bin/tandem -> share/tandem; the marker is written by the install rules only.
-    const fs::path share = self.parent_path().parent_path() / "share" / "tandem";
-    if (fs::exists(share / "tandem-data", ec)) return share.string();
-  }
-  return TANDEM_SOURCE_DIR;
+  if (ec) return "";
+  const fs::path share = self.parent_path().parent_path() / "share" / "tandem";
+  return fs::exists(share / "tandem-data", ec) ? share.string() : "";
+}
+}  // namespace
+
+std::string data_root() {
+  const std::string share = install_share();
+  return share.empty() ? TANDEM_SOURCE_DIR : share;
+}
+
+std::string default_leader_elf() {
+  const std::string share = install_share();
+  return share.empty() ? TANDEM_DEFAULT_LEADER_ELF : share + "/firmware/leader.elf";
 }
 
 }  // namespace tandem::cli

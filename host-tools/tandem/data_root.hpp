@@ -9,5 +9,9 @@
 namespace tandem::cli {
 
 std::string data_root();
+// The leader firmware `tandem sim` flies by default: <prefix>/share/tandem/firmware/leader.elf
+// in an install (copied there by `cmake --install` when the build had one), else the
+// build's own (the AVR sub-build's, or build/avr/bin/leader.elf without one).
+std::string default_leader_elf();
 
 }  // namespace tandem::cli

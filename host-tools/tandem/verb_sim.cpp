@@ -27,7 +27,7 @@ constexpr Exit kUsageError = Exit::Usage;
 namespace fs = std::filesystem;
 
 struct SimArgs {
-  std::string scenario, out, leader_elf = TANDEM_DEFAULT_LEADER_ELF,
+  std::string scenario, out, leader_elf = default_leader_elf(),
                              dir = data_root() + "/host-tools/sim/scenarios", seeds, sweep;
   std::vector<std::string> set;
   long seed = -1;

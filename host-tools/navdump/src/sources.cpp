@@ -200,6 +200,83 @@ const uint8_t* ip_of(int linktype, const uint8_t* p, uint32_t n, uint32_t* ip_le
   *ip_len = n - off;
   return p + off;
 }
+
+// The datagrams of one capture: UDP from `port`, IPv4 fragments reassembled.
+class CaptureReader {
+ public:
+  CaptureReader(Source* s, uint16_t port) : s_(*s), port_(port) {}
+
+  // One captured frame (number `frame`, from 1; link type `linktype`) at capture time t (s).
+  void frame(int linktype, const pcap_pkthdr& h, const u_char* data, size_t frame, double t) {
+    frame_ = frame;
+    if (h.caplen < h.len) {
+      error(": only " + std::to_string(h.caplen) + " of " + std::to_string(h.len) +
+            " bytes captured (snap length)");
+    }
+    uint32_t ip_len = 0;
+    const uint8_t* ip = ip_of(linktype, data, h.caplen, &ip_len);
+    if (!ip || ip_len < 20 || (ip[0] >> 4) != 4) return;
+    const uint32_t ihl = (ip[0] & 0x0Fu) * 4u;
+    const uint32_t total = std::min<uint32_t>(be16(ip + 2), ip_len);
+    if (ihl < 20 || total < ihl || ip[9] != 17) return;
+    const uint16_t frag = be16(ip + 6);
+    const bool more = (frag & 0x2000) != 0;
+    const uint32_t frag_off = (frag & 0x1FFFu) * 8u;
+    if (!more && frag_off == 0) {
+      udp(ip + ihl, total - ihl, t);
+    } else {
+      fragment(ip, ip + ihl, total - ihl, frag_off, more, t);
+    }
+  }
+
+  // What is left over at the end: datagrams some fragments of which never came.
+  void finish() {
+    for (const auto& [k, f] : pending_)
+      s_.errors.push_back("incomplete IPv4 fragments of datagram id " + std::to_string(k.id));
+  }
+
+ private:
+  void error(const std::string& what) {
+    s_.errors.push_back("frame " + std::to_string(frame_) + what);
+  }
+
+  // A fragment: collected until every byte of the datagram is there.
+  void fragment(const uint8_t* ip, const uint8_t* payload, uint32_t plen, uint32_t frag_off,
+                bool more, double t) {
+    const FragKey key{be32(ip + 12), be32(ip + 16), be16(ip + 4)};
+    if (pending_.size() >= kMaxPendingDatagrams && pending_.find(key) == pending_.end()) {
+      error(": more than " + std::to_string(kMaxPendingDatagrams) +
+            " incomplete fragmented datagrams; fragment dropped");
+      return;
+    }
+    Fragments& f = pending_[key];
+    if (!add_fragment(f, frag_off, payload, plen, more, &s_.reassembly_bytes_copied)) return;
+    const std::vector<uint8_t> whole = assemble(f, &s_.reassembly_bytes_copied);
+    pending_.erase(key);
+    udp(whole.data(), static_cast<uint32_t>(whole.size()), t);
+  }
+
+  // A whole UDP datagram of n bytes: kept when it comes from the navdata port.
+  void udp(const uint8_t* u, uint32_t n, double t) {
+    if (n < 8) return;
+    const uint16_t sport = be16(u), ulen = be16(u + 4);
+    if (sport != port_) return;
+    if (ulen < 8 || ulen > n) {
+      error(": bad UDP length");
+      return;
+    }
+    Datagram d;
+    d.bytes.assign(u + 8, u + ulen);
+    d.time_s = t;
+    d.frame = frame_;
+    s_.datagrams.push_back(std::move(d));
+  }
+
+  Source& s_;
+  uint16_t port_;
+  size_t frame_ = 0;
+  std::map<FragKey, Fragments> pending_;
+};
 }  // namespace
 
 Source read_capture(const std::string& path, uint16_t port) {
@@ -213,67 +290,21 @@ Source read_capture(const std::string& path, uint16_t port) {
     return s;
   }
   const int linktype = pcap_datalink(pc);
-  std::map<FragKey, Fragments> pending;
+  CaptureReader reader(&s, port);
   pcap_pkthdr* h = nullptr;
   const u_char* data = nullptr;
   size_t frame = 0;
   int rc;
-  auto emit = [&](const uint8_t* udp, uint32_t n, double t) {
-    if (n < 8) return;
-    const uint16_t sport = be16(udp), ulen = be16(udp + 4);
-    if (sport != port) return;
-    if (ulen < 8 || ulen > n) {
-      s.errors.push_back("frame " + std::to_string(frame) + ": bad UDP length");
-      return;
-    }
-    Datagram d;
-    d.bytes.assign(udp + 8, udp + ulen);
-    d.time_s = t;
-    d.frame = frame;
-    s.datagrams.push_back(std::move(d));
-  };
   while ((rc = pcap_next_ex(pc, &h, &data)) == 1) {
     ++frame;
     const double t = static_cast<double>(h->ts.tv_sec) + static_cast<double>(h->ts.tv_usec) * 1e-6;
-    if (h->caplen < h->len) {
-      s.errors.push_back("frame " + std::to_string(frame) + ": only " + std::to_string(h->caplen) +
-                         " of " + std::to_string(h->len) + " bytes captured (snap length)");
-    }
-    uint32_t ip_len = 0;
-    const uint8_t* ip = ip_of(linktype, data, h->caplen, &ip_len);
-    if (!ip || ip_len < 20 || (ip[0] >> 4) != 4) continue;
-    const uint32_t ihl = (ip[0] & 0x0Fu) * 4u;
-    const uint32_t total = std::min<uint32_t>(be16(ip + 2), ip_len);
-    if (ihl < 20 || total < ihl || ip[9] != 17) continue;
-    const uint16_t frag = be16(ip + 6);
-    const bool more = (frag & 0x2000) != 0;
-    const uint32_t frag_off = (frag & 0x1FFFu) * 8u;
-    const uint8_t* payload = ip + ihl;
-    const uint32_t plen = total - ihl;
-    if (!more && frag_off == 0) {
-      emit(payload, plen, t);
-      continue;
-    }
-    // A fragment: collect until every byte of the datagram is there.
-    const FragKey key{be32(ip + 12), be32(ip + 16), be16(ip + 4)};
-    if (pending.size() >= kMaxPendingDatagrams && pending.find(key) == pending.end()) {
-      s.errors.push_back("frame " + std::to_string(frame) + ": more than " +
-                         std::to_string(kMaxPendingDatagrams) +
-                         " incomplete fragmented datagrams; fragment dropped");
-      continue;
-    }
-    Fragments& f = pending[key];
-    if (!add_fragment(f, frag_off, payload, plen, more, &s.reassembly_bytes_copied)) continue;
-    const std::vector<uint8_t> whole = assemble(f, &s.reassembly_bytes_copied);
-    pending.erase(key);
-    emit(whole.data(), static_cast<uint32_t>(whole.size()), t);
+    reader.frame(linktype, *h, data, frame, t);
   }
   if (rc == -1) {
     s.errors.push_back("capture damaged after frame " + std::to_string(frame) + ": " +
                        pcap_geterr(pc));
   }
-  for (const auto& [k, f] : pending)
-    s.errors.push_back("incomplete IPv4 fragments of datagram id " + std::to_string(k.id));
+  reader.finish();
   pcap_close(pc);
   return s;
 }

@@ -129,6 +129,22 @@ TEST_CASE("pipeline: odd frame sizes are refused", "[follower][pipeline]") {
   CHECK_THROWS_WITH(FramePipeline(c), Catch::Contains("641x480 must be even"));
 }
 
+TEST_CASE("follower: a frame before the first command does not swallow the flat trim",
+          "[follower][pipeline]") {
+  // The runtime processes a frame (whose record previews the command) before it sends:
+  // the FlatTrim must still be the first Command sent after Start.
+  Follower follower{FollowerConfig{}};
+  follower.on_operator(OperatorCommand::Start, 0);
+  PoseMeasurement m;
+  m.status = FrameStatus::TooFewMarkers;
+  m.capture_us = 500;
+  const FrameRecord& rec = follower.on_measurement(m, 1000);
+  CHECK(rec.command.mode == msg::CommandMode::FlatTrim);  // the preview
+  CHECK(follower.command(1000)->mode == msg::CommandMode::FlatTrim);
+  CHECK(follower.on_measurement(m, 2000).command.mode == msg::CommandMode::TakeOff);
+  CHECK(follower.command(2000)->mode == msg::CommandMode::TakeOff);
+}
+
 TEST_CASE("follower on frames: take-off, acquire, follow with the right signs, hover on loss, CSV",
           "[follower][pipeline]") {
   Frames f;

@@ -74,7 +74,8 @@ void Follower::fill_record(uint64_t now_us) {
   rec.setpoint_m = config_.controller.setpoint_m;
   rec.error_m = controller_.output().error_m;
   rec.terms = controller_.output().terms;
-  const std::optional<msg::Command> cmd = command(now_us);
+  // A preview: the one-shots (FlatTrim) belong to the caller's command(), which sends.
+  const std::optional<msg::Command> cmd = next_command(now_us);
   rec.command_sent = cmd.has_value();
   rec.command = cmd.value_or(msg::Command{});
   rec.state = supervisor_.state();
@@ -110,15 +111,20 @@ void Follower::on_operator(OperatorCommand cmd, uint64_t now_us) {
 
 std::optional<msg::Command> Follower::command(uint64_t now_us) {
   supervisor_.tick(now_us);
+  if (supervisor_.directive() == Directive::None) trimmed_for_takeoff_ = false;
+  std::optional<msg::Command> c = next_command(now_us);
+  if (c && c->mode == msg::CommandMode::FlatTrim) trimmed_for_takeoff_ = true;
+  return c;
+}
+
+std::optional<msg::Command> Follower::next_command(uint64_t now_us) const {
   switch (supervisor_.directive()) {
     case Directive::None:
-      trimmed_for_takeoff_ = false;
       return std::nullopt;
     case Directive::TakeOff:
       // AT*FTRIM levels the drone's attitude reference; it is only valid on the ground, once
       // before each take-off (an untrimmed AR.Drone drifts in hover).
       if (!trimmed_for_takeoff_ && !supervisor_.drone_flying()) {
-        trimmed_for_takeoff_ = true;
         return make_command(msg::CommandMode::FlatTrim);
       }
       return make_command(msg::CommandMode::TakeOff);

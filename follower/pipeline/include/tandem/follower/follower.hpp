@@ -34,7 +34,7 @@ struct FrameRecord {
   Eigen::Vector3d setpoint_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d error_m = Eigen::Vector3d::Zero();
   ControlTerms terms;
-  bool command_sent = false;  // command is what command(processed_us) returned
+  bool command_sent = false;  // command is what command(processed_us) returns next
   msg::Command command;
   FollowerState state = FollowerState::Idle;
   StateReason reason = StateReason::None;
@@ -83,6 +83,8 @@ class Follower {
  private:
   void control_step(uint64_t now_us);
   void fill_record(uint64_t now_us);
+  // What command(now_us) returns, without its side effects (for the frame record).
+  std::optional<msg::Command> next_command(uint64_t now_us) const;
 
   FollowerConfig config_;
   FramePipeline pipeline_;

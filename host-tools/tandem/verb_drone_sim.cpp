@@ -20,6 +20,7 @@
 
 #include "tandem/sim/drone_emulator.hpp"
 #include "tandem/sim/truth_wire.hpp"
+#include "tandem/sim/vehicles.hpp"
 #include "verbs.hpp"
 
 namespace tandem::cli {
@@ -84,12 +85,19 @@ struct Options {
   double duration_s = 0;
   bool quiet = false;
   std::string truth_udp;  // ADDR:PORT of the truth side channel (tandem sitl's scene)
+  // Wind: tandem sim's Gauss-Markov gusts (the same class and seed), in a world frame
+  // whose x axis is at -gust_yaw_deg in the model's frame (the drone's start yaw).
+  double gust_sd_m_s = 0, gust_tau_s = 2, gust_yaw_deg = 0;
+  uint64_t gust_seed = 1;
 };
+
+constexpr double kGustStepS = 0.001;  // tandem sim's longest loop step
 
 // The emulator behind its two sockets, stepped by the scaled monotonic clock.
 class Server {
  public:
-  Server(const Options& o, const in_addr& addr) : o_(o), emu_(config(o)) {
+  Server(const Options& o, const in_addr& addr)
+      : o_(o), emu_(config(o)), gusts_(o.gust_sd_m_s, o.gust_tau_s, o.gust_seed) {
     open_log();
     open_truth();
     uint16_t nav_port = 0, at_port = 0;
@@ -104,7 +112,7 @@ class Server {
     // The first line is machine-readable: tests start the emulator on port 0 and read it.
     std::cerr << "tandem drone-sim: listening " << o.address << " navdata " << nav_port << " at "
               << at_port << " (AR.Drone " << o.drone_version << ".0, seed " << o.seed << ", speed "
-              << o.speed << "x)" << std::endl;
+              << o.speed << "x, gusts " << o.gust_sd_m_s << " m/s)" << std::endl;
   }
   ~Server() {
     ::close(nav_);
@@ -139,8 +147,8 @@ class Server {
     std::cerr << "tandem drone-sim: stopped after " << std::setprecision(1) << std::fixed
               << emu_.time_s() << " s: " << st.commands << " AT commands (" << st.seq_rejected
               << " out of sequence, " << st.malformed << " malformed, " << st.config_ignored
-              << " CONFIG without CONFIG_IDS), " << st.navdata_sent << " navdata packets, "
-              << st.wakeups << " wake-ups" << std::endl;
+              << " CONFIG without CONFIG_IDS), " << st.flat_trims << " flat trims, "
+              << st.navdata_sent << " navdata packets, " << st.wakeups << " wake-ups" << std::endl;
   }
 
  private:
@@ -198,8 +206,20 @@ class Server {
     next_truth_ = now + 0.005;
   }
 
+  // The gusts on a fixed 1 ms grid up to `t`, rotated into the model's frame.
+  void step_wind(double t) {
+    if (o_.gust_sd_m_s <= 0) return;
+    while (gust_t_ + kGustStepS <= t) {
+      gusts_.step(kGustStepS);
+      gust_t_ += kGustStepS;
+    }
+    const double yaw = o_.gust_yaw_deg * M_PI / 180, c = std::cos(yaw), s = std::sin(yaw);
+    emu_.model().set_wind(c * gusts_.x() + s * gusts_.y(), -s * gusts_.x() + c * gusts_.y());
+  }
+
   // Runs the emulator up to `t` and sends the navdata it produced to the client.
   void advance(double t) {
+    step_wind(t);
     emu_.advance(t, &out_);
     for (const auto& p : out_)
       if (have_client_)
@@ -231,7 +251,15 @@ class Server {
       std::cerr << "tandem drone-sim: [" << std::setprecision(3) << std::fixed << now << "] "
                 << phase_name(phase_) << " -> " << phase_name(s.phase) << std::endl;
       phase_ = s.phase;
+      trim_reported_ = false;
     }
+    // One line per stay on the ground (a client may repeat AT*FTRIM; the count is at the end).
+    if (emu_.stats().flat_trims != flat_trims_ && !trim_reported_) {
+      trim_reported_ = true;
+      std::cerr << "tandem drone-sim: [" << std::setprecision(3) << std::fixed << now
+                << "] flat trim (AT*FTRIM on the ground)" << std::endl;
+    }
+    flat_trims_ = emu_.stats().flat_trims;
     if (emu_.stats().com_lost_events != com_lost_events_) {
       com_lost_events_ = emu_.stats().com_lost_events;
       std::cerr << "tandem drone-sim: [" << now << "] no AT command for 2 s: com lost, landing"
@@ -272,6 +300,8 @@ class Server {
 
   const Options& o_;
   sim::DroneEmulator emu_;
+  sim::detail::Gusts gusts_;
+  double gust_t_ = 0;
   std::ofstream log_;
   int nav_ = -1, at_ = -1, truth_ = -1;
   double next_truth_ = 0;
@@ -284,6 +314,8 @@ class Server {
   double next_log_ = 0;
   sim::FlightPhase phase_;
   uint32_t com_lost_events_ = 0;
+  uint32_t flat_trims_ = 0;
+  bool trim_reported_ = false;
 };
 
 void run(const Options& o) {
@@ -327,6 +359,21 @@ void add_drone_sim(CLI::App& app, Context&) {
   verb->add_option("--truth-udp", o.truth_udp,
                    "Also send the true state every 5 ms as UDP datagrams to ADDR:PORT "
                    "(tandem/sim/truth_wire.hpp; for tandem sitl)");
+  verb->add_option(
+          "--gusts", o.gust_sd_m_s,
+          "Gauss-Markov wind, standard deviation per axis in m/s (tandem sim's gusts.sd_m_s; "
+          "0: no wind)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 5.0));
+  verb->add_option("--gusts-tau", o.gust_tau_s, "Wind correlation time in s (gusts.tau_s)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 60.0));
+  verb->add_option("--gusts-seed", o.gust_seed,
+                   "Seed of the wind (tandem sim's scenario seed: both drones feel the same wind)")
+      ->capture_default_str();
+  verb->add_option("--gusts-yaw-deg", o.gust_yaw_deg,
+                   "The drone's start yaw in the wind's frame (tandem sim: follower.start_yaw_deg)")
+      ->capture_default_str();
   verb->callback([] { run(o); });
 }
 

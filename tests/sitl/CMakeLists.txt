@@ -14,6 +14,10 @@ add_dependencies(sitl_run_tests tandem follower drone-proxy)
 tandem_hosted(sitl_run_tests)
 if(TANDEM_CROSS)
   add_dependencies(sitl_run_tests sub-avr sub-arm)
+  if(TANDEM_ARMHF_FOLLOWER)  # the sub-armhf build has the follower program
+    add_dependencies(sitl_run_tests sub-armhf)
+    target_compile_definitions(sitl_run_tests PRIVATE TANDEM_SITL_ARMHF=1)
+  endif()
   # Real time and about a core each: one at a time.
   tandem_catch_tests(sitl_run_tests "host:sitl:run:" TIMEOUT 240 RUN_SERIAL ON)
 endif()

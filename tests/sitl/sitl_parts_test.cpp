@@ -120,8 +120,23 @@ TEST_CASE("sitl plan: emulators on distinct loopback addresses and proxies under
   SitlOptions o;
   o.out_dir = "/tmp/run";
   o.bin = {"/bin/tandem", "/arm/drone-proxy", false, "/bin/follower", false, "/avr/leader.elf"};
-  const ProcessSpec l = emulator_spec(o, Drone::Leader, 4000);
-  const ProcessSpec f = emulator_spec(o, Drone::Follower, 4001);
+  sim::Scenario s;
+  s.gust_sd_m_s = 0.1;
+  s.gust_tau_s = 2;
+  s.seed = 7;
+  s.start_yaw_deg = 30;
+  const ProcessSpec l = emulator_spec(o, s, Drone::Leader, 4000);
+  const ProcessSpec f = emulator_spec(o, s, Drone::Follower, 4001);
+  // Both feel tandem sim's wind: the scenario's gusts and seed; the follower turned by its yaw.
+  auto after = [](const ProcessSpec& p, const char* flag) {
+    const auto i = std::find(p.argv.begin(), p.argv.end(), flag);
+    return i == p.argv.end() || i + 1 == p.argv.end() ? std::string() : *(i + 1);
+  };
+  CHECK(after(l, "--gusts") == "0.1");
+  CHECK(after(f, "--gusts-tau") == "2");
+  CHECK(after(f, "--gusts-seed") == "7");
+  CHECK(after(l, "--gusts-yaw-deg") == "0");
+  CHECK(after(f, "--gusts-yaw-deg") == "30");
   CHECK(l.name == "leader-sim");
   CHECK(l.log == "/tmp/run/leader-sim.log");
   CHECK(std::find(l.argv.begin(), l.argv.end(), "127.0.0.2") != l.argv.end());

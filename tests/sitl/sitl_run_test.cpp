@@ -100,6 +100,8 @@ TEST_CASE(
   CAPTURE(r.dump(2));
   CHECK(r["leader_firmware"]["started"] == true);
   CHECK(forged(r) == 0);
+  // The follower levels its drone before the take-off (an untrimmed one hovers off its setpoint).
+  CHECK_THAT(read_text(dir + "/follower-sim.log"), Catch::Contains("flat trim"));
   if (had_real_time(r)) {
     CHECK(r["followed"] == true);
     CHECK(r["frames"]["in_window"].get<int>() > 300);
@@ -115,6 +117,28 @@ TEST_CASE(
                         "/leader-truth.csv"})
     CHECK(!read_text(dir + f).empty());
 }
+
+#if TANDEM_SITL_ARMHF
+// The armhf follower (the host preset's sub-armhf build) under qemu-arm -cpu cortex-a8, as
+// it runs on the follower's board: a shorter run checked like the host build's.
+TEST_CASE("sitl line mission with the armhf follower under qemu-arm -cpu cortex-a8", "[sitl]") {
+  TempDir tmp("sitl-armhf");
+  const std::string dir = tmp.path + "/run";
+  const json r = fly(dir, 18, {"--follower-armhf"});
+  CAPTURE(r.dump(2));
+  CHECK(r["follower_binary"] == "armhf under qemu-arm -cpu cortex-a8");
+  CHECK_THAT(read_text(dir + "/follower-sim.log"), Catch::Contains("flat trim"));
+  CHECK(forged(r) == 0);
+  if (had_real_time(r)) {
+    CHECK(r["followed"] == true);
+    CHECK(r["frames"]["in_window"].get<int>() > 200);
+    CHECK(r["frames"]["pose_in_window_pct"].get<double>() > 95);
+    CHECK(r["follower_link"]["navstate_hz"].get<double>() > 12);
+    CHECK(r["follower_link"]["command_hz"].get<double>() > 30);  // >= 50 Hz when followed
+    CHECK(r["paper"]["axes"][1]["rmse_cm"].get<double>() < 30);
+  }
+}
+#endif
 
 TEST_CASE("sitl stops every process on SIGINT or a child's death or its own death", "[sitl]") {
   TempDir tmp("sitl-stop");

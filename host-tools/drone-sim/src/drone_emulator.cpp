@@ -152,7 +152,7 @@ void DroneEmulator::apply(double t_s, const ardrone::AtCommand& c) {
                     ardrone::at_float_value(c.int_arg(2)), ardrone::at_float_value(c.int_arg(3)),
                     ardrone::at_float_value(c.int_arg(4)));
   } else if (c.name == "FTRIM") {
-    model_.flat_trim();
+    if (model_.flat_trim()) ++stats_.flat_trims;
   } else if (c.name == "CONFIG_IDS") {
     ids_pending_ = true;
   } else if (c.name == "CONFIG") {

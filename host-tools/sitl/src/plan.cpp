@@ -1,8 +1,17 @@
 #include "tandem/sitl/plan.hpp"
 
+#include <cstdio>
 #include <regex>
 
 namespace tandem::sitl {
+
+namespace {
+std::string fixed(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+}  // namespace
 
 const char* emulator_address(Drone d) {
   return d == Drone::Leader ? "127.0.0.2" : "127.0.0.3";
@@ -12,7 +21,8 @@ std::string process_name(Drone d, const char* what) {
   return std::string(to_string(d)) + "-" + what;
 }
 
-ProcessSpec emulator_spec(const SitlOptions& o, Drone d, uint16_t truth_port) {
+ProcessSpec emulator_spec(const SitlOptions& o, const sim::Scenario& s, Drone d,
+                          uint16_t truth_port) {
   ProcessSpec p;
   p.name = process_name(d, "sim");
   p.log = o.out_dir + "/" + p.name + ".log";
@@ -26,6 +36,13 @@ ProcessSpec emulator_spec(const SitlOptions& o, Drone d, uint16_t truth_port) {
             "--drone-version", d == Drone::Leader ? "1" : "2",
             "--log",           o.out_dir + "/" + to_string(d) + "-truth.csv",
             "--truth-udp",     "127.0.0.1:" + std::to_string(truth_port)};
+  // tandem sim's wind: one Gauss-Markov stream of the scenario's seed over both drones; the
+  // follower's model frame is turned by its start yaw (the leader starts at yaw 0).
+  for (const std::string& a :
+       {std::string("--gusts"), fixed(s.gust_sd_m_s), std::string("--gusts-tau"),
+        fixed(s.gust_tau_s), std::string("--gusts-seed"), std::to_string(s.seed),
+        std::string("--gusts-yaw-deg"), fixed(d == Drone::Leader ? 0.0 : s.start_yaw_deg)})
+    p.argv.push_back(a);
   return p;
 }
 

@@ -49,7 +49,7 @@ void Run::log_fault(double t, const std::string& fault, const std::string& detai
 void Run::start_emulator(Drone d) {
   const int i = index(d);
   truth_fd_[i] = bound_udp(&truth_port_[i]);
-  sim_[i] = std::make_unique<Child>(emulator_spec(o_, d, truth_port_[i]));
+  sim_[i] = std::make_unique<Child>(emulator_spec(o_, s_, d, truth_port_[i]));
   sim_[i]->start();
   ep_[i].emulator_address = emulator_address(d);
   wait_for_ports(*sim_[i], &ep_[i]);

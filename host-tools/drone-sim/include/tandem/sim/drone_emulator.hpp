@@ -55,6 +55,7 @@ struct EmulatorStats {
   uint32_t navdata_sent = 0;
   uint32_t wakeups = 0;
   uint32_t com_lost_events = 0;
+  uint32_t flat_trims = 0;  // AT*FTRIM applied (on the ground; ignored in flight)
 };
 
 class DroneEmulator {

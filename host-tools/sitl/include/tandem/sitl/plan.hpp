@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tandem/sim/scenario.hpp"
 #include "tandem/sitl/faults.hpp"
 
 namespace tandem::sitl {
@@ -53,7 +54,9 @@ struct ProcessSpec {
 const char* emulator_address(Drone d);
 std::string process_name(Drone d, const char* what);  // ("leader", "proxy") -> leader-proxy
 
-ProcessSpec emulator_spec(const SitlOptions& o, Drone d, uint16_t truth_port);
+// tandem drone-sim for drone d, with the scenario's gusts (gusts.*, seed, start yaw).
+ProcessSpec emulator_spec(const SitlOptions& o, const sim::Scenario& s, Drone d,
+                          uint16_t truth_port);
 ProcessSpec proxy_spec(const SitlOptions& o, Drone d, const DroneEndpoints& e,
                        const std::string& pty_path);
 ProcessSpec follower_spec(const SitlOptions& o, const std::string& camera_socket,

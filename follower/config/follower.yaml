@@ -57,5 +57,6 @@ supervisor:
   max_pose_age_ms: 100     # never command from an older pose
   takeoff_timeout_ms: 10000
   acquire_timeout_ms: 15000
-  navstate_timeout_ms: 500
+  navstate_timeout_ms: 500 # no NavState this long while airborne: hover, resume when back
+  navstate_land_ms: 2500   # this long: land (outlasts the AR.Drone's 2 s com watchdog)
   land_on_low_battery: true

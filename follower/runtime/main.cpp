@@ -122,7 +122,7 @@ class Runtime {
   CsvLog log_;
   LatencyStats latency_;
   FollowerState last_state_ = FollowerState::Idle;
-  bool camera_open_ = true, stdin_open_ = true, started_ = false;
+  bool camera_open_ = true, stdin_open_ = true, started_ = false, navstate_lost_ = false;
   int handled_signals_ = 0;
   uint64_t next_command_us_ = 0, serial_lost_us_ = 0, next_retry_us_ = 0, next_stats_us_ = 0;
   uint64_t frames_ = 0, commands_ = 0;
@@ -286,6 +286,17 @@ int Runtime::run() {
     }
     serial_retry(now);
     if (now >= next_command_us_) send_now(now);
+    if (follower_.supervisor().navstate_lost() != navstate_lost_) {
+      navstate_lost_ = !navstate_lost_;
+      const SupervisorConfig& sc = follower_.supervisor().config();
+      // The hold ends with NavState back, or in Land (NavStateStale, logged as a state change).
+      if (navstate_lost_)
+        log_line("NavState lost for " + std::to_string(int(sc.navstate_timeout_ms)) +
+                 " ms: hovering; landing after " + std::to_string(int(sc.navstate_land_ms)) +
+                 " ms without it");
+      else if (follower_.supervisor().reason() != StateReason::NavStateStale)
+        log_line(std::string("NavState back: ") + to_string(follower_.state()));
+    }
     if (follower_.state() != last_state_) {
       log_line(std::string("state ") + to_string(last_state_) + " -> " +
                to_string(follower_.state()) + " (" + to_string(follower_.supervisor().reason()) +

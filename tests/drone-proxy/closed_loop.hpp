@@ -57,6 +57,8 @@ class ClosedLoop {
   // Power-cycles the emulated drone (its navdata sequence and state restart).
   void restart_drone() { emu_ = std::make_unique<sim::DroneEmulator>(emu_config_); }
   void set_drone_reachable(bool r) { drone_reachable_ = r; }
+  // A new proxy process (a crashed one restarted): it knows nothing of the drone.
+  void restart_proxy(const proxy::ProxyConfig& pc = {}) { proxy_ = proxy::ProxyCore(pc, t_us_); }
   // Only the AT direction lost (navdata still arrives): the drone's com watchdog fires.
   void set_at_reachable(bool r) { at_reachable_ = r; }
 

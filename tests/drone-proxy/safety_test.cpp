@@ -46,6 +46,15 @@ void check_refuses_then_flies(ClosedLoop& loop, FailsafeCause why) {
   CHECK(loop.heartbeats.back().hb.failsafe == FailsafeLevel::None);
 }
 
+// After the drone landed by itself: Hover and Move Commands never fly it again.
+bool ever_airborne_after_landing(ClosedLoop& loop) {
+  const auto hover = command(CommandMode::Hover);
+  for (int i = 0; i < 800 && loop.drone().model().truth().phase != sim::FlightPhase::Landed; ++i)
+    loop.run(0.01, &hover);
+  REQUIRE(loop.drone().model().truth().phase == sim::FlightPhase::Landed);
+  return ever_airborne(loop, 4.0, command(CommandMode::Move, 0, -0.5, 0.5, 0));
+}
+
 // The REF words the drone was sent from `from_us` on, with their times.
 std::vector<std::pair<uint64_t, uint32_t>> refs(const ClosedLoop& loop, uint64_t from_us) {
   std::vector<std::pair<uint64_t, uint32_t>> out;
@@ -193,5 +202,85 @@ TEST_CASE("drone-side landings clear the take-off bit: emergency, battery, unexp
     CHECK(cc.failsafe() == FailsafeLevel::None);
     cc.on_command(130000, command(CommandMode::TakeOff), 0, true);
     CHECK(cc.takeoff_bit());
+  }
+}
+
+TEST_CASE("a proxy restarted under a flying drone keeps it flying, and resumes Commands",
+          "[proxy][safety]") {
+  ClosedLoop loop = flying_loop();
+  REQUIRE(loop.drone().model().truth().phase == sim::FlightPhase::Flying);
+  // The proxy crashes: no AT, no navdata for 1 s (within the drone's 2 s com watchdog).
+  loop.set_drone_reachable(false);
+  loop.run(1.0);
+  loop.restart_proxy();
+  loop.set_drone_reachable(true);
+  const uint64_t t0 = loop.now_us();
+  // Before the first navdata no REF at all (REF land would land the flying drone).
+  const auto hover = command(CommandMode::Hover);
+  loop.run(3.0, &hover);
+  const auto r = refs(loop, t0);
+  REQUIRE(!r.empty());
+  for (const auto& [t, ref] : r)
+    CHECK(ref == kRefTakeOff);
+  CHECK(loop.proxy().control().takeoff_bit());
+  CHECK(loop.drone().model().truth().phase == sim::FlightPhase::Flying);
+  CHECK(loop.heartbeats.back().hb.failsafe == FailsafeLevel::None);
+  // Move Commands fly it again; Land lands it.
+  const auto move = command(CommandMode::Move, 0, -0.3, 0, 0);  // nose down: forward
+  loop.run(0.5, &move);
+  CHECK(loop.drone().model().truth().vx_m_s > 0.05);
+  const auto land = command(CommandMode::Land);
+  loop.run(5.0, &land);
+  CHECK(loop.drone().model().truth().phase == sim::FlightPhase::Landed);
+}
+
+TEST_CASE("a proxy restarted after the drone's com watchdog landed it does not take off",
+          "[proxy][safety]") {
+  ClosedLoop loop = flying_loop();
+  loop.set_drone_reachable(false);
+  loop.run(2.5);  // > 2 s without AT: the drone lands by itself
+  loop.restart_proxy();
+  loop.set_drone_reachable(true);
+  CHECK_FALSE(ever_airborne_after_landing(loop));
+}
+
+TEST_CASE("the first navdata decides: flying under its own control, or anything else",
+          "[proxy][safety]") {
+  using ardrone::CtrlMajor;
+  using ardrone::make_ctrl_state;
+  {
+    proxy::CommandControl cc({}, 0);
+    CHECK_FALSE(cc.current(0).send_ref);                       // nothing known yet
+    cc.on_navdata(1000, st::kFlying | st::kNavdataBootstrap);  // no demo option: not yet
+    CHECK_FALSE(cc.current(0).send_ref);
+    cc.on_navdata(2000, st::kFlying, make_ctrl_state(CtrlMajor::Hovering, 0));
+    CHECK(cc.take_adopted_flying());
+    CHECK_FALSE(cc.take_adopted_flying());
+    CHECK(cc.current(st::kFlying).send_ref);
+    CHECK(cc.current(st::kFlying).ref == kRefTakeOff);
+    CHECK(cc.current(st::kFlying).pcmd_flag == 0);  // hover until a Command
+  }
+  const struct {
+    uint32_t state;
+    CtrlMajor major;
+  } others[] = {{0, CtrlMajor::Landed},
+                {st::kFlying, CtrlMajor::Landing},
+                {st::kFlying, CtrlMajor::TakingOff},
+                {st::kFlying | st::kComLost, CtrlMajor::Hovering},
+                {st::kFlying | st::kEmergency, CtrlMajor::Hovering}};
+  for (const auto& o : others) {
+    CAPTURE(o.state, int(o.major));
+    proxy::CommandControl cc({}, 0);
+    cc.on_navdata(1000, o.state, make_ctrl_state(o.major, 0));
+    CHECK_FALSE(cc.take_adopted_flying());
+    CHECK_FALSE(cc.takeoff_bit());
+    CHECK(cc.current(o.state).send_ref);
+    CHECK(cc.current(o.state).ref == kRefLand);
+  }
+  {
+    proxy::CommandControl cc({}, 0);  // a Land before any navdata: REF land at once
+    cc.on_command(1000, command(CommandMode::Land), 0, false);
+    CHECK(cc.current(0).send_ref);
+    CHECK(cc.current(0).ref == kRefLand);
   }
 }

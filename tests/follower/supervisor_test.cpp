@@ -213,8 +213,24 @@ TEST_CASE("supervisor: NavState silence, emergency, low battery, landing by itse
       f.t += kMs;
       f.s.on_good_pose(f.t - 10 * kMs, f.t);  // poses go on, NavState stops
     }
+    // After navstate_timeout_ms: hold (Hover), the state kept for a resume.
+    CHECK(f.s.state() == FollowerState::Follow);
+    CHECK(f.s.navstate_lost());
+    CHECK(f.s.directive() == Directive::Hover);
+    while (f.t < t0 + 2490 * kMs) {
+      f.t += kMs;
+      f.s.on_good_pose(f.t - 10 * kMs, f.t);
+    }
+    CHECK(f.s.directive() == Directive::Hover);
+    while (f.t < t0 + 2510 * kMs) {
+      f.t += kMs;
+      f.s.on_good_pose(f.t - 10 * kMs, f.t);
+    }
+    // navstate_land_ms: land.
     CHECK(f.s.state() == FollowerState::Land);
     CHECK(f.s.reason() == StateReason::NavStateStale);
+    CHECK_FALSE(f.s.navstate_lost());
+    CHECK(f.s.directive() == Directive::Land);
   }
   {
     Flight f;
@@ -233,6 +249,48 @@ TEST_CASE("supervisor: NavState silence, emergency, low battery, landing by itse
     f.s.on_navstate(nav(false, msg::CtrlState::Landed), f.t);
     CHECK(f.s.state() == FollowerState::Landed);
     CHECK(f.s.reason() == StateReason::Touchdown);
+  }
+}
+
+TEST_CASE("supervisor: NavState back within navstate_land_ms resumes, or finds the drone landed",
+          "[follower][supervisor]") {
+  {
+    Flight f;  // a restarted drone-proxy: NavState back after 1.5 s, the drone still flying
+    f.advance(1500 * kMs, true, true);
+    const uint64_t t0 = f.t;
+    while (f.t < t0 + 1500 * kMs) {
+      f.t += kMs;
+      f.s.on_good_pose(f.t - 10 * kMs, f.t);
+    }
+    CHECK(f.s.navstate_lost());
+    CHECK(f.s.directive() == Directive::Hover);
+    f.s.on_navstate(nav(true, msg::CtrlState::Hovering), f.t);
+    CHECK_FALSE(f.s.navstate_lost());
+    CHECK(f.s.state() == FollowerState::Follow);
+    CHECK(f.s.directive() == Directive::Follow);
+  }
+  {
+    Flight f;  // back after the AR.Drone's com watchdog landed it: Landed, no take-off
+    const uint64_t t0 = f.t;
+    while (f.t < t0 + 2200 * kMs) {
+      f.t += kMs;
+      f.s.tick(f.t);
+    }
+    CHECK(f.s.navstate_lost());
+    f.s.on_navstate(nav(false, msg::CtrlState::Landed), f.t);
+    CHECK(f.s.state() == FollowerState::Landed);
+    CHECK(f.s.reason() == StateReason::Touchdown);
+    CHECK(f.s.directive() == Directive::None);
+  }
+  {
+    Flight f;  // lost while landing: Land goes on (no Hover over a Land)
+    f.s.on_operator(OperatorCommand::Land, f.t);
+    const uint64_t t0 = f.t;
+    while (f.t < t0 + 1000 * kMs) {
+      f.t += kMs;
+      f.s.tick(f.t);
+    }
+    CHECK(f.s.directive() == Directive::Land);
   }
 }
 

@@ -177,15 +177,25 @@ TEST_CASE("sitl stops every process on SIGINT or a child's death or its own deat
 TEST_CASE("sitl fault: the follower's proxy killed and restarted", "[sitl]") {
   TempDir tmp("sitl-proxy");
   const std::string dir = tmp.path + "/run";
-  const json r = fly(dir, 26, {"--kill-proxy", "follower@14+2"});
+  // Restarted 1 s later: back within the AR.Drone's 2 s com watchdog (qemu start ~0.3 s).
+  const json r = fly(dir, 26, {"--kill-proxy", "follower@14+1"});
   const std::string f = faults_csv(dir);
-  CAPTURE(f, r.dump(2));
+  const std::string log = read_text(dir + "/follower.log");
+  CAPTURE(f, log, r.dump(2));
   CHECK_THAT(f, Catch::Contains("restart follower-proxy"));
   CHECK_THAT(f, Catch::Contains("follower-proxy resumed,NavState again"));
-  // Documented (docs/follower.md): no NavState for navstate_timeout_ms -> the follower lands.
-  CHECK_THAT(read_text(dir + "/follower.log"), Catch::Contains("Follow -> Land (NavStateStale)"));
   CHECK(r["processes"][3]["starts"] == 2);
   CHECK(forged(r) == 0);
+  // Documented (docs/follower.md): no NavState for navstate_timeout_ms -> hover; back
+  // within navstate_land_ms with the drone flying -> follow on; the restarted proxy keeps
+  // the flying drone's take-off bit (docs/drone-proxy.md).
+  CHECK_THAT(log, Catch::Contains("NavState lost"));
+  if (had_real_time(r)) {
+    CHECK_THAT(log, Catch::Contains("NavState back: Follow"));
+    CHECK_THAT(log, !Catch::Contains("NavStateStale"));
+    CHECK_THAT(read_text(dir + "/follower-proxy.log"), Catch::Contains("drone found flying"));
+    CHECK_THAT(read_text(dir + "/follower-sim.log"), !Catch::Contains("com lost"));
+  }
 }
 
 TEST_CASE("sitl fault: markers occluded for 0.3 s and for 3 s", "[sitl]") {

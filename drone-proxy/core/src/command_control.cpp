@@ -128,12 +128,16 @@ bool CommandControl::on_command(uint64_t now_us, const msg::Command& c, uint32_t
       }
       if (!takeoff_) flying_seen_ = false;
       takeoff_ = true;
+      first_navdata_ = false;
       latch_ = FailsafeCause::None;
       break;
     case CommandMode::Land:
     case CommandMode::Emergency:
     case CommandMode::ResetEmergency:
-      if (c.mode != CommandMode::ResetEmergency) takeoff_ = false;
+      if (c.mode != CommandMode::ResetEmergency) {
+        takeoff_ = false;
+        first_navdata_ = false;  // told to land: nothing to keep flying
+      }
       latch_ = FailsafeCause::None;
       break;
     case CommandMode::FlatTrim:
@@ -170,9 +174,24 @@ FailsafeCause CommandControl::landing_cause(uint32_t s) const {
   return FailsafeCause::None;
 }
 
-void CommandControl::on_navdata(uint64_t now_us, uint32_t s) {
+void CommandControl::on_navdata(uint64_t now_us, uint32_t s, uint32_t ctrl_state) {
   last_navdata_us_ = now_us;
   have_navdata_ = true;
+  // Decided on the first packet that tells: a Flying flag without a demo option (bootstrap
+  // navdata) does not say whether the drone flies under its own control yet.
+  if (first_navdata_ && (ctrl_state != 0 || (s & st::kFlying) == 0)) {
+    first_navdata_ = false;
+    const auto major = static_cast<ardrone::CtrlMajor>(ctrl_state >> 16);
+    const bool own_flight =
+        major == ardrone::CtrlMajor::Flying || major == ardrone::CtrlMajor::Hovering;
+    if ((s & st::kFlying) != 0 && (s & (st::kEmergency | st::kComLost)) == 0 && own_flight &&
+        !takeoff_ && latch_ == FailsafeCause::None) {
+      takeoff_ = true;
+      flying_seen_ = true;
+      mode_ = CommandMode::Hover;
+      adopted_ = true;
+    }
+  }
   if (takeoff_) {
     const FailsafeCause why = landing_cause(s);
     if (why != FailsafeCause::None) {
@@ -235,7 +254,7 @@ DroneCommand CommandControl::current(uint32_t drone_state) const {
     if (mode_ == CommandMode::ResetEmergency) emergency_bit = emergency_shown;
   }
   d.ref = ardrone::ref_bits(takeoff_, emergency_bit);
-  d.send_ref = !(takeoff_ && stale_level_ != FailsafeLevel::None);
+  d.send_ref = !first_navdata_ && !(takeoff_ && stale_level_ != FailsafeLevel::None);
   if (level_ == FailsafeLevel::None && mode_ == CommandMode::Move) {
     d.pcmd_flag = ardrone::kPcmdProgressive;
     d.roll = roll_;
@@ -244,6 +263,12 @@ DroneCommand CommandControl::current(uint32_t drone_state) const {
     d.yaw = yaw_;
   }
   return d;
+}
+
+bool CommandControl::take_adopted_flying() {
+  const bool a = adopted_;
+  adopted_ = false;
+  return a;
 }
 
 bool CommandControl::take_flat_trim() {

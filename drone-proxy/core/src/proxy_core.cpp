@@ -37,7 +37,12 @@ ProxyCore::ProxyCore(const ProxyConfig& config, uint64_t now_us)
 void ProxyCore::on_navdata_datagram(uint64_t now_us, const uint8_t* data, size_t len) {
   const AcceptedNavdata* a = navdata_.on_datagram(now_us, data, len);
   if (a) {
-    control_.on_navdata(now_us, a->packet->state);
+    const ardrone::NavdataPacket& p = *a->packet;
+    control_.on_navdata(now_us, p.state, p.has_demo ? p.demo.ctrl_state : 0);
+    if (control_.take_adopted_flying())
+      log_.push_back(
+          "drone found flying at start (a restarted proxy?): REF take-off bit kept, "
+          "hovering until a Command");
     forward(*a);
   }
   for (auto& r : navdata_.take_at_requests()) {

@@ -110,6 +110,7 @@ void Supervisor::on_good_pose(uint64_t capture_us, uint64_t now_us) {
 
 void Supervisor::on_navstate(const msg::NavState& nav, uint64_t now_us) {
   has_nav_ = true;
+  navstate_lost_ = false;  // the link is back: the checks below see whether the drone flies
   last_nav_us_ = now_us;
   drone_flying_ = nav.flags.has(msg::NavFlags::kFlying);
   if (nav.flags.has(msg::NavFlags::kEmergency)) {
@@ -159,10 +160,13 @@ void Supervisor::on_operator(OperatorCommand cmd, uint64_t now_us) {
 }
 
 void Supervisor::tick(uint64_t now_us) {
-  if (airborne_state() && has_nav_ &&
-      older_than(last_nav_us_, now_us, config_.navstate_timeout_ms)) {
-    land(StateReason::NavStateStale, now_us);
-    return;
+  if (airborne_state() && has_nav_) {
+    if (older_than(last_nav_us_, now_us, config_.navstate_land_ms)) {
+      navstate_lost_ = false;
+      land(StateReason::NavStateStale, now_us);
+      return;
+    }
+    navstate_lost_ = older_than(last_nav_us_, now_us, config_.navstate_timeout_ms);
   }
   switch (state_) {
     case FollowerState::TakeOff:
@@ -191,6 +195,7 @@ void Supervisor::tick(uint64_t now_us) {
 }
 
 Directive Supervisor::directive() const {
+  if (navstate_lost_ && airborne_state()) return Directive::Hover;
   switch (state_) {
     case FollowerState::Idle:
     case FollowerState::Landed:

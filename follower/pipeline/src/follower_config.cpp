@@ -112,6 +112,7 @@ Schema make_schema(FollowerConfig* c) {
   s.number("supervisor.takeoff_timeout_ms", &v.takeoff_timeout_ms, 1000, 60000);
   s.number("supervisor.acquire_timeout_ms", &v.acquire_timeout_ms, 100, 600000);
   s.number("supervisor.navstate_timeout_ms", &v.navstate_timeout_ms, 50, 10000);
+  s.number("supervisor.navstate_land_ms", &v.navstate_land_ms, 50, 10000);
   s.boolean("supervisor.land_on_low_battery", &v.land_on_low_battery);
   return s;
 }

@@ -20,6 +20,12 @@
 //   for navdata_land_ms while the bit was set -> land, reported with its cause until a
 //   TakeOff (or Land/Emergency/ResetEmergency) Command. A TakeOff with no fresh
 //   navdata is refused.
+// A proxy (re)started under a drone that already flies (a crashed proxy restarted within
+// the drone's 2 s com watchdog): REF is withheld until the first navdata with a demo
+// option (or without the Flying flag) decides, or a TakeOff/Land/Emergency Command does.
+// A drone flying under its own control (Flying/Hovering, no emergency, no com lost) keeps
+// the take-off bit (clearing it would land it: this is no landing the proxy missed), in
+// hover until a Command says otherwise; any other state is left as it is (REF land).
 // Every transition is logged with its cause.
 #pragma once
 
@@ -60,8 +66,11 @@ class CommandControl {
   // still counts as link activity.
   bool on_command(uint64_t now_us, const msg::Command& c, uint32_t drone_state,
                   bool have_drone_state);
-  // The state word of every accepted navdata packet.
-  void on_navdata(uint64_t now_us, uint32_t drone_state);
+  // The state word (and the demo option's ctrl_state, 0 without one) of every accepted
+  // navdata packet.
+  void on_navdata(uint64_t now_us, uint32_t drone_state, uint32_t ctrl_state = 0);
+  // Whether the first navdata found the drone flying and kept it so (cleared by the call).
+  bool take_adopted_flying();
   // Runs the failsafe timers.
   void tick(uint64_t now_us);
 
@@ -104,6 +113,8 @@ class CommandControl {
   msg::CommandMode mode_ = msg::CommandMode::Hover;
   bool takeoff_ = false;
   bool ftrim_due_ = false;
+  bool first_navdata_ = true;  // REF withheld until the first navdata shows the drone's state
+  bool adopted_ = false;       // reported once by take_adopted_flying()
   float roll_ = 0, pitch_ = 0, gaz_ = 0, yaw_ = 0;
   uint32_t commands_ = 0, refused_ = 0;
   std::vector<FailsafeEvent> events_;

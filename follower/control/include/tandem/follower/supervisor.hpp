@@ -35,7 +35,7 @@ enum class StateReason : uint8_t {
   PoseLostTooLong,  // no good pose for lost_land_ms
   TakeOffTimeout,
   AcquireTimeout,
-  NavStateStale,  // no NavState for navstate_timeout_ms while airborne
+  NavStateStale,  // no NavState for navstate_land_ms while airborne
   ProxyFailsafe,  // the proxy's Heartbeat reports failsafe Land
   DroneEmergency,
   DroneLowBattery,
@@ -49,8 +49,13 @@ struct SupervisorConfig {
   double max_pose_age_ms = 100;       // never command from an older pose (capture to now)
   double takeoff_timeout_ms = 10000;  // NavState must report flying by then, else land
   double acquire_timeout_ms = 15000;  // first pose by then, else land
-  double navstate_timeout_ms = 500;   // airborne without NavState this long: hover, then land
-  bool land_on_low_battery = true;    // the drone's LowBattery flag lands the follower
+  // Airborne without NavState for navstate_timeout_ms: hold (Hover Commands, the state
+  // kept) and resume when NavState shows the drone still flying; for navstate_land_ms:
+  // land. 2500 ms outlasts the AR.Drone's 2 s com watchdog (no AT: it lands by itself), so
+  // a drone-proxy restarted while its drone still flies is always taken up again.
+  double navstate_timeout_ms = 500;
+  double navstate_land_ms = 2500;
+  bool land_on_low_battery = true;  // the drone's LowBattery flag lands the follower
 };
 
 // What the drone should be told now.
@@ -86,6 +91,8 @@ class Supervisor {
   // The last NavState's Flying flag.
   bool drone_flying() const { return drone_flying_; }
   bool proxy_hover() const { return proxy_hover_; }  // proxy failsafe Hover in force
+  // No NavState for navstate_timeout_ms while airborne: Hover until it is back.
+  bool navstate_lost() const { return navstate_lost_; }
   const SupervisorConfig& config() const { return config_; }
 
  private:
@@ -104,6 +111,7 @@ class Supervisor {
   uint64_t last_nav_us_ = 0;
   bool drone_flying_ = false;
   bool proxy_hover_ = false;
+  bool navstate_lost_ = false;
   bool quit_ = false;
   bool finish_after_landing_ = false;
   bool finished_ = false;

@@ -1,15 +1,15 @@
 #include "tandem/sitl/plan.hpp"
 
-#include <cstdio>
 #include <regex>
+#include <sstream>
 
 namespace tandem::sitl {
 
 namespace {
-std::string fixed(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
+std::string number(double v) {  // 6 significant digits, as the scenario YAML would write it
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
 }  // namespace
 
@@ -39,9 +39,9 @@ ProcessSpec emulator_spec(const SitlOptions& o, const sim::Scenario& s, Drone d,
   // tandem sim's wind: one Gauss-Markov stream of the scenario's seed over both drones; the
   // follower's model frame is turned by its start yaw (the leader starts at yaw 0).
   for (const std::string& a :
-       {std::string("--gusts"), fixed(s.gust_sd_m_s), std::string("--gusts-tau"),
-        fixed(s.gust_tau_s), std::string("--gusts-seed"), std::to_string(s.seed),
-        std::string("--gusts-yaw-deg"), fixed(d == Drone::Leader ? 0.0 : s.start_yaw_deg)})
+       {std::string("--gusts"), number(s.gust_sd_m_s), std::string("--gusts-tau"),
+        number(s.gust_tau_s), std::string("--gusts-seed"), std::to_string(s.seed),
+        std::string("--gusts-yaw-deg"), number(d == Drone::Leader ? 0.0 : s.start_yaw_deg)})
     p.argv.push_back(a);
   return p;
 }

@@ -7,9 +7,10 @@
 //
 // Frames are rendered by tandem_render with fixed seeds; every figure is measured in this
 // run. Timings per frame: "cold" is one call with the frame evicted from the caches (as
-// fresh from the camera's DMA; the methods' own tables and buffers warm, as in a running
-// loop); "warm" the fastest of three calls in a row (the machine is shared). Median and
-// p99 over frames.
+// fresh from the camera's DMA; the method's own tables and buffers warm from a call on the
+// previous frame, as in a running loop); "warm" the fastest of three calls in a row (the machine is
+// shared). Median and p99 over frames. The memory bound rows time only the fetch of the frame's
+// cache lines.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,6 +51,21 @@ constexpr int kW = 640, kH = 480;
 
 vision::ImageView bayer_view(const std::vector<uint8_t>& f) {
   return {f.data(), kW, kH, kW, vision::PixelFormat::BayerRggb};
+}
+
+// The memory lower bound of a cold frame: one byte of each 64-byte line of pixel rows
+// y = 0, every, 2 every, ... and the `rows - 1` rows after each (all rows: every = rows = 1;
+// the probe rows: every = 4, rows = 2), in address order, as independent loads: no work,
+// only the fetch, with the best pattern for the hardware prefetcher on this machine.
+volatile uint32_t fetch_sink = 0;
+void fetch_lines(const std::vector<uint8_t>& f, int every, int rows) {
+  uint32_t sum = 0;
+  for (int y = 0; y < kH; y += every) {
+    const uint8_t* p = f.data() + size_t(y) * kW;
+    for (int b = 0; b < rows * kW; b += 64)
+      sum += p[b];
+  }
+  fetch_sink = fetch_sink + sum;
 }
 
 #ifdef TANDEM_HAVE_OPENCV
@@ -248,6 +264,7 @@ int main(int argc, char** argv) {
 
   // ---- 3. Timing: 60 Hz hover sequences, the same frames for every method ---------------
   std::vector<double> t_full, t_track, t_cv, c_full, c_track, c_cv, t_before, c_before;
+  std::vector<double> c_fetch_all, c_fetch_probe, t_fetch;  // the memory bound, same frames
   int n_tracked = 0, cv_found = 0, our_found = 0;
   const int per_seq = std::max(2, n_timing / 5);
   std::vector<std::vector<uint8_t>> callgrind_frames;
@@ -255,35 +272,57 @@ int main(int argc, char** argv) {
   cv::setNumThreads(1);
   OpenCvPipeline ocv;
 #endif
+  // Each method runs through a whole sequence on its own, as in a running loop: its
+  // tables, code and branch history are warm from the previous frame, while each frame is
+  // evicted before its cold call (fresh from the camera's DMA) and then timed warm. The
+  // sequence is rendered first, so no renderer state (dirty lines) is in the caches.
+  using Frame = std::vector<uint8_t>;
+  std::vector<Frame> frames(size_t(per_seq), Frame(frame.size()));
+  auto time_method = [&](auto run, std::vector<double>& cold, std::vector<double>& warm) {
+    for (const Frame& fr : frames) {
+      cold.push_back(cold_us(fr, [&] { run(fr, false); }));
+      warm.push_back(best_of_3_us([&] { run(fr, false); }));
+      run(fr, true);  // the result, counted once
+    }
+  };
   for (int q = 0; q < 5; ++q) {
     render::HoverOptions o;
     o.distance_m = 0.8 + 0.5 * q;
     const render::HoverSequence seq(300 + uint64_t(q), o);
-    vision::Detection prev;
     for (int k = 0; k < per_seq; ++k) {
-      renderer.render(seq.frame(k), frame.data(), frame.size());
-      if (q == 2 && k < 101) callgrind_frames.push_back(frame);
-      const vision::Detection* d = nullptr;
-      c_full.push_back(cold_us(frame, [&] { d = &full.detect(bayer_view(frame)); }));
-      t_full.push_back(best_of_3_us([&] { d = &full.detect(bayer_view(frame)); }));
-      our_found += d->status == vision::DetectionStatus::Ok;
-      c_before.push_back(cold_us(frame, [&] { before.detect(bayer_view(frame)); }));
-      t_before.push_back(best_of_3_us([&] { before.detect(bayer_view(frame)); }));
-      const vision::Detection* tr = nullptr;
-      // Tracking: every call starts from the same previous result.
-      const vision::Detection start = prev;
-      c_track.push_back(cold_us(frame, [&] { tr = &trk.track(bayer_view(frame), start); }));
-      t_track.push_back(best_of_3_us([&] { tr = &trk.track(bayer_view(frame), start); }));
-      n_tracked += tr->tracked;
-      prev = *tr;
-#ifdef TANDEM_HAVE_OPENCV
-      float cx[3], cy[3];
-      int found = 0;
-      c_cv.push_back(cold_us(frame, [&] { found = ocv.run(frame, cx, cy); }));
-      t_cv.push_back(best_of_3_us([&] { found = ocv.run(frame, cx, cy); }));
-      cv_found += found == 3;
-#endif
+      renderer.render(seq.frame(k), frames[size_t(k)].data(), frames[size_t(k)].size());
+      test::evict(frames[size_t(k)]);
+      if (q == 2 && k < 101) callgrind_frames.push_back(frames[size_t(k)]);
     }
+    time_method(
+        [&](const Frame& f, bool count) {
+          const vision::Detection& d = full.detect(bayer_view(f));
+          if (count) our_found += d.status == vision::DetectionStatus::Ok;
+        },
+        c_full, t_full);
+    time_method([&](const Frame& f, bool) { fetch_lines(f, 1, 1); }, c_fetch_all, t_fetch);
+    time_method([&](const Frame& f, bool) { fetch_lines(f, 4, 2); }, c_fetch_probe, t_fetch);
+    time_method([&](const Frame& f, bool) { before.detect(bayer_view(f)); }, c_before, t_before);
+    // Tracking: each frame's calls start from the previous frame's result.
+    vision::Detection prev, start;
+    time_method(
+        [&](const Frame& f, bool count) {
+          const vision::Detection& tr = trk.track(bayer_view(f), start);
+          if (!count) return;
+          n_tracked += tr.tracked;
+          prev = tr;
+          start = prev;
+        },
+        c_track, t_track);
+#ifdef TANDEM_HAVE_OPENCV
+    time_method(
+        [&](const Frame& f, bool count) {
+          float cx[3], cy[3];
+          const int found = ocv.run(f, cx, cy);
+          if (count) cv_found += found == 3;
+        },
+        c_cv, t_cv);
+#endif
   }
   const Quantiles qf = quantiles(t_full), qt = quantiles(t_track), qa = quantiles(t_full_acc);
   const Quantiles cf = quantiles(c_full), ct = quantiles(c_track);
@@ -296,6 +335,14 @@ int main(int argc, char** argv) {
       "|---|---|---|---|---|---|\n");
   std::printf("| full-frame detection | %.4f | %.4f | %.4f | %.4f | %d |\n", cf.median / 1e3,
               cf.p99 / 1e3, qf.median / 1e3, qf.p99 / 1e3, our_found);
+  const Quantiles fa = quantiles(c_fetch_all), fp = quantiles(c_fetch_probe);
+  std::printf(
+      "| memory bound: fetch every line of the frame (4 800), no work | %.4f | %.4f | | | |\n",
+      fa.median / 1e3, fa.p99 / 1e3);
+  std::printf(
+      "| memory bound: fetch the probe rows' lines (2 400, two rows of four), no work | %.4f | "
+      "%.4f | | | |\n",
+      fp.median / 1e3, fp.p99 / 1e3);
   const Quantiles qb = quantiles(t_before), cb = quantiles(c_before);
   std::printf("| full-frame, defaults before the scenario grid | %.4f | %.4f | %.4f | %.4f | |\n",
               cb.median / 1e3, cb.p99 / 1e3, qb.median / 1e3, qb.p99 / 1e3);
@@ -314,6 +361,10 @@ int main(int argc, char** argv) {
       cc.median / cf.median, cc.p99 / cf.p99, qc.median / qf.median, qc.p99 / qf.p99);
   std::printf("speed ratio OpenCV / tracking: cold median %.1fx, warm median %.1fx\n",
               cc.median / ct.median, qc.median / qt.median);
+  std::printf(
+      "the lowest cold median the full scan could reach, warm median + the fetch of every line: "
+      "%.4f ms; the OpenCV ratio there %.1fx\n",
+      (qf.median + fa.median) / 1e3, cc.median / (qf.median + fa.median));
 #else
   std::printf(
       "| OpenCV reference pipeline | not built (libopencv-dev missing: scripts/bootstrap bench) | "

@@ -156,24 +156,16 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   const Cells local = cells;
   const uint16_t* marks = marks_.data();
   const size_t cw = size_t(cw_);
-  // A frame fresh from the camera's DMA is in no cache. The probe loop's look-ups depend
-  // on each other, so it would wait for the cache lines of a row one at a time; one pass
-  // of independent loads first (a byte per 64-byte line) lets the core fetch dozens at once.
-  // Measured: 70 -> 41 us per full frame with the frame evicted, +1 us when it is cached.
-  {
-    const int b0 = qx0 * Cells::kCellBytes, b1 = (qx1 + 1) * Cells::kCellBytes;
-    const int half = local.row_step() / 2;
-    uint32_t sum = 0;
-    for (int qy = qy0; qy <= qy1; qy += step) {
-      const uint8_t* r0 = local.cell(0, qy);
-      for (int b = b0; b < b1; b += 64)
-        sum += uint32_t(r0[b]) + r0[b + half];
-    }
-    touched_ = touched_ + sum;  // volatile: the loads must happen
-  }
+  // A frame fresh from the camera's DMA is in no cache: load the first two probe rows'
+  // cells now, and while each probe row is scanned prefetch the next one's (every pixel
+  // row of it: the fills and measurements read the rows between the probes too).
+  fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + 2 * step - 1), false);
   for (int qy = qy0; qy <= qy1; qy += step) {
     const uint8_t* row = local.cell(0, qy);
     const uint16_t* mrow = marks + size_t(qy) * cw;
+    if (qy + step <= qy1) {
+      fetch_rows(local, qx0, qx1, qy + step, std::min(qy1, qy + 2 * step - 1), true);
+    }
     for (int qx = qx0; qx <= qx1; qx += step) {
       const uint8_t* c = row + qx * Cells::kCellBytes;
       if constexpr (Cells::kHasPre) {
@@ -187,6 +179,35 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   }
   result_.counters.probes += probes;
   result_.counters.cells_classified += probes;
+}
+
+// Every 64-byte line of the pixel rows of cell rows qy0..qy1 between cells qx0 and qx1, in
+// address order (the hardware prefetcher follows): a software prefetch each, or, with
+// `prefetch` false, a load each (independent loads: the core keeps dozens of misses in
+// flight, where the probe loop alone would wait for them). docs/vision.md §3.3.
+template <class Cells>
+void Detector::fetch_rows(const Cells& cells, int qx0, int qx1, int qy0, int qy1, bool prefetch) {
+  const int half = cells.row_step() / 2;  // a cell's second pixel row (bytes)
+  uint32_t sum = 0;
+  for (int qy = qy0; qy <= qy1; ++qy) {
+    for (int r = 0; r < 2; ++r) {
+      const uint8_t* first = cells.cell(qx0, qy) + r * half;
+      const uint8_t* last = cells.cell(qx1, qy) + r * half + (Cells::kCellBytes - 1);
+      // `first`, then the start of each later line up to `last`
+      const uintptr_t a0 = (reinterpret_cast<uintptr_t>(first) | 63) + 1;
+      const uintptr_t a1 = reinterpret_cast<uintptr_t>(last);
+      if (prefetch) {
+        __builtin_prefetch(first);
+        for (uintptr_t a = a0; a <= a1; a += 64)
+          __builtin_prefetch(reinterpret_cast<const uint8_t*>(a));
+      } else {
+        sum += *first;
+        for (uintptr_t a = a0; a <= a1; a += 64)
+          sum += *reinterpret_cast<const uint8_t*>(a);
+      }
+    }
+  }
+  if (!prefetch) touched_ = touched_ + sum;  // volatile: the loads must happen
 }
 
 template <class Cells>

@@ -106,6 +106,8 @@ class Detector {
   void run(const Cells& cells, const uint8_t* lut, const Marker* prev, int n_prev);
   template <class Cells>
   void scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1);
+  template <class Cells>
+  void fetch_rows(const Cells& cells, int qx0, int qx1, int qy0, int qy1, bool prefetch);
   // Growing one region.
   template <class Cells>
   void fill(const Cells& cells, const uint8_t* lut, int sx, int sy);
@@ -154,7 +156,7 @@ class Detector {
   int n_regions_ = 0;
   std::vector<int> order_;
   Detection result_;
-  volatile uint32_t touched_ = 0;  // sink of the cache-warming pass in scan()
+  volatile uint32_t touched_ = 0;  // sink of fetch_rows()' loads
 };
 
 }  // namespace tandem::vision

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -225,6 +226,110 @@ void print_ratios(const std::vector<Stats>& stats, double ns_per_tick) {
         once->mean_ns / per_solve->mean_ns);
   }
   (void)ns_per_tick;
+}
+
+// Far and near-degenerate problems for the refinement study: generic ones with the pattern
+// (22 cm triangle) 50-500 m away (apex angles of 0.03-0.25 deg), or with the third point
+// within 1e-3 of the line through the others (nearly collinear).
+std::vector<Problem> hard_problems(int n, std::uint64_t seed) {
+  std::vector<Problem> out = generic_problems(n, seed);
+  std::mt19937_64 rng(seed + 7);
+  std::uniform_real_distribution<double> u(-1, 1), far(50, 500), t01(0, 1);
+  const auto pattern = geometry::MarkerPattern::paper();
+  for (size_t k = 0; k < out.size(); ++k) {
+    Problem& p = out[k];
+    if (k % 2 == 0) {
+      p.points = {pattern.left, pattern.middle, pattern.right};
+      p.t = Eigen::Vector3d(0.1 * u(rng), 0.1 * u(rng), far(rng));
+    } else {
+      const double a = t01(rng);
+      p.points[2] = a * p.points[0] + (1 - a) * p.points[1] +
+                    1e-3 * (p.points[0] - p.points[1]).norm() *
+                        Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    }
+    for (int i = 0; i < 3; ++i)
+      p.bearings[i] = (p.R * p.points[i] + p.t).normalized();
+    p.previous = {p.R, p.t};
+  }
+  return out;
+}
+
+// Largest relative distance-equation residual of a solution: the depths |R P + t| along
+// the bearings, each equation over its squared side.
+double distance_residual(const P3PSolution& s, const Problem& p) {
+  double d[3], worst = 0;
+  for (int k = 0; k < 3; ++k)
+    d[k] = (s.R * p.points[k] + s.t).norm();
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3;
+    const double side2 = (p.points[a] - p.points[b]).squaredNorm();
+    const double cosab = p.bearings[a].normalized().dot(p.bearings[b].normalized());
+    const double r = d[a] * d[a] + d[b] * d[b] - 2 * cosab * d[a] * d[b] - side2;
+    worst = std::max(worst, std::fabs(r) / side2);
+  }
+  return worst;
+}
+
+// How much each refinement step buys (docs/pose.md §8.2): the inscribed-angle solver with
+// 0-5 Newton steps on G and the distance-equation polish off, gated (the default) or
+// always on, against the most refined one (5 + 5 steps, always polished). Per solution:
+// the distance residual; per problem: the best solution's error against the truth and the
+// largest pose difference of any solution to its nearest reference solution.
+void refinement_study(const char* title, const std::vector<Problem>& problems, double ns_per_tick,
+                      double overhead) {
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Config {
+    const char* name;
+    IaRefinement r;
+  };
+  const std::vector<Config> configs = {
+      {"Ferrari only", {0, inf, 0}},
+      {"+1 Newton on G, no polish", {1, inf, 0}},
+      {"+2 Newton on G, no polish", {2, inf, 0}},
+      {"+5 Newton on G, no polish", {5, inf, 0}},
+      {"0 on G, polish above 1e-11", {0, 1e-11, 4}},
+      {"default: 1 on G, polish above 1e-11 (<= 4)", {1, 1e-11, 4}},
+      {"reference: 5 on G, always 5 polish steps", {5, -1, 5}},
+  };
+  std::vector<std::pair<std::string, Solve>> solvers;
+  for (const Config& c : configs) {
+    const IaRefinement r = c.r;
+    solvers.push_back({c.name, [r](const Problem& p, P3PSolutions& o) {
+                         return solve_inscribed_angle(p.bearings, p.pattern, r, o);
+                       }});
+  }
+  const std::vector<Stats> st = run(problems, solvers, 1, ns_per_tick, overhead);
+  std::printf("\nRefinement steps, %s (%zu problems)\n\n", title, problems.size());
+  std::printf(
+      "| refinement | chunk mean ns | truth (1e-6) | error median | error max | residual p99 | "
+      "residual max | to reference max | solution count differs |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
+  const IaRefinement ref_r = configs.back().r;
+  for (size_t c = 0; c < configs.size(); ++c) {
+    std::vector<double> res, diff;
+    long count_differs = 0;
+    for (const Problem& p : problems) {
+      P3PSolutions out, ref;
+      const int n = solve_inscribed_angle(p.bearings, p.pattern, configs[c].r, out);
+      const int m = solve_inscribed_angle(p.bearings, p.pattern, ref_r, ref);
+      count_differs += n != m;
+      double worst = 0;
+      for (int k = 0; k < n; ++k) {
+        res.push_back(distance_residual(out[k], p));
+        double nearest = inf;
+        for (int j = 0; j < m; ++j) {
+          nearest = std::min(nearest, (out[k].R - ref[j].R).norm() +
+                                          (out[k].t - ref[j].t).norm() / (1 + ref[j].t.norm()));
+        }
+        worst = std::max(worst, nearest);
+      }
+      diff.push_back(worst);
+    }
+    std::printf("| %s | %.0f | %.6f | %.1e | %.1e | %.1e | %.1e | %.1e | %ld |\n", configs[c].name,
+                st[c].mean_ns, double(st[c].recovered) / double(problems.size()),
+                quantile(st[c].error, 0.5), quantile(st[c].error, 1.0), quantile(res, 0.99),
+                quantile(res, 1.0), quantile(diff, 1.0), count_differs);
+  }
 }
 
 #ifdef TANDEM_HAVE_OPENCV
@@ -611,6 +716,11 @@ int main(int argc, char** argv) {
       "Generic problems: normalised image points in [-1,1]^2, depths 0.1-100 m, random triangles",
       g, ns_per_tick, gen.size());
   print_ratios(g, ns_per_tick);
+
+  refinement_study("operating range", op, ns_per_tick, overhead);
+  refinement_study("generic problems", gen, ns_per_tick, overhead);
+  refinement_study("far (50-500 m) and nearly collinear problems",
+                   with_patterns(hard_problems(n, 77)), ns_per_tick, overhead);
 
   // The whole estimator per frame (undistortion, P3P, bias correction, checks).
   {

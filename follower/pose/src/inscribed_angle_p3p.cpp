@@ -34,6 +34,7 @@ struct IaProblem {
   double A2 = 0, A1 = 0, A0 = 0;
   double B1 = 0, B0 = 0;
   detail::DepthSet depths;  // solutions emitted so far
+  IaRefinement refine;
 
   // The bearings' part; `pat` (the points' part) must outlive this problem.
   bool init(const P3PBearings& bearings, const InscribedAnglePattern& pat) {
@@ -85,7 +86,7 @@ struct IaProblem {
     double di = c / std::sqrt(x * x + sg2);
     double dj = k * di, dn = mu * di;
     double res = sys.residual(di, dj, dn);
-    if (polish || res > 1e-11) res = sys.polish(di, dj, dn, 4);
+    if (polish || res > refine.polish_above) res = sys.polish(di, dj, dn, refine.polish_steps);
     if (!(res < 1e-9) || !(di > 0 && dj > 0 && dn > 0)) return count;
     if (!depths.insert(di, dj, dn)) return count;
     out[count] = detail::pose_from_basis(pattern->basis, pattern->pi, di * f[ch.i], dj * f[ch.j],
@@ -174,6 +175,8 @@ InscribedAnglePattern inscribed_angle_pattern(const P3PPoints& points) {
   detail::PatternBasis basis;
   if (!basis.init(pi, pj, pn)) return p;
   p.pi = basis.pi;
+  p.pj = pj;
+  p.pn = pn;
   p.basis = basis.inverse;
   p.c2 = (pi - pj).squaredNorm();
   p.a2 = (pi - pn).squaredNorm();
@@ -212,9 +215,15 @@ int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, 
 
 int solve_inscribed_angle(const P3PBearings& bearings, const InscribedAnglePattern& pattern,
                           P3PSolutions& out) {
+  return solve_inscribed_angle(bearings, pattern, IaRefinement{}, out);
+}
+
+int solve_inscribed_angle(const P3PBearings& bearings, const InscribedAnglePattern& pattern,
+                          const IaRefinement& refinement, P3PSolutions& out) {
   IaProblem pr;
   if (!pr.init(bearings, pattern)) return 0;
-  const QuarticRoots roots = solve_quartic(pr.quartic());
+  pr.refine = refinement;
+  const QuarticRoots roots = solve_quartic(pr.quartic(), 1e-9, refinement.quartic_newton_steps);
   int count = 0;
   for (int r = 0; r < roots.count; ++r)
     count = pr.emit_root(roots.x[r], roots.near_double[r], out, count);
@@ -275,13 +284,18 @@ int solve_inscribed_angle_sampled(const P3PBearings& bearings, const P3PPoints& 
 
 TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
                                      const P3PSolution& previous, P3PSolutions& out) {
+  return track_inscribed_angle(bearings, inscribed_angle_pattern(points), previous, out);
+}
+
+TrackingResult track_inscribed_angle(const P3PBearings& bearings,
+                                     const InscribedAnglePattern& pattern,
+                                     const P3PSolution& previous, P3PSolutions& out) {
   TrackingResult res;
-  const InscribedAnglePattern pattern = inscribed_angle_pattern(points);
   IaProblem pr;
   if (!pr.init(bearings, pattern)) return res;
-  const double di0 = (previous.R * points[pr.ch.i] + previous.t).norm();
-  const double dj0 = (previous.R * points[pr.ch.j] + previous.t).norm();
-  const double dn0 = (previous.R * points[pr.ch.n] + previous.t).norm();
+  const double di0 = (previous.R * pattern.pi + previous.t).norm();
+  const double dj0 = (previous.R * pattern.pj + previous.t).norm();
+  const double dn0 = (previous.R * pattern.pn + previous.t).norm();
   bool ok = di0 > 0 && std::isfinite(dj0 + dn0);
   if (ok) {
     const std::array<double, 5> g = pr.quartic();

@@ -181,7 +181,8 @@ PoseEstimator::PoseEstimator(const camera::CameraModel& camera,
       pattern_(pattern),
       mount_(mount),
       config_(config),
-      points_{pattern.left, pattern.middle, pattern.right} {
+      points_{pattern.left, pattern.middle, pattern.right},
+      ia_pattern_(inscribed_angle_pattern(points_)) {
   // The nominal view: follower level, same heading, 1.5 m behind the leader.
   Eigen::Isometry3d leader_from_follower = Eigen::Isometry3d::Identity();
   leader_from_follower.translation() = Eigen::Vector3d(-1.5, 0, 0);
@@ -226,12 +227,21 @@ int PoseEstimator::solve(const Frame& frame, const Correspondence& corr, P3PSolu
     b[ball] = bearing(frame.normalised[corr.marker_of[ball]]);
   const PoseInput& input = frame.input;
   if (corr.track && config_.use_tracking && input.previous_camera_from_pattern) {
-    const TrackingResult tr =
-        solve_p3p_tracking(b, points_, as_solution(*input.previous_camera_from_pattern), sols);
+    const TrackingResult tr = track_inscribed_angle(
+        b, ia_pattern_, as_solution(*input.previous_camera_from_pattern), sols);
     est.tracked = tr.tracked;
     return tr.count;
   }
-  return solve_p3p(config_.solver, b, points_, sols);
+  return solve_bearings(b, sols);
+}
+
+// The configured solver; the inscribed-angle one on the pattern constants computed once
+// (the same solutions as solve_p3p, bit for bit).
+int PoseEstimator::solve_bearings(const P3PBearings& bearings, P3PSolutions& sols) const {
+  if (config_.solver == P3PSolver::InscribedAngle) {
+    return solve_inscribed_angle(bearings, ia_pattern_, sols);
+  }
+  return solve_p3p(config_.solver, bearings, points_, sols);
 }
 
 // A ball's blob centre is not its centre's projection (sphere_projection.hpp): with this
@@ -260,7 +270,7 @@ void PoseEstimator::correct_bias(const Frame& frame, const P3PSolution& sol,
   for (int ball = 0; ball < 3; ++ball)
     bc[ball] = bearing(used[ball]);
   P3PSolutions again;
-  const int m = solve_p3p(config_.solver, bc, points_, again);
+  const int m = solve_bearings(bc, again);
   double best = 1e300;
   for (int j = 0; j < m; ++j) {
     const double e = (again[j].t - sol.t).norm() + (again[j].R - sol.R).norm();

@@ -38,7 +38,8 @@ FeasibleSet inscribed_angle_feasible_set(const P3PBearings& bearings, const P3PP
 struct InscribedAnglePattern {
   InscribedAngleChord chord;
   bool valid = false;
-  Eigen::Vector3d pi = Eigen::Vector3d::Zero();         // point i
+  Eigen::Vector3d pi = Eigen::Vector3d::Zero();                                // point i
+  Eigen::Vector3d pj = Eigen::Vector3d::Zero(), pn = Eigen::Vector3d::Zero();  // points j, n
   Eigen::Matrix3d basis = Eigen::Matrix3d::Identity();  // inverse of [Pj-Pi, Pn-Pi, cross]
   double c = 0, c2 = 0, a2 = 0, b2 = 0;                 // |Pi Pj|, its square, |Pi Pn|^2, |Pn Pj|^2
   double abar = 0, rho = 0;                             // a^2 / c^2, (a^2 - b^2) / c^2
@@ -53,10 +54,25 @@ int solve_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points, 
 int solve_inscribed_angle(const P3PBearings& bearings, const InscribedAnglePattern& pattern,
                           P3PSolutions& out);
 
+// How far each root is refined. The defaults are solve_inscribed_angle's; bench_p3p
+// measures the others (docs/pose.md §8.2: the error after each step).
+struct IaRefinement {
+  int quartic_newton_steps = 1;  // on G, after Ferrari
+  double polish_above = 1e-11;   // relative distance residual above which the depths are polished
+  int polish_steps = 4;          // at most, 3-D Newton on the distance equations
+};
+// The solver with a given refinement (the defaults give the overload above's solutions).
+int solve_inscribed_angle(const P3PBearings& bearings, const InscribedAnglePattern& pattern,
+                          const IaRefinement& refinement, P3PSolutions& out);
+
 // Tracking (solve_p3p_tracking): the previous frame's root k0 = d_j / d_i and branch
 // from `previous`, up to six Newton steps on G, accepted if they converge inside the
 // feasible set on the same branch; else the full search.
 TrackingResult track_inscribed_angle(const P3PBearings& bearings, const P3PPoints& points,
+                                     const P3PSolution& previous, P3PSolutions& out);
+// The same on a precomputed pattern (bit-identical results).
+TrackingResult track_inscribed_angle(const P3PBearings& bearings,
+                                     const InscribedAnglePattern& pattern,
                                      const P3PSolution& previous, P3PSolutions& out);
 
 // The reference search (P3PSolver::InscribedAngleSampled): on each feasible interval of

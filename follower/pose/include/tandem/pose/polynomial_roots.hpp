@@ -136,11 +136,13 @@ inline QuarticRoots ferrari(const std::array<double, 5>& c, double double_tol) {
 }  // namespace detail
 
 // Real roots of c4 x^4 + c3 x^3 + c2 x^2 + c1 x + c0 = 0 (Ferrari with the largest root
-// of the resolvent cubic). Every root gets one Newton step on the undivided polynomial.
+// of the resolvent cubic). Every root gets `newton_steps` (default one) Newton steps on the
+// undivided polynomial (bench_p3p measures 0-5: docs/pose.md §8.2).
 // Quadratic factors whose discriminant is negative by less than `double_tol` of their
 // scale yield their real part flagged near_double, so that close real root pairs that
 // rounding turned complex are not lost; the caller must verify those.
-inline QuarticRoots solve_quartic(const std::array<double, 5>& c, double double_tol = 1e-9) {
+inline QuarticRoots solve_quartic(const std::array<double, 5>& c, double double_tol = 1e-9,
+                                  int newton_steps = 1) {
   QuarticRoots out;
   const double scale =
       std::max({std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2]), std::fabs(c[3])});
@@ -175,14 +177,16 @@ inline QuarticRoots solve_quartic(const std::array<double, 5>& c, double double_
   }
   for (int k = 0; k < out.count; ++k) {
     if (out.near_double[k]) continue;  // G' ~ 0 there: Newton would be ill-conditioned
-    const double x = out.x[k];
-    const double f = (((c[4] * x + c[3]) * x + c[2]) * x + c[1]) * x + c[0];
-    const double df = ((4.0 * c[4] * x + 3.0 * c[3]) * x + 2.0 * c[2]) * x + c[1];
-    if (df != 0) {
+    for (int it = 0; it < newton_steps; ++it) {
+      const double x = out.x[k];
+      const double f = (((c[4] * x + c[3]) * x + c[2]) * x + c[1]) * x + c[0];
+      const double df = ((4.0 * c[4] * x + 3.0 * c[3]) * x + 2.0 * c[2]) * x + c[1];
+      if (!(df != 0)) break;
       const double step = f / df;
       // A step larger than the root's own scale means the root is ill-conditioned
       // (a near-double pair): keep the closed-form value.
-      if (std::fabs(step) < 1e-3 * (1.0 + std::fabs(x))) out.x[k] = x - step;
+      if (!(std::fabs(step) < 1e-3 * (1.0 + std::fabs(x)))) break;
+      out.x[k] = x - step;
     }
   }
   return out;

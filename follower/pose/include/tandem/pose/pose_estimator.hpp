@@ -14,6 +14,7 @@
 
 #include "tandem/camera/camera_model.hpp"
 #include "tandem/geometry/marker_pattern.hpp"
+#include "tandem/pose/inscribed_angle_p3p.hpp"
 #include "tandem/pose/p3p.hpp"
 #include "tandem/pose/plausibility.hpp"
 #include "tandem/pose/relative_pose.hpp"
@@ -140,6 +141,7 @@ class PoseEstimator {
   void evaluate(const Frame& frame, const Correspondence& corr, PoseEstimate& est) const;
   int solve(const Frame& frame, const Correspondence& corr, P3PSolutions& sols,
             PoseEstimate& est) const;
+  int solve_bearings(const P3PBearings& bearings, P3PSolutions& sols) const;
   void correct_bias(const Frame& frame, const P3PSolution& sol,
                     std::array<Eigen::Vector2d, 3>& used, PoseCandidate& c) const;
   void check(const Frame& frame, const std::array<Eigen::Vector2d, 3>& used,
@@ -150,6 +152,7 @@ class PoseEstimator {
   geometry::CameraMount mount_;
   PoseEstimatorConfig config_;
   P3PPoints points_;
+  InscribedAnglePattern ia_pattern_;  // points_' constants for the inscribed-angle solver, once
   std::array<int, 3> ball_by_y_{};
 };
 

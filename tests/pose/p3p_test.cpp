@@ -308,8 +308,10 @@ TEST_CASE("tracking: Newton from the previous frame's root", "[pose][p3p][tracki
   CHECK((out[0].t - all[other].t).norm() < 1e-9);
 }
 
-TEST_CASE("inscribed-angle on a precomputed pattern: the same solutions bit for bit",
-          "[pose][p3p]") {
+TEST_CASE(
+    "inscribed-angle on a precomputed pattern (solve, default refinement, tracking): the same "
+    "solutions bit for bit",
+    "[pose][p3p]") {
   // The operating range on the paper's pattern, and generic problems whose points change.
   synthetic::SceneGenerator gen(kCamera, kPattern, kMount, synthetic::OperatingRange{}, 77);
   const InscribedAnglePattern paper = inscribed_angle_pattern(kPoints);
@@ -327,13 +329,28 @@ TEST_CASE("inscribed-angle on a precomputed pattern: the same solutions bit for 
       }
     }
     const InscribedAnglePattern pattern = c % 2 ? inscribed_angle_pattern(points) : paper;
-    P3PSolutions a, p;
+    P3PSolutions a, p, d;
     const int na = solve_inscribed_angle(b, points, a);
     const int np = solve_inscribed_angle(b, pattern, p);
+    const int nd = solve_inscribed_angle(b, pattern, IaRefinement{}, d);  // the defaults
     REQUIRE(na == np);
+    REQUIRE(na == nd);
     for (int k = 0; k < na; ++k) {
       REQUIRE(a[k].R == p[k].R);
       REQUIRE(a[k].t == p[k].t);
+      REQUIRE(a[k].R == d[k].R);
+      REQUIRE(a[k].t == d[k].t);
+    }
+    if (na > 0) {  // tracking from the first solution, on the points and on the pattern
+      P3PSolutions ta, tp;
+      const TrackingResult ra = track_inscribed_angle(b, points, a[0], ta);
+      const TrackingResult rp = track_inscribed_angle(b, pattern, a[0], tp);
+      REQUIRE(ra.count == rp.count);
+      REQUIRE(ra.tracked == rp.tracked);
+      for (int k = 0; k < ra.count; ++k) {
+        REQUIRE(ta[k].R == tp[k].R);
+        REQUIRE(ta[k].t == tp[k].t);
+      }
     }
     solutions += na;
   }

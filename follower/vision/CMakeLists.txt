@@ -8,6 +8,7 @@ add_library(tandem_vision STATIC
   src/lut_file.cpp
   src/color_calibration.cpp
   src/rht.cpp
+  src/white_balance.cpp
   src/detector.cpp
 )
 target_include_directories(tandem_vision PUBLIC include)

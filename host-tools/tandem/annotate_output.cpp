@@ -36,7 +36,7 @@ std::string FrameAnnotator::write(const std::string& frame_path, const imageio::
     throw Failure(out + ": is the input frame; choose another --annotate directory");
   }
   annotate::ViewImage v = annotate::make_view(frame.view(), wb_, turns_, 2);
-  const auto regions = annotate::lut_regions(frame.view(), lut_, 2);
+  const auto regions = annotate::lut_regions(frame.view(), lut_, 2, {d.gain_r, d.gain_b});
   annotate::draw_detection(&v, d, regions, text, style_);
   try {
     annotate::write_view_png(out, v);

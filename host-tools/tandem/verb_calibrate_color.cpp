@@ -10,6 +10,7 @@
 #include "tandem/imageio/frame_file.hpp"
 #include "tandem/vision/color_calibration.hpp"
 #include "tandem/vision/detector.hpp"
+#include "tandem/vision/white_balance.hpp"
 #include "tandem/vision/yuv.hpp"
 #include "truth_labels.hpp"
 #include "verbs.hpp"
@@ -108,6 +109,11 @@ vision::Rgb cell_rgb(const imageio::Frame& frame, int qx, int qy) {
 void add_samples(const CalibArgs& a, const imageio::Frame& frame, const std::vector<Ball>& balls,
                  vision::ColorHistogram* hist) {
   const int cw = frame.width / 2, ch = frame.height / 2;
+  // The LUT is indexed as the detector sees a cell: after its grey-world white balance
+  // (identity for YUYV).
+  const vision::WhiteBalanceGains wb =
+      vision::grey_world_gains(frame.view(), vision::WhiteBalanceConfig{});
+  const auto r_scale = vision::scaled_values(wb.r), b_scale = vision::scaled_values(wb.b);
   for (int qy = 0; qy < ch; ++qy) {
     for (int qx = 0; qx < cw; ++qx) {
       const double px = 2 * qx + 0.5, py = 2 * qy + 0.5;
@@ -119,7 +125,7 @@ void add_samples(const CalibArgs& a, const imageio::Frame& frame, const std::vec
       }
       if (!pos && neutral) continue;
       const vision::Rgb rgb = cell_rgb(frame, qx, qy);
-      hist->add(int(rgb.r), int(rgb.g), int(rgb.b), pos);
+      hist->add(r_scale[size_t(rgb.r)], int(rgb.g), b_scale[size_t(rgb.b)], pos);
     }
   }
 }

@@ -32,7 +32,7 @@ tandem_add_bench(bench_vision)
 
 # bench_vision_grid (make bench): the built-in colour model across the scenario grid.
 add_executable(bench_vision_grid bench_vision_grid.cpp)
-target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render)
+target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render nlohmann_json::nlohmann_json)
 tandem_add_bench(bench_vision_grid)
 
 # A fixed-seed sample of the scenario grid (bench_vision_grid: more frames per cell).

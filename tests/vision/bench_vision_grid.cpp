@@ -4,6 +4,7 @@
 // pattern that claim it. Goal: >= 99 % and < 0.1 % in every cell.
 //   bench_vision_grid [--frames N] [--fp-frames N] [--seed-base S] [--cell TEXT] [--seeds]
 //                     [--save DIR]   (every frame as SEED.pgm + SEED.json)
+//                     [--load DIR]   (score the frames --save wrote instead of rendering)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,7 +20,7 @@ using namespace tandem;
 int main(int argc, char** argv) {
   int frames = 300, fp_frames = -1;
   uint64_t seed_base = 7000000000ull;
-  std::string only, save;
+  std::string only, save, load;
   bool seeds = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -34,12 +35,14 @@ int main(int argc, char** argv) {
       only = argv[++i];
     } else if (a == "--save" && more) {
       save = argv[++i];
+    } else if (a == "--load" && more) {
+      load = argv[++i];
     } else if (a == "--seeds") {
       seeds = true;
     } else {
       std::fprintf(stderr,
                    "usage: bench_vision_grid [--frames N] [--fp-frames N] [--seed-base S] "
-                   "[--cell TEXT] [--seeds] [--save DIR]\n");
+                   "[--cell TEXT] [--seeds] [--save DIR | --load DIR]\n");
       return 2;
     }
   }
@@ -47,8 +50,13 @@ int main(int argc, char** argv) {
   vision::Detector det(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
   render::Renderer r;
   const auto cells = render::scenario_grid_cells();
-  std::printf("scenario grid: %d frames with the pattern and %d without per cell, seed base %llu\n",
-              frames, fp_frames, static_cast<unsigned long long>(seed_base));
+  if (load.empty()) {
+    std::printf(
+        "scenario grid: %d frames with the pattern and %d without per cell, seed base %llu\n",
+        frames, fp_frames, static_cast<unsigned long long>(seed_base));
+  } else {
+    std::printf("scenario grid: the frames saved in %s\n", load.c_str());
+  }
   std::printf("%-22s %9s %8s %5s %9s %7s\n", "cell", "detected", "rate", "amb", "false pos",
               "rate");
   const auto t0 = std::chrono::steady_clock::now();
@@ -63,8 +71,15 @@ int main(int argc, char** argv) {
       dir = save + "/cell" + std::to_string(c);
       std::filesystem::create_directories(dir);
     }
-    const auto res = vision_scoring::run_grid_cell(cells[c], int(c), frames, fp_frames, seed_base,
-                                                   &det, &r, dir);
+    int bad = 0;
+    const std::string saved = load + "/cell" + std::to_string(c);
+    if (!load.empty() && !std::filesystem::is_directory(saved)) continue;
+    const auto res = load.empty()
+                         ? vision_scoring::run_grid_cell(cells[c], int(c), frames, fp_frames,
+                                                         seed_base, &det, &r, dir)
+                         : vision_scoring::score_saved_cell(saved, &det, &bad);
+    if (bad)
+      std::fprintf(stderr, "bench_vision_grid: %d unreadable frames in %s\n", bad, saved.c_str());
     const double rate = res.frames ? double(res.detected) / res.frames : 0;
     const double fp = res.fp_frames ? double(res.false_positive) / res.fp_frames : 0;
     std::printf("%-22s %4d/%-4d %7.2f%% %5d %4d/%-4d %6.2f%%%s\n", cells[c].name.c_str(),

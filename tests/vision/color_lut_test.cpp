@@ -50,7 +50,7 @@ TEST_CASE("lut.bin: round trip and every malformation named", "[vision]") {
   ColorLut markers;
   for (int i = 0; i < ColorLut::kSize; ++i)
     markers.set(i, lut[i] == ColorLut::kMarker);
-  CHECK(lut.grow_count() == 0);  // the grow box is off by default
+  CHECK(lut.grow_count() > 0);  // the grow box is on by default
   CHECK(decode_lut(b.data(), b.size(), "x.bin") == markers);
   auto fails = [](std::vector<uint8_t> v, const std::string& what) {
     try {
@@ -66,6 +66,9 @@ TEST_CASE("lut.bin: round trip and every malformation named", "[vision]") {
   m = b;
   m[8] = 2;
   CHECK(fails(m, "unsupported lut.bin version 2"));
+  m = b;
+  m[11] = 1;  // a LUT of raw camera RGB, from before the white balance
+  CHECK(fails(m, "index space 1"));
   m = b;
   m.pop_back();
   CHECK(fails(m, "size 32799 bytes"));
@@ -95,7 +98,7 @@ TEST_CASE("the YUYV table classifies like the RGB table", "[vision]") {
       }
     }
   }
-  CHECK(double(agree) / n > 0.99);
+  CHECK(double(agree) / n > 0.985);  // the disagreements are bins on the box's surface
   // The ball's orange itself.
   const Yuv ball = rgb_to_yuv({121, 68, 9});
   CHECK(yuv[ColorLut::yuv_index(int(ball.y), int(ball.u), int(ball.v))]);

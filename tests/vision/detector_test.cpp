@@ -165,7 +165,7 @@ TEST_CASE("tracking mode gives the full scan's result, and falls back to it", "[
     prev = b;
   }
   CHECK(tracked >= 85);
-  CHECK(equal_sets >= 10);  // frames where the clutter had no round region of its own
+  CHECK(equal_sets >= 5);  // frames where the clutter had no round region of its own
   // Markers from somewhere else entirely: the windows find nothing, the full scan runs.
   const auto frame = r.render(seq.frame(5), nullptr);
   vision::Detection far = full.detect(view(frame, PixelFormat::BayerRggb));

@@ -5,7 +5,11 @@
 
 #include <stdint.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -78,6 +82,79 @@ inline CellResult run_grid_cell(const render::GridCell& cell, int cell_index, in
           out.fp_seeds.push_back(seed);
         }
       }
+    }
+  }
+  return out;
+}
+
+// What score() needs of a truth file save_frame() wrote.
+inline render::GroundTruth truth_from_json(const nlohmann::json& j) {
+  render::GroundTruth t;
+  t.width = j.at("width").get<int>();
+  t.height = j.at("height").get<int>();
+  vision::parse_pixel_format(j.at("format").get<std::string>(), &t.format);
+  t.pattern_present = j.at("pattern_present").get<bool>();
+  const auto& balls = j.at("balls");
+  for (size_t i = 0; i < 3 && i < balls.size(); ++i) {
+    const auto& b = balls[i];
+    auto& o = t.balls[i];
+    auto v2 = [](const nlohmann::json& v) { return Eigen::Vector2d(v[0], v[1]); };
+    o.centre_px = v2(b.at("centre_px"));
+    o.exposure_centroid_px = v2(b.at("exposure_centroid_px"));
+    o.radius_px = b.at("radius_px").get<double>();
+    o.in_image = b.at("in_image").get<bool>();
+    o.visible = b.at("visible").get<bool>();
+    o.unoccluded_fraction = b.at("unoccluded_fraction").get<double>();
+  }
+  return t;
+}
+
+// The 8-bit raw body of a P5 PGM save_frame() wrote (header: magic, one comment, size,
+// maxval); empty if it is not one.
+inline std::vector<uint8_t> read_saved_pgm(const std::string& path, size_t size) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line[4];
+  for (auto& l : line)
+    std::getline(in, l);
+  std::vector<uint8_t> body(size);
+  if (line[0] != "P5" || line[3] != "255") return {};
+  in.read(reinterpret_cast<char*>(body.data()), std::streamsize(size));
+  if (size_t(in.gcount()) != size) body.clear();
+  return body;
+}
+
+// The frames of one cell saved with save_frame() (DIR/SEED.pgm + SEED.json), scored as
+// run_grid_cell() scores them: the detector's changes tried on the same frames without
+// rendering them again. Unreadable frames are counted in *bad.
+inline CellResult score_saved_cell(const std::string& dir, vision::Detector* det, int* bad) {
+  CellResult out;
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".pgm") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    std::ifstream js(std::filesystem::path(f).replace_extension(".json"));
+    const nlohmann::json j = nlohmann::json::parse(js, nullptr, false);
+    const std::vector<uint8_t> frame =
+        read_saved_pgm(f.string(), size_t(det->width()) * size_t(det->height()));
+    if (j.is_discarded() || frame.empty()) {
+      ++*bad;
+      continue;
+    }
+    const render::GroundTruth t = truth_from_json(j);
+    const uint64_t seed = std::stoull(f.stem().string());
+    const vision::Detection& d =
+        det->detect({frame.data(), det->width(), det->height(), det->width(), t.format});
+    const FrameScore sc = score(d, t, 0.5);
+    if (t.pattern_present) {
+      ++out.frames;
+      out.detected += sc.detected ? 1 : 0;
+      out.ambiguous += sc.detected && d.status == vision::DetectionStatus::Ambiguous ? 1 : 0;
+      if (!sc.detected) out.missed_seeds.push_back(seed);
+    } else {
+      ++out.fp_frames;
+      out.false_positive += sc.claimed ? 1 : 0;
+      if (sc.claimed) out.fp_seeds.push_back(seed);
     }
   }
   return out;

@@ -14,10 +14,10 @@ TEST_CASE("scenario grid sample: the built-in colour model holds its measured le
   vision::Detector det(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
   render::Renderer r;
   constexpr int kFrames = 6;
-  // Measured on these seeds with the renderer's per-pixel hashed noise (region rendering):
-  // 130 / 204 detected (64 %), 3 / 204 false positive (1.5 %); with the earlier sequential
-  // noise the same seeds gave 137 / 204 and 5 / 204.
-  constexpr double kMinRate = 0.62, kMaxFalsePositive = 0.03;
+  // Measured on these seeds: 180 / 204 detected (88 %), 0 / 204 false positive, with the
+  // per-frame white balance, grow box, partial-ball test and triangle tests
+  // (docs/vision.md §3.6); before them 130 / 204 and 3 / 204.
+  constexpr double kMinRate = 0.86, kMaxFalsePositive = 0.005;
   const auto cells = render::scenario_grid_cells();
   int detected = 0, frames = 0, fp = 0, fp_frames = 0;
   for (size_t c = 0; c < cells.size(); ++c) {

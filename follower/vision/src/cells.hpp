@@ -7,21 +7,23 @@
 
 #include "tandem/vision/color_lut.hpp"
 #include "tandem/vision/pixel_format.hpp"
+#include "tandem/vision/white_balance.hpp"
 
 namespace tandem::vision::detail {
 
-// One Bayer quad per cell: key from (R, (G1+G2)/2, B); colour (2R, G1+G2, 2B).
+// One Bayer quad per cell: key from the white-balanced (R, (G1+G2)/2, B); colour
+// (2R, G1+G2, 2B) raw.
 struct BayerCells {
   static constexpr int kCellBytes = 2;
   static constexpr bool kHasPre = true;
   const uint8_t* data;
   int stride;
   int o_r, o_g1, o_g2, o_b;  // byte offsets inside the quad
+  const BalancedBins* bins;
   const uint8_t* cell(int qx, int qy) const { return data + 2 * qy * stride + 2 * qx; }
   int row_step() const { return 2 * stride; }
   int key(const uint8_t* c) const {
-    return ColorLut::kIndexR[c[o_r]] | ColorLut::kIndexGSum[c[o_g1] + c[o_g2]] |
-           ColorLut::kBin[c[o_b]];
+    return bins->r_index[c[o_r]] | ColorLut::kIndexGSum[c[o_g1] + c[o_g2]] | bins->b_bin[c[o_b]];
   }
   void colour(const uint8_t* c, int out[3]) const {
     out[0] = 2 * c[o_r];
@@ -30,9 +32,7 @@ struct BayerCells {
   }
   // Index into the (R, B) pre-test table: if that says no, no green makes the quad the
   // marker's colour (most backgrounds: the marker needs B well below R).
-  int pre_key(const uint8_t* c) const {
-    return (ColorLut::kBin[c[o_r]] << 5) | ColorLut::kBin[c[o_b]];
-  }
+  int pre_key(const uint8_t* c) const { return bins->r_pre[c[o_r]] | bins->b_bin[c[o_b]]; }
 };
 
 // Two YUYV pixel pairs (a 2x2 block) per cell: key from the block means of (Y, U, V);
@@ -60,8 +60,8 @@ struct YuyvCells {
   }
 };
 
-inline BayerCells bayer_cells(const ImageView& f) {
-  BayerCells b{f.data, f.stride, 0, 0, 0, 0};
+inline BayerCells bayer_cells(const ImageView& f, const BalancedBins* bins) {
+  BayerCells b{f.data, f.stride, 0, 0, 0, 0, bins};
   bool first_green = true;
   for (int dy = 0; dy < 2; ++dy) {
     for (int dx = 0; dx < 2; ++dx) {

@@ -78,6 +78,7 @@ Detector::Detector(int width, int height, const ColorLut& lut, const DetectorCon
   lo_.assign(size_t(2 * side), 0.0f);
   hi_.assign(size_t(2 * side), 0.0f);
   points_.assign(size_t(4 * side), {0, 0});
+  raw_points_.assign(size_t(4 * side), {0, 0});
   order_.assign(size_t(cfg_.max_regions + 1), 0);
 }
 
@@ -98,10 +99,19 @@ bool Detector::begin_frame(const ImageView& f) {
   return true;
 }
 
+// The frame's grey-world gains as bin tables (rebuilt only when they change).
+const BalancedBins* Detector::balance(const ImageView& frame) {
+  const WhiteBalanceGains g = grey_world_gains(frame, cfg_.white_balance);
+  balanced_bins(g, &bins_);
+  result_.gain_r = g.r;
+  result_.gain_b = g.b;
+  return &bins_;
+}
+
 const Detection& Detector::detect(const ImageView& frame) {
   if (!begin_frame(frame)) return result_;
   if (is_bayer(frame.format)) {
-    run(bayer_cells(frame), lut_rgb_.data(), nullptr, 0);
+    run(bayer_cells(frame, balance(frame)), lut_rgb_.data(), nullptr, 0);
   } else {
     run(YuyvCells{frame.data, frame.stride}, lut_yuv_.data(), nullptr, 0);
   }
@@ -114,7 +124,7 @@ const Detection& Detector::track(const ImageView& frame, const Detection& previo
   std::copy(previous.markers.begin(), previous.markers.begin() + n_prev, prev);
   if (!begin_frame(frame)) return result_;
   if (is_bayer(frame.format)) {
-    run(bayer_cells(frame), lut_rgb_.data(), prev, n_prev);
+    run(bayer_cells(frame, balance(frame)), lut_rgb_.data(), prev, n_prev);
   } else {
     run(YuyvCells{frame.data, frame.stride}, lut_yuv_.data(), prev, n_prev);
   }
@@ -318,10 +328,20 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   // Roundness: the RHT on the sub-pixel edge points, their second moments made isotropic
   // first (a ball drawn out by motion blur is an ellipse; a square stays a square).
   EdgePoint* pts = points_.data();
+  std::copy(pts, pts + n, raw_points_.data());
   float mx, my;
-  normalize_moments(pts, n, &mx, &my);
-  const RhtResult rht = rht_circle_test(pts, n, mx, my, g.radius_px,
-                                        region_seed(g.x0, g.y0, g.x1, g.y1, g.cells), cfg_.rht);
+  const float axis_ratio = normalize_moments(pts, n, &mx, &my);
+  // The bbox aspect test again on the edge points' moments: a grown region's bbox takes
+  // in the blurred rim, which makes a long ellipse look squarer than it is.
+  const float short_px = 2.0f * float(std::min(g.x1 - g.x0, g.y1 - g.y0) + 1);
+  if (axis_ratio > float(cfg_.max_aspect) * (1.0f + 1.0f / short_px)) {
+    ++c.rejected_aspect;
+    return;
+  }
+  const uint32_t seed = region_seed(g.x0, g.y0, g.x1, g.y1, g.cells);
+  RhtResult rht = rht_circle_test(pts, n, mx, my, g.radius_px, seed, cfg_.rht);
+  g.partial = false;
+  if (!rht.round) rht = partial_circle(g, n, seed);
   g.roundness = rht.inlier_fraction;
   g.votes = rht.vote_fraction;
   if (!rht.round) {
@@ -334,6 +354,46 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
     return;
   }
   ++n_regions_;
+}
+
+// Second chance, on the raw edge points (no moment normalisation: it bends the arc of a
+// ball partly hidden by a rotor guard, or of one whose shaded side is lost): a circle
+// through most of them. Below the main inlier fraction the region is a partial ball, its
+// centre and radius taken from the circle, as its chords are cut short.
+RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed) {
+  RhtResult none;
+  if (cfg_.partial_rht.min_inlier_fraction <= 0 || g.radius_px < float(cfg_.partial_min_radius_px))
+    return none;
+  const EdgePoint* pts = raw_points_.data();
+  float mx = 0, my = 0;
+  for (int i = 0; i < n; ++i) {
+    mx += pts[i].x;
+    my += pts[i].y;
+  }
+  const RhtResult p = rht_circle_test(pts, n, mx / float(n), my / float(n), g.radius_px,
+                                      seed ^ 0x9e3779b9u, cfg_.partial_rht);
+  if (!p.round || !outliers_inside(pts, n, p)) return none;
+  // Round without the normalisation after all (a shaded side can bend the normalised
+  // contour): a whole ball, measured by its chords. Otherwise a cut one.
+  if (p.inlier_fraction >= float(cfg_.rht.min_inlier_fraction)) return p;
+  g.partial = true;
+  g.cx_px = p.cx;
+  g.cy_px = p.cy;
+  g.radius_px = p.r;
+  return p;
+}
+
+// A ball cut by something in front of it: the edge points off its circle lie on the cut,
+// inside the circle; a square's or a triangle's lie outside it, at the corners.
+bool Detector::outliers_inside(const EdgePoint* pts, int n, const RhtResult& c) const {
+  const float band = std::max(float(cfg_.partial_rht.min_tolerance),
+                              float(cfg_.partial_rht.inlier_tolerance) * c.r);
+  int outside = 0;
+  for (int i = 0; i < n; ++i) {
+    const float d = std::hypot(pts[i].x - c.cx, pts[i].y - c.cy);
+    outside += d > c.r + band ? 1 : 0;
+  }
+  return float(outside) <= float(cfg_.partial_max_outside) * float(n);
 }
 
 // Border contact, bbox size and aspect, area and fill ratio (holes filled: g.solid).
@@ -416,9 +476,11 @@ bool Detector::consistent(int i, int j, int k) const {
   const float rmax = std::max({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
   const float rmin = std::min({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
   if (cfg_.max_radius_ratio > 0 && rmax > float(cfg_.max_radius_ratio) * rmin) return false;
+  if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
+  if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
+  const float rmean = (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
   if (cfg_.max_spread_radii > 0) {
-    const float lim =
-        float(cfg_.max_spread_radii) * (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
+    const float lim = float(cfg_.max_spread_radii) * rmean;
     for (int a = 0; a < 3; ++a) {
       const Region* p = t[a];
       const Region* q = t[(a + 1) % 3];
@@ -426,7 +488,48 @@ bool Detector::consistent(int i, int j, int k) const {
       if (dx * dx + dy * dy > lim * lim) return false;
     }
   }
+  return plausible_triangle(t, rmean);
+}
+
+// The three balls are one material under one light: their mean colours, as shares of
+// the channel sum (shading cancels), differ little; clutter of another orange does not.
+bool Detector::similar_colour(const Region* const t[3]) const {
+  float share[3][3];
+  for (int i = 0; i < 3; ++i) {
+    const float sum = float(t[i]->sum[0]) + float(t[i]->sum[1]) + float(t[i]->sum[2]) + 1.0f;
+    for (int k = 0; k < 3; ++k)
+      share[i][k] = float(t[i]->sum[k]) / sum;
+  }
+  const float tol = float(cfg_.max_colour_difference);
+  for (int k = 0; k < 3; ++k) {
+    const float hi = std::max({share[0][k], share[1][k], share[2][k]});
+    const float lo = std::min({share[0][k], share[1][k], share[2][k]});
+    if (hi - lo > tol) return false;
+  }
   return true;
+}
+
+// The triangle's shape: the farthest pair are the outer balls, the third between them.
+bool Detector::plausible_triangle(const Region* const t[3], float rmean) const {
+  float d2[3];
+  for (int a = 0; a < 3; ++a) {
+    const Region* p = t[a];
+    const Region* q = t[(a + 1) % 3];
+    const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
+    d2[a] = dx * dx + dy * dy;
+  }
+  const int o = int(std::max_element(d2, d2 + 3) - d2);  // outer pair: t[o], t[o + 1]
+  const Region* a = t[o];
+  const Region* b = t[(o + 1) % 3];
+  const Region* m = t[(o + 2) % 3];
+  const float len = std::sqrt(d2[o]);
+  if (len < float(cfg_.min_spread_radii) * rmean || len <= 0.0f) return false;
+  const float ux = (b->cx_px - a->cx_px) / len, uy = (b->cy_px - a->cy_px) / len;
+  const float vx = m->cx_px - a->cx_px, vy = m->cy_px - a->cy_px;
+  const float along = (vx * ux + vy * uy) / len, off = std::fabs(vy * ux - vx * uy) / len;
+  if (cfg_.max_middle_offset > 0 && off > float(cfg_.max_middle_offset)) return false;
+  const float lo = float(cfg_.middle_span_min);
+  return along >= lo && along <= 1.0f - lo;
 }
 
 // The largest consistent triple (by total area) among the `top` largest; false if none.
@@ -537,7 +640,8 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, 
     d[k] = float(g.sum[k]) / float(g.cells) - mg[k];
   }
   const float dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-  if (dd < 16.0f) return false;
+  const float min_dd = std::max(16.0f, float(cfg_.min_contrast * cfg_.min_contrast));
+  if (dd < min_dd) return false;
   const float k0 = d[0] / dd, k1 = d[1] / dd, k2 = d[2] / dd;
   const float off = k0 * mg[0] + k1 * mg[1] + k2 * mg[2];
   float* s = scratch_.data();

@@ -28,7 +28,7 @@ std::vector<uint8_t> encode_lut(const ColorLut& lut) {
   std::memcpy(out.data(), kMagic, 8);
   put16(&out[8], kVersion);
   out[10] = ColorLut::kBits;
-  out[11] = 1;  // camera RGB, square-root companded bins
+  out[11] = 2;  // camera RGB after the per-frame white balance, square-root companded bins
   put16(&out[12], ColorLut::kSize & 0xFFFF);
   put16(&out[14], ColorLut::kSize >> 16);
   for (int i = 0; i < ColorLut::kSize; ++i)  // kGrow bins are not stored (format v1: 0 / 1)
@@ -43,7 +43,12 @@ ColorLut decode_lut(const uint8_t* bytes, size_t size, const std::string& source
   if (get16(bytes + 8) != kVersion) {
     fail("unsupported lut.bin version " + std::to_string(get16(bytes + 8)));
   }
-  if (bytes[10] != ColorLut::kBits || bytes[11] != 1) {
+  if (bytes[11] == 1) {
+    fail(
+        "index space 1 (raw camera RGB, before the detector's per-frame white balance): "
+        "run tandem calibrate-color again");
+  }
+  if (bytes[10] != ColorLut::kBits || bytes[11] != 2) {
     fail("unsupported table layout (bits " + std::to_string(bytes[10]) + ", index space " +
          std::to_string(bytes[11]) + ")");
   }

@@ -7,11 +7,12 @@
 namespace tandem::annotate {
 
 std::vector<RegionBox> lut_regions(const vision::ImageView& f, const vision::ColorLut& lut,
-                                   int min_cells) {
+                                   int min_cells, const vision::WhiteBalanceGains& wb) {
   const int cw = f.width / 2, ch = f.height / 2;
   std::vector<uint8_t> on(size_t(cw) * size_t(ch), 0);
   const bool bayer = vision::is_bayer(f.format);
   const vision::ColorLut yuv = bayer ? vision::ColorLut() : lut.to_yuv();
+  const auto scale_r = vision::scaled_values(wb.r), scale_b = vision::scaled_values(wb.b);
   for (int qy = 0; qy < ch; ++qy) {
     for (int qx = 0; qx < cw; ++qx) {
       const uint8_t* c = f.data + size_t(2 * qy) * size_t(f.stride);
@@ -22,8 +23,9 @@ std::vector<RegionBox> lut_regions(const vision::ImageView& f, const vision::Col
         const uint8_t px[4] = {c[2 * qx], c[2 * qx + 1], d[2 * qx], d[2 * qx + 1]};
         for (int k = 0; k < 4; ++k)
           v[vision::bayer_channel(f.format, k & 1, k >> 1)] += px[k];
-        idx = vision::ColorLut::kIndexR[size_t(v[0])] | vision::ColorLut::kIndexGSum[size_t(v[1])] |
-              vision::ColorLut::kBin[size_t(v[2])];
+        idx = vision::ColorLut::kIndexR[scale_r[size_t(v[0])]] |
+              vision::ColorLut::kIndexGSum[size_t(v[1])] |
+              vision::ColorLut::kBin[scale_b[size_t(v[2])]];
         on[size_t(qy) * size_t(cw) + size_t(qx)] = lut[idx];
       } else {
         const uint8_t* a = c + 4 * qx;

@@ -120,7 +120,8 @@ class ColorLut {
 //   0  8  magic "TANDMLUT"          12 4  entry count, uint32 LE (32768)
 //   8  2  version, uint16 LE (1)    16 2  CRC-16/CCITT-FALSE of the entries, uint16 LE
 //  10  1  bits per channel (5)      18 14 reserved, zero
-//  11  1  index space (1 = camera RGB, square-root companded bins, R in the top bits)
+//  11  1  index space (2 = camera RGB after the detector's per-frame white balance,
+//         square-root companded bins, R in the top bits; 1, raw camera RGB, is refused)
 constexpr size_t kLutFileSize = 32 + ColorLut::kSize;
 std::vector<uint8_t> encode_lut(const ColorLut& lut);
 // Throws std::runtime_error "<source>: <reason>" on anything but a valid lut.bin.

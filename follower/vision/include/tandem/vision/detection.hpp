@@ -46,8 +46,9 @@ struct Detection {
   int count = 0;
   DetectionStatus status = DetectionStatus::TooFew;
   DetectionCounters counters{};
-  bool tracked = false;    // tracking windows alone found three round regions
-  bool full_scan = false;  // the full-frame scan ran
+  bool tracked = false;                // tracking windows alone found three round regions
+  bool full_scan = false;              // the full-frame scan ran
+  float gain_r = 1.0f, gain_b = 1.0f;  // white balance applied before the colour look-up
 };
 
 }  // namespace tandem::vision

@@ -18,6 +18,7 @@
 #include "tandem/vision/detection.hpp"
 #include "tandem/vision/pixel_format.hpp"
 #include "tandem/vision/rht.hpp"
+#include "tandem/vision/white_balance.hpp"
 
 namespace tandem::vision {
 
@@ -32,12 +33,37 @@ struct DetectorConfig {
   int min_area_px = 16;        // smallest region (holes filled): 4 cells
   double min_radius_px = 2.5;  // smallest measured radius: a ball at 4.8 m (f = 600 px)
   int max_bbox_px = 100;       // largest bbox side (a ball is 80 px at 0.3 m)
-  double max_aspect = 1.6;     // long / short bbox side
+  double max_aspect = 1.5;     // long / short bbox side (+ 2 px), and of the edge moments
   double min_fill = 0.5;       // region cells / bbox cells (a disc: pi/4)
   double max_fill = 0.95;      // only checked when both sides >= fill_check_min_px
   int fill_check_min_px = 16;  // smaller blobs are too coarse on the cell lattice
   bool reject_border = true;   // a ball cut by the image edge has a biased centre
-  RhtConfig rht;
+  // Smallest distance between a region's mean colour and its background ring's (the
+  // colour projection's scale: 2R, G1 + G2, 2B, so 0..510 per channel); below it there is
+  // nothing to measure edges with, or it is noise in a dim patch of a similar colour.
+  double min_contrast = 16.0;
+  // 0.70 of the edge points on the circle (RhtConfig's 0.75 is for clean contours): a
+  // ball's shaded or blurred side gives ragged edges; the triangle tests below and
+  // min_contrast keep the clutter out instead.
+  RhtConfig rht = [] {
+    RhtConfig c;
+    c.min_inlier_fraction = 0.70;
+    return c;
+  }();
+  // A region that fails `rht` gets a second test as a partly hidden ball (a rotor guard
+  // across 10-30 % of it): a circle through at least 0.6 of its raw edge points, at least
+  // partial_min_radius_px (round there with rht's inlier fraction: a whole ball after
+  // all); at most one partial member per triple. min_inlier_fraction 0: off.
+  RhtConfig partial_rht = [] {
+    RhtConfig c;
+    c.min_inlier_fraction = 0.6;
+    return c;
+  }();
+  double partial_min_radius_px = 4.0;
+  double partial_max_outside = 0.10;  // of the edge points outside its circle (a cut is inside)
+  // Bayer frames: the colour look-up sees R and B scaled by the frame's grey world
+  // (white_balance.hpp); the LUT is in that balanced space.
+  WhiteBalanceConfig white_balance;
   // The three balls are one rigid pattern: about the same size (the middle one is 10 cm
   // nearer) and, whatever the distance, no farther apart than the pattern's largest ball
   // separation over the ball radius (0.22 m / 0.02 m = 11 for the paper's triangle) times
@@ -45,7 +71,18 @@ struct DetectorConfig {
   // largest) that is consistent in both is chosen; if none is, the three largest are
   // reported with status TooFew. 0 disables a test.
   double max_radius_ratio = 1.6;
-  double max_spread_radii = 14.0;     // 11 plus margin for lens distortion and noise
+  double max_spread_radii = 14.0;  // 11 plus margin for lens distortion and noise
+  // The shape of the triangle (docs/vision.md §1.7): the two farthest apart are the outer
+  // balls (22 cm apart: 11 radii head-on, 5.5 at 60 deg of relative yaw); the third, 10 cm
+  // nearer the camera, lies between them along their line (0.5 head-on, 0.1-0.9 up to
+  // 40 deg of yaw) and at most 0.35 of their distance off it (the 10 cm seen from 50 deg
+  // above). Random clutter triples and fragments of one object rarely fit. 0 disables.
+  double min_spread_radii = 5.5;
+  double middle_span_min = 0.1;     // along the outer pair's line, 0..1 (and 1 - this)
+  double max_middle_offset = 0.35;  // off it, times the outer distance
+  // Largest difference between the members' mean colours, each channel as a share of
+  // the three channels' sum (0: off).
+  double max_colour_difference = 0.0;
   double ambiguity_area_ratio = 0.5;  // another round region >= ratio * the smallest chosen
                                       // one that could stand in for one of them -> ambiguous
   SubpixelMethod subpixel = SubpixelMethod::Chords;
@@ -80,6 +117,7 @@ class Detector {
     bool border;
     float cx_px, cy_px, radius_px;  // sub-pixel measurement
     float roundness, votes;         // RHT
+    bool partial;                   // round only as a partly hidden circle
   };
 
   struct Flood {  // the flood fill's working state (fill, visit_neighbours)
@@ -102,6 +140,7 @@ class Detector {
   // Per frame: scan the probe grid (near the previous markers first), grow, evaluate and
   // measure each region found, then choose the three (finish).
   bool begin_frame(const ImageView& frame);
+  const BalancedBins* balance(const ImageView& frame);
   template <class Cells>
   void run(const Cells& cells, const uint8_t* lut, const Marker* prev, int n_prev);
   template <class Cells>
@@ -118,6 +157,8 @@ class Detector {
   template <class Cells>
   void evaluate(const Cells& cells, const uint8_t* lut, Region& r);
   bool passes_shape(Region& r);
+  RhtResult partial_circle(Region& r, int n_points, uint32_t seed);
+  bool outliers_inside(const EdgePoint* pts, int n, const RhtResult& circle) const;
   template <class Cells>
   bool measure(const Cells& cells, const uint8_t* lut, Region& r, int* n_points);
   template <class Cells>
@@ -130,6 +171,8 @@ class Detector {
   void rank_regions(int n, int top);
   const Region& ranked(int i) const;
   bool consistent(int i, int j, int k) const;
+  bool plausible_triangle(const Region* const t[3], float rmean) const;
+  bool similar_colour(const Region* const t[3]) const;
   bool pick_triple(int top, int pick[3]) const;
   int32_t report_markers(const int pick[3], int count);
   bool is_ambiguous(int top, const int pick[3], int32_t smallest) const;
@@ -138,6 +181,7 @@ class Detector {
   int width_, height_, cw_, ch_, step_;
   ColorLut lut_rgb_, lut_yuv_;
   std::vector<uint8_t> pre_rb_;  // (R bin, B bin) -> some G bin is in the LUT
+  BalancedBins bins_{};          // this frame's white balance as bin tables
   std::vector<uint16_t> marks_;  // per cell: frame tag << 2 | state
   uint16_t tag_ = 0;             // this frame's tag << 2
   std::vector<uint32_t> stack_;
@@ -146,11 +190,12 @@ class Detector {
   std::vector<int16_t> row_lo_, row_hi_, col_lo_, col_hi_;
   std::vector<uint32_t> row_seen_, col_seen_;
   uint32_t serial_ = 0;
-  std::vector<float> scratch_;     // colour projection around one region
-  std::vector<float> line_;        // one column of it
-  std::vector<float> lo_, hi_;     // edge positions per row / column (cells)
-  std::vector<EdgePoint> points_;  // sub-pixel edge points (px)
-  std::vector<Region> regions_;    // round candidates
+  std::vector<float> scratch_;         // colour projection around one region
+  std::vector<float> line_;            // one column of it
+  std::vector<float> lo_, hi_;         // edge positions per row / column (cells)
+  std::vector<EdgePoint> points_;      // sub-pixel edge points (px)
+  std::vector<EdgePoint> raw_points_;  // the same before the moment normalisation
+  std::vector<Region> regions_;        // round candidates
   int n_regions_ = 0;
   std::vector<int> order_;
   Detection result_;

@@ -9,6 +9,7 @@
 #include "tandem/annotate/view_image.hpp"
 #include "tandem/vision/color_lut.hpp"
 #include "tandem/vision/detection.hpp"
+#include "tandem/vision/white_balance.hpp"
 
 namespace tandem::annotate {
 
@@ -19,9 +20,10 @@ struct RegionBox {
 };
 
 // Every 4-connected region of cells the colour LUT marks (as the detector's cells: 2x2
-// pixels), at least `min_cells` large.
+// pixels, Bayer R and B scaled by the detector's white balance `wb`, Detection::gain_r/b),
+// at least `min_cells` large.
 std::vector<RegionBox> lut_regions(const vision::ImageView& frame, const vision::ColorLut& lut,
-                                   int min_cells = 2);
+                                   int min_cells = 2, const vision::WhiteBalanceGains& wb = {});
 
 struct OverlayStyle {
   // Label of each reported marker (the detector sorts them by image y).

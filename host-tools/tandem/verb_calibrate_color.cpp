@@ -110,9 +110,10 @@ void add_samples(const CalibArgs& a, const imageio::Frame& frame, const std::vec
                  vision::ColorHistogram* hist) {
   const int cw = frame.width / 2, ch = frame.height / 2;
   // The LUT is indexed as the detector sees a cell: after its grey-world white balance
-  // (identity for YUYV).
+  // (identity for YUYV, and for a frame too dark to tell, as on the detector's first frame).
   const vision::WhiteBalanceGains wb =
-      vision::grey_world_gains(frame.view(), vision::WhiteBalanceConfig{});
+      vision::grey_world_gains(frame.view(), vision::WhiteBalanceConfig{})
+          .value_or(vision::WhiteBalanceGains{});
   const auto r_scale = vision::scaled_values(wb.r), b_scale = vision::scaled_values(wb.b);
   for (int qy = 0; qy < ch; ++qy) {
     for (int qx = 0; qx < cw; ++qx) {

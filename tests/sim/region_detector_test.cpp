@@ -21,8 +21,8 @@ TEST_CASE("the detector sees the same pixels in a region frame as in the full fr
   const auto& k = o.camera.intrinsics();
   const vision::ColorLut lut = vision::ColorLut::from_model(vision::ColorModel{});
   vision::DetectorConfig dc;
-  // The grey-world white balance reads the whole frame, which a region frame does not
-  // have: fixed gains here (follow-up: the simulation should pass the full frame's gains).
+  // Fixed gains: this test compares the pixels the scan sees. (A region frame, mostly
+  // black, keeps the detector's last gains: tests/vision/white_balance_test.cpp.)
   dc.white_balance.enabled = false;
   vision::Detector full_d(k.width, k.height, lut, dc), part_d(k.width, k.height, lut, dc);
   render::Renderer full_r, part_r;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "cells.hpp"
@@ -99,9 +100,13 @@ bool Detector::begin_frame(const ImageView& f) {
   return true;
 }
 
-// The frame's grey-world gains as bin tables (rebuilt only when they change).
+// The frame's grey-world gains as bin tables (rebuilt only when they change). A frame that
+// cannot tell (dark, or mostly black as a simulation's region-only frame) keeps the last
+// gains: the light changes over seconds, not frames.
 const BalancedBins* Detector::balance(const ImageView& frame) {
-  const WhiteBalanceGains g = grey_world_gains(frame, cfg_.white_balance);
+  const std::optional<WhiteBalanceGains> est = grey_world_gains(frame, cfg_.white_balance);
+  const bool have_last = bins_.gains.r > 0.0f;
+  const WhiteBalanceGains g = est ? *est : (have_last ? bins_.gains : WhiteBalanceGains{});
   balanced_bins(g, &bins_);
   result_.gain_r = g.r;
   result_.gain_b = g.b;

@@ -7,9 +7,11 @@
 
 namespace tandem::vision {
 
-WhiteBalanceGains grey_world_gains(const ImageView& f, const WhiteBalanceConfig& cfg) {
+std::optional<WhiteBalanceGains> grey_world_gains(const ImageView& f,
+                                                  const WhiteBalanceConfig& cfg) {
   WhiteBalanceGains g;
-  if (!cfg.enabled || !is_bayer(f.format) || f.data == nullptr) return g;
+  if (!cfg.enabled || !is_bayer(f.format)) return g;
+  if (f.data == nullptr) return std::nullopt;
   int o[3] = {0, 0, 0}, o_g2 = 0;  // byte offsets of R, G1, B and G2 inside a quad
   bool first_green = true;
   for (int dy = 0; dy < 2; ++dy) {
@@ -26,18 +28,23 @@ WhiteBalanceGains grey_world_gains(const ImageView& f, const WhiteBalanceConfig&
   }
   const int step = std::max(1, cfg.sample_step_cells);
   uint32_t sum[3] = {0, 0, 0};
+  int sampled = 0, lit = 0;
   for (int qy = 0; qy < f.height / 2; qy += step) {
     const uint8_t* row = f.data + size_t(2 * qy) * size_t(f.stride);
     for (int qx = 0; qx < f.width / 2; qx += step) {
       const uint8_t* c = row + 2 * qx;
       const int vr = c[o[0]], vg = (c[o[1]] + c[o_g2]) >> 1, vb = c[o[2]];
-      if (std::max({vr, vg, vb}) >= 250) continue;
+      const int peak = std::max({vr, vg, vb});
+      ++sampled;
+      lit += peak >= cfg.lit_floor_dn;
+      if (peak >= 250) continue;
       sum[0] += uint32_t(vr);
       sum[1] += uint32_t(vg);
       sum[2] += uint32_t(vb);
     }
   }
-  if (sum[0] < 64 || sum[1] < 64 || sum[2] < 64) return g;  // too dark to tell
+  if (sum[0] < 64 || sum[1] < 64 || sum[2] < 64) return std::nullopt;  // too dark to tell
+  if (double(lit) < cfg.min_lit_fraction * double(sampled)) return std::nullopt;
   const double lo = 1.0 / cfg.max_gain, hi = cfg.max_gain;
   // In steps of 1/128: the tables are rebuilt only when the light changes.
   auto q = [](double v) { return float(std::round(v * 128.0) / 128.0); };

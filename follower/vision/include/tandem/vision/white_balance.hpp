@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include <array>
+#include <optional>
 
 #include "tandem/vision/pixel_format.hpp"
 
@@ -21,6 +22,11 @@ struct WhiteBalanceConfig {
   double grey_b_over_g = 0.63;
   double max_gain = 2.5;      // gains clamped to [1 / max_gain, max_gain]
   int sample_step_cells = 8;  // sample every 8th cell in x and y (a probe row's subset)
+  // A frame tells the light only when most of it is lit: at least this fraction of the
+  // sampled quads must have a channel >= lit_floor_dn (a dark frame, or a simulation's
+  // region-only frame with black around the leader, keeps the previous gains).
+  double min_lit_fraction = 0.5;
+  int lit_floor_dn = 4;
 };
 
 struct WhiteBalanceGains {
@@ -29,9 +35,10 @@ struct WhiteBalanceGains {
 
 // Grey world of a Bayer frame: sums over every sample_step_cells-th quad in x and y,
 // leaving out quads with a channel at 250 DN or above (clipped: their colour is not the
-// light's). Identity gains for YUYV (already balanced by the camera), when disabled, or
-// when the sample is too dark to tell.
-WhiteBalanceGains grey_world_gains(const ImageView& frame, const WhiteBalanceConfig& cfg);
+// light's). Identity gains for YUYV (already balanced by the camera) or when disabled;
+// nothing when the sample cannot tell (too dark, or less than min_lit_fraction lit).
+std::optional<WhiteBalanceGains> grey_world_gains(const ImageView& frame,
+                                                  const WhiteBalanceConfig& cfg);
 
 // 8-bit value -> the value scaled by `gain`, rounded and clipped to 255.
 std::array<uint8_t, 256> scaled_values(float gain);

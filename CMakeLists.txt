@@ -90,3 +90,11 @@ add_subdirectory(follower)
 add_subdirectory(host-tools)
 add_subdirectory(tests)
 
+# The asan preset (TANDEM_SANITIZED): g++ 12's -Wmaybe-uninitialized fires falsely inside
+# libstdc++'s std::regex automaton under -fsanitize at -O1 (GCC's manual: sanitizers raise
+# that warning's false-positive rate; it advises against -Werror with them). Kept as a
+# warning only where it fires; the host presets keep it an error everywhere.
+if(TANDEM_SANITIZED)
+  target_compile_options(tandem_sitl PRIVATE -Wno-error=maybe-uninitialized)
+endif()
+

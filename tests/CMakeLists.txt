@@ -1,22 +1,36 @@
 # Host test tree. Tests are labelled host, avr or arm; names carry the same prefix.
 
 # Registers every Catch2 case of `tgt` as a ctest test named <prefix><case>, labelled by
-# the prefix (host:, avr: or arm:); further arguments are test properties
-# (e.g. TIMEOUT 120), except DISCOVERY_MODE <mode>. -w NoTests makes a case whose name ctest cannot pass back to
-# Catch (e.g. one with ';') fail instead of silently running nothing.
+# the prefix (host:, avr: or arm:); further arguments are test properties (e.g. TIMEOUT
+# 120), except DISCOVERY_MODE <mode> and REALTIME. -w NoTests makes a case whose name ctest
+# cannot pass back to Catch (e.g. one with ';') fail instead of silently running nothing.
+# REALTIME adds the label `realtime`: real processes on the wall clock with timing bounds;
+# in sanitized builds they also run alone (RUN_SERIAL; docs/reliability.md).
 function(tandem_catch_tests tgt prefix)
   string(REGEX MATCH "^(host|avr|arm):" label "${prefix}")
   if(NOT label)
     message(FATAL_ERROR "tandem_catch_tests: prefix '${prefix}' must start with host:, avr: or arm:")
   endif()
   string(REPLACE ":" "" label "${label}")
-  cmake_parse_arguments(arg "" "DISCOVERY_MODE" "" ${ARGN})
+  cmake_parse_arguments(arg "REALTIME" "DISCOVERY_MODE" "" ${ARGN})
   set(mode)
   if(arg_DISCOVERY_MODE)
     set(mode DISCOVERY_MODE ${arg_DISCOVERY_MODE})
   endif()
   catch_discover_tests(${tgt} EXTRA_ARGS -w NoTests TEST_PREFIX "${prefix}" ${mode}
                        PROPERTIES LABELS ${label} ${arg_UNPARSED_ARGUMENTS})
+  if(arg_REALTIME)
+    # The discovered names exist only when ctest runs (${tgt}_TESTS), and a second label
+    # does not survive catch_discover_tests' PROPERTIES: set both in an include run after.
+    set(serial)
+    if(TANDEM_SANITIZED)
+      set(serial " RUN_SERIAL ON")  # sanitized programs need more CPU: nothing beside them
+    endif()
+    set(f "${CMAKE_CURRENT_BINARY_DIR}/${tgt}_realtime.cmake")
+    file(WRITE "${f}" "if(${tgt}_TESTS)\n  set_tests_properties(\${${tgt}_TESTS} PROPERTIES "
+                      "LABELS \"${label};realtime\"${serial})\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${f}")
+  endif()
 endfunction()
 add_subdirectory(support)
 add_subdirectory(common)

@@ -12,7 +12,7 @@ target_compile_definitions(drone_proxy_e2e_tests PRIVATE
   TANDEM_PROXY_BIN="$<TARGET_FILE:drone-proxy>" TANDEM_CLI_BIN="$<TARGET_FILE:tandem>")
 add_dependencies(drone_proxy_e2e_tests drone-proxy tandem)
 tandem_hosted(drone_proxy_e2e_tests)
-tandem_catch_tests(drone_proxy_e2e_tests "host:drone-proxy:e2e:" TIMEOUT 120)
+tandem_catch_tests(drone_proxy_e2e_tests "host:drone-proxy:e2e:" REALTIME TIMEOUT 120)
 if(TANDEM_CROSS)
   foreach(name "take-off move hover and land then serial silence hovers and lands"
                "the proxy re-handshakes when the emulator restarts"

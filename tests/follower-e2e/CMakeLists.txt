@@ -9,7 +9,7 @@ target_compile_definitions(follower_e2e_tests PRIVATE
   TANDEM_CLI_BIN="$<TARGET_FILE:tandem>" TANDEM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/follower/config")
 add_dependencies(follower_e2e_tests follower drone-proxy tandem)
 tandem_hosted(follower_e2e_tests)
-tandem_catch_tests(follower_e2e_tests "host:follower:e2e:" TIMEOUT 180)
+tandem_catch_tests(follower_e2e_tests "host:follower:e2e:" REALTIME TIMEOUT 180)
 if(TANDEM_CROSS AND TANDEM_ARMHF_FOLLOWER)
   foreach(name "follower on replayed frames rolls after the leader then hovers on loss and lands"
                "follower: usage and configuration errors exit 2 with one line")

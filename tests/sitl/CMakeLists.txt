@@ -15,5 +15,5 @@ tandem_hosted(sitl_run_tests)
 if(TANDEM_CROSS)
   add_dependencies(sitl_run_tests sub-avr sub-arm)
   # Real time and about a core each: one at a time.
-  tandem_catch_tests(sitl_run_tests "host:sitl:run:" TIMEOUT 240 RUN_SERIAL ON)
+  tandem_catch_tests(sitl_run_tests "host:sitl:run:" REALTIME TIMEOUT 240 RUN_SERIAL ON)
 endif()

@@ -40,7 +40,10 @@ FUZZ_SECONDS ?= 60
 fuzz: bootstrap
 	scripts/fuzz $(FUZZ_SECONDS)
 
-asan: bootstrap
+# Every host test under ASan + UBSan (docs/reliability.md): -j2, the tests labelled
+# realtime one at a time (RUN_SERIAL). CI runs it after make test (.ci/run).
+asan:
+	@scripts/bootstrap asan
 	cmake --preset asan
 	cmake --build --preset asan
 	ctest --preset asan

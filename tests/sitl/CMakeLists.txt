@@ -19,5 +19,5 @@ if(TANDEM_CROSS)
     target_compile_definitions(sitl_run_tests PRIVATE TANDEM_SITL_ARMHF=1)
   endif()
   # Real time and about a core each: one at a time.
-  tandem_catch_tests(sitl_run_tests "host:sitl:run:" TIMEOUT 240 RUN_SERIAL ON)
+  tandem_catch_tests(sitl_run_tests "host:sitl:run:" REALTIME TIMEOUT 240 RUN_SERIAL ON)
 endif()

@@ -112,7 +112,8 @@ class Server {
     // The first line is machine-readable: tests start the emulator on port 0 and read it.
     std::cerr << "tandem drone-sim: listening " << o.address << " navdata " << nav_port << " at "
               << at_port << " (AR.Drone " << o.drone_version << ".0, seed " << o.seed << ", speed "
-              << o.speed << "x, gusts " << o.gust_sd_m_s << " m/s)" << std::endl;
+              << o.speed << "x, gusts " << o.gust_sd_m_s << " m/s, t0 monotonic_us "
+              << monotonic_us(start_) << ")" << std::endl;
   }
   ~Server() {
     ::close(nav_);
@@ -159,6 +160,12 @@ class Server {
     c.seed = o.seed;
     c.drone_version = o.drone_version;
     return c;
+  }
+
+  // The emulator's time zero (its CSV's t_s = 0) on CLOCK_MONOTONIC, which steady_clock is
+  // on Linux: a client started around it (a test, SITL) joins its times with its own.
+  static long long monotonic_us(Clock::time_point t) {
+    return std::chrono::duration_cast<std::chrono::microseconds>(t.time_since_epoch()).count();
   }
 
   double sim_now() const {

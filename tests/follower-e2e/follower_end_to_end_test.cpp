@@ -150,9 +150,10 @@ struct Rig {
   std::string nav_port, at_port;
   int stdin_fd = -1;
 
-  uint64_t sim_start_us = 0;  // CLOCK_MONOTONIC when the emulator's clock started (about)
+  // CLOCK_MONOTONIC of the emulator's time zero, as it reports it: a sanitized or loaded
+  // tandem starts up to 0.5 s after its launch, which would shift every truth time.
+  uint64_t sim_start_us = 0;
   void start_sim() {
-    sim_start_us = steady_us(Clock::now());
     sim = std::make_unique<Process>(
         std::vector<std::string>{TANDEM_CLI_BIN, "drone-sim", "--navdata-port", "0", "--at-port",
                                  "0", "--seed", "3", "--log", dir + "/truth.csv"},
@@ -162,8 +163,10 @@ struct Rig {
     while (in >> w) {
       if (w == "navdata") in >> nav_port;
       if (w == "at") in >> at_port;
+      if (w == "monotonic_us") in >> sim_start_us;
     }
     REQUIRE(!nav_port.empty());
+    REQUIRE(sim_start_us > 0);
   }
   void start_proxy() {
     proxy = std::make_unique<Process>(

@@ -291,24 +291,16 @@ TEST_CASE("follower on replayed frames rolls after the leader then hovers on los
   // The emulator rolled right by about the commanded fraction of euler_angle_max (12 deg).
   const std::string truth = test::read_text(rig.dir + "/truth.csv");
   double truth_max = -1, truth_min = 1;
-  {
-    std::istringstream in(truth);
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      std::vector<std::string> c;
-      std::string cell;
-      std::istringstream l(line);
-      while (std::getline(l, cell, ','))
-        c.push_back(cell);
-      // Within the move window (emulator time, 0.3 s for the attitude to respond), up to
-      // the loss: the hover then brakes with a roll to the left, as the real drone does.
-      const double t = std::stod(c.at(0)) + double(rig.sim_start_us) / 1e6;
-      if (t < t_move0 + 0.75 + 0.3 || t > t_first_hover - 0.1) continue;
-      const double roll = std::stod(c.at(8));
-      truth_max = std::max(truth_max, roll);
-      truth_min = std::min(truth_min, roll);
-    }
+  const sitl::CsvTable truth_csv = sitl::parse_csv(truth);  // the emulator may still write
+  const size_t t_col = truth_csv.col("t_s"), roll_col = truth_csv.col("roll_rad");
+  for (const auto& row : truth_csv.rows) {
+    // Within the move window (emulator time, 0.3 s for the attitude to respond), up to
+    // the loss: the hover then brakes with a roll to the left, as the real drone does.
+    const double t = std::stod(row.at(t_col)) + double(rig.sim_start_us) / 1e6;
+    if (t < t_move0 + 0.75 + 0.3 || t > t_first_hover - 0.1) continue;
+    const double roll = std::stod(row.at(roll_col));
+    truth_max = std::max(truth_max, roll);
+    truth_min = std::min(truth_min, roll);
   }
   const double euler_max_rad = 12.0 * M_PI / 180.0;
   CHECK(truth_max == Approx(max_roll * euler_max_rad).epsilon(0.35));

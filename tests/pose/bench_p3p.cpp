@@ -1,6 +1,7 @@
 // P3P benchmark (docs/pose.md §8): time per solve (median, p99) and the fraction of
 // ground-truth solutions recovered, on the same problems, for the inscribed-angle
-// solver, its sampled reference, Lambda Twist, and OpenCV's SOLVEPNP_P3P / AP3P through
+// solver, its sampled reference, the in-tree re-implementations of Lambda Twist and of
+// Ding et al.'s adjoint solver (self-written baselines), and OpenCV's SOLVEPNP_P3P / AP3P through
 // cv::solveP3P (when OpenCV is found at configure time); the tracking entry point and
 // the whole PoseEstimator per frame; accuracy tables of the estimator under noise.
 //   bench_p3p [problems=100000]
@@ -194,23 +195,25 @@ void print_table(const char* title, const std::vector<Stats>& stats, double ns_p
   }
 }
 
-void print_ratios(const std::vector<Stats>& stats, double ns_per_tick) {
-  // Ratios to Lambda Twist, measured in this run.
-  const Stats* lt = nullptr;
-  for (const Stats& s : stats) {
-    if (s.name == "lambda-twist") lt = &s;
+// Ratios to the two self-written baselines, both measured in this run.
+void print_ratios(const std::vector<Stats>& stats) {
+  const char* baselines[] = {"lambda-twist", "ding"};
+  for (const char* name : baselines) {
+    const Stats* base = nullptr;
+    for (const Stats& s : stats) {
+      if (s.name == name) base = &s;
+    }
+    if (!base) continue;
+    std::printf(
+        "\nratio to %s (the in-tree re-implementation, a self-written baseline; same run): ", name);
+    for (const Stats& s : stats) {
+      if (&s == base) continue;
+      std::printf("%s median %.2fx p99 %.2fx mean %.2fx;  ", s.name.c_str(),
+                  quantile(s.ticks, 0.5) / quantile(base->ticks, 0.5),
+                  quantile(s.ticks, 0.99) / quantile(base->ticks, 0.99), s.mean_ns / base->mean_ns);
+    }
+    std::printf("\n");
   }
-  if (!lt) return;
-  std::printf(
-      "\nratio to lambda-twist (the in-tree re-implementation, a self-written baseline; "
-      "same run): ");
-  for (const Stats& s : stats) {
-    if (&s == lt) continue;
-    std::printf("%s median %.2fx p99 %.2fx mean %.2fx;  ", s.name.c_str(),
-                quantile(s.ticks, 0.5) / quantile(lt->ticks, 0.5),
-                quantile(s.ticks, 0.99) / quantile(lt->ticks, 0.99), s.mean_ns / lt->mean_ns);
-  }
-  std::printf("\n");
   // Before/after of the pattern precomputation, both measured here.
   const Stats *per_solve = nullptr, *once = nullptr;
   for (const Stats& s : stats) {
@@ -225,7 +228,6 @@ void print_ratios(const std::vector<Stats>& stats, double ns_per_tick) {
         quantile(once->ticks, 0.99) / quantile(per_solve->ticks, 0.99),
         once->mean_ns / per_solve->mean_ns);
   }
-  (void)ns_per_tick;
 }
 
 // Far and near-degenerate problems for the refinement study: generic ones with the pattern
@@ -669,6 +671,8 @@ int main(int argc, char** argv) {
        [](const Problem& p, P3PSolutions& o) {
          return solve_p3p(P3PSolver::LambdaTwist, p.bearings, p.points, o);
        }},
+      {"ding", [](const Problem& p,
+                  P3PSolutions& o) { return solve_p3p(P3PSolver::Ding, p.bearings, p.points, o); }},
       {"inscribed-angle, pattern precomputed",
        [](const Problem& p, P3PSolutions& o) {
          return solve_inscribed_angle(p.bearings, p.pattern, o);
@@ -699,7 +703,7 @@ int main(int argc, char** argv) {
       "Operating range: follower behind the leader, 0.3-5 m, tilts <= 20 deg, relative yaw <= 30 "
       "deg",
       fast, ns_per_tick, op.size());
-  print_ratios(fast, ns_per_tick);
+  print_ratios(fast);
 #ifndef TANDEM_HAVE_OPENCV
   std::printf(
       "(OpenCV not found at configure time: its rows are missing; scripts/bootstrap bench)\n");
@@ -711,11 +715,12 @@ int main(int argc, char** argv) {
 #endif
 
   const std::vector<Problem> gen = with_patterns(generic_problems(n, 99));
-  std::vector<Stats> g = run(gen, {solvers[0], solvers[1], solvers[2]}, 3, ns_per_tick, overhead);
+  std::vector<Stats> g =
+      run(gen, {solvers[0], solvers[1], solvers[2], solvers[3]}, 3, ns_per_tick, overhead);
   print_table(
       "Generic problems: normalised image points in [-1,1]^2, depths 0.1-100 m, random triangles",
       g, ns_per_tick, gen.size());
-  print_ratios(g, ns_per_tick);
+  print_ratios(g);
 
   refinement_study("operating range", op, ns_per_tick, overhead);
   refinement_study("generic problems", gen, ns_per_tick, overhead);

@@ -14,7 +14,7 @@ namespace {
 const geometry::MarkerPattern kPattern = geometry::MarkerPattern::paper();
 const P3PPoints kPoints{kPattern.left, kPattern.middle, kPattern.right};
 const P3PSolver kSolvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist,
-                              P3PSolver::InscribedAngleSampled};
+                              P3PSolver::InscribedAngleSampled, P3PSolver::Ding};
 
 // Solves with every solver; checks each output and returns the largest count.
 int solve_all_valid(const P3PBearings& b, const P3PPoints& p, double tol = 1e-6) {

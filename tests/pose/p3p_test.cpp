@@ -1,7 +1,7 @@
-// P3P solvers on noise-free problems: the truth among the solutions, to 1e-9 m, in the
-// follower's operating range (10^6 poses) and on generic problems; the unique choice by
-// the operating-range constraints; the sampled reference, symmetric views, roots at the
-// feasibility edge, and the tracking entry point.
+// P3P solvers (inscribed-angle; the in-tree Lambda Twist and Ding re-implementations) on
+// noise-free problems: the truth among the solutions, to 1e-9 m, in the follower's operating range
+// (10^6 poses) and on generic problems; the unique choice by the operating-range constraints; the
+// sampled reference, symmetric views, roots at the feasibility edge, and the tracking entry point.
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <random>
@@ -88,18 +88,18 @@ void report(const char* name, const Tally& t) {
 TEST_CASE("P3P on 10^6 noise-free operating-range poses: truth found, exact, unique",
           "[pose][p3p]") {
   synthetic::SceneGenerator gen(kCamera, kPattern, kMount, synthetic::OperatingRange{}, 20240501);
-  const P3PSolver solvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist};
-  Tally tallies[2];
+  const P3PSolver solvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist, P3PSolver::Ding};
+  Tally tallies[3];
   for (int c = 0; c < 1000000; ++c) {
     const synthetic::Scene s = gen.next();
     const P3PBearings b = bearings_of(s);
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < 3; ++k) {
       P3PSolutions sols;
       const int n = solve_p3p(solvers[k], b, kPoints, sols);
       tally(tallies[k], sols, n, s, b);
     }
   }
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < 3; ++k) {
     const Tally& t = tallies[k];
     report(std::string(to_string(solvers[k])).c_str(), t);
     INFO(to_string(solvers[k]));
@@ -118,7 +118,7 @@ TEST_CASE("P3P on generic problems: wide field of view, depths 0.1 to 100", "[po
   // coordinates, random rotation and depths, random triangles.
   std::mt19937_64 rng(77);
   std::uniform_real_distribution<double> u(-1, 1), depth(0.1, 100);
-  long cases = 0, found[3] = {0, 0, 0}, same_count = 0, invalid = 0;
+  long cases = 0, found[4] = {0, 0, 0, 0}, same_count = 0, same_ding = 0, invalid = 0;
   for (int c = 0; c < 100000; ++c, ++cases) {
     Eigen::Quaterniond q(u(rng), u(rng), u(rng), u(rng));
     q.normalize();
@@ -131,10 +131,10 @@ TEST_CASE("P3P on generic problems: wide field of view, depths 0.1 to 100", "[po
       b[i] = x.normalized();
       p[i] = R.transpose() * (x - t);
     }
-    int counts[3];
+    int counts[4];
     const P3PSolver solvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist,
-                                 P3PSolver::InscribedAngleSampled};
-    for (int k = 0; k < 3; ++k) {
+                                 P3PSolver::InscribedAngleSampled, P3PSolver::Ding};
+    for (int k = 0; k < 4; ++k) {
       if (k == 2 && c % 10) continue;  // the sampled search is slow: every tenth case
       P3PSolutions sols;
       counts[k] = solve_p3p(solvers[k], b, p, sols);
@@ -146,13 +146,18 @@ TEST_CASE("P3P on generic problems: wide field of view, depths 0.1 to 100", "[po
         invalid += !test::valid(sols[j], b, p, 1e-5);
     }
     same_count += counts[0] == counts[1];
+    same_ding += counts[0] == counts[3];
   }
-  std::printf("generic problems: truth found IA %.6f LT %.6f sampled %.6f; same count IA/LT %.6f\n",
-              double(found[0]) / cases, double(found[1]) / cases, double(found[2]) / (cases / 10),
-              double(same_count) / cases);
+  std::printf(
+      "generic problems: truth found IA %.6f LT %.6f sampled %.6f Ding %.6f; same count IA/LT "
+      "%.6f IA/Ding %.6f\n",
+      double(found[0]) / cases, double(found[1]) / cases, double(found[2]) / (cases / 10),
+      double(found[3]) / cases, double(same_count) / cases, double(same_ding) / cases);
   CHECK(double(found[0]) / cases >= 0.9999);
   CHECK(double(found[1]) / cases >= 0.9999);
+  CHECK(double(found[3]) / cases >= 0.9999);
   CHECK(double(same_count) / cases >= 0.999);
+  CHECK(double(same_ding) / cases >= 0.999);
   // The sampled search misses near-double roots (vision.md 1.5); it is a cross-check.
   CHECK(double(found[2]) / (cases / 10) >= 0.95);
   CHECK(invalid == 0);
@@ -196,8 +201,8 @@ TEST_CASE("symmetric views: the follower straight behind the leader", "[pose][p3
     P3PBearings b;
     for (int i = 0; i < 3; ++i)
       b[i] = (R * kPoints[i] + t).normalized();
-    for (P3PSolver solver :
-         {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist, P3PSolver::InscribedAngleSampled}) {
+    for (P3PSolver solver : {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist,
+                             P3PSolver::InscribedAngleSampled, P3PSolver::Ding}) {
       P3PSolutions sols;
       const int n = solve_p3p(solver, b, kPoints, sols);
       INFO(to_string(solver) << " d " << d << " elevation " << elev);
@@ -216,7 +221,7 @@ TEST_CASE("roots next to the feasibility edge are found", "[pose][p3p]") {
   far.min_distance_m = 3.0;
   synthetic::SceneGenerator gen(kCamera, kPattern, kMount, far, 2024);
   int near_edge = 0, outside = 0;
-  int found[3] = {0, 0, 0};
+  int found[4] = {0, 0, 0, 0};
   for (int c = 0; c < 200000; ++c) {
     const synthetic::Scene s = gen.next();
     const P3PBearings b = bearings_of(s);
@@ -233,8 +238,8 @@ TEST_CASE("roots next to the feasibility edge are found", "[pose][p3p]") {
     if (edge > 1e-4 * k) continue;
     ++near_edge;
     const P3PSolver solvers[] = {P3PSolver::InscribedAngle, P3PSolver::LambdaTwist,
-                                 P3PSolver::InscribedAngleSampled};
-    for (int j = 0; j < 3; ++j) {
+                                 P3PSolver::InscribedAngleSampled, P3PSolver::Ding};
+    for (int j = 0; j < 4; ++j) {
       P3PSolutions sols;
       const int n = solve_p3p(solvers[j], b, kPoints, sols);
       const test::Match m =
@@ -244,13 +249,14 @@ TEST_CASE("roots next to the feasibility edge are found", "[pose][p3p]") {
   }
   std::printf(
       "feasibility edge: %d of 200000 roots within 1e-4 of an interval end; found IA %d LT %d "
-      "sampled %d\n",
-      near_edge, found[0], found[1], found[2]);
+      "sampled %d Ding %d\n",
+      near_edge, found[0], found[1], found[2], found[3]);
   CHECK(outside == 0);  // the closed-form feasible set holds every true root
   REQUIRE(near_edge >= 20);
   CHECK(found[0] == near_edge);
   CHECK(found[1] == near_edge);
   CHECK(found[2] == near_edge);
+  CHECK(found[3] == near_edge);
 }
 
 TEST_CASE("tracking: Newton from the previous frame's root", "[pose][p3p][tracking]") {

@@ -1,5 +1,6 @@
 #include "tandem/pose/p3p.hpp"
 
+#include "tandem/pose/ding_p3p.hpp"
 #include "tandem/pose/inscribed_angle_p3p.hpp"
 #include "tandem/pose/lambda_twist_p3p.hpp"
 
@@ -13,6 +14,8 @@ std::string_view to_string(P3PSolver solver) {
       return "inscribed-angle-sampled";
     case P3PSolver::LambdaTwist:
       return "lambda-twist";
+    case P3PSolver::Ding:
+      return "ding";
   }
   return "?";
 }
@@ -26,6 +29,8 @@ int solve_p3p(P3PSolver solver, const P3PBearings& bearings, const P3PPoints& po
       return solve_inscribed_angle_sampled(bearings, points, out);
     case P3PSolver::LambdaTwist:
       return solve_lambda_twist(bearings, points, out);
+    case P3PSolver::Ding:
+      return solve_ding(bearings, points, out);
   }
   return 0;
 }

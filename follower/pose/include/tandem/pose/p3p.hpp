@@ -6,7 +6,9 @@
 //   InscribedAngleSampled   the same geometry solved by the sampled search of the
 //                           reference (cosine-clustered samples, joined-branch path,
 //                           Illinois); slow, kept as an independent cross-check.
-//   LambdaTwist             Persson & Nordberg, ECCV 2018, implemented from the paper.
+//   LambdaTwist             Persson & Nordberg, ECCV 2018, re-implemented from the paper.
+//   Ding                    Ding et al.'s adjoint solver, CVPR 2023, re-implemented from the
+//                           paper (a self-written baseline, like LambdaTwist).
 #pragma once
 
 #include <Eigen/Core>
@@ -25,7 +27,7 @@ using P3PBearings = std::array<Eigen::Vector3d, 3>;  // camera frame; normalised
 using P3PPoints = std::array<Eigen::Vector3d, 3>;    // pattern frame, metres
 using P3PSolutions = std::array<P3PSolution, 4>;     // at most four real solutions
 
-enum class P3PSolver { InscribedAngle, InscribedAngleSampled, LambdaTwist };
+enum class P3PSolver { InscribedAngle, InscribedAngleSampled, LambdaTwist, Ding };
 
 std::string_view to_string(P3PSolver solver);
 

@@ -36,14 +36,22 @@ inline int solve_monic_quadratic(double b, double c, double roots[2]) {
   return 2;
 }
 
-// One real root of the monic cubic x^3 + b x^2 + c x + d = 0: the largest one. Closed
+// One real root of the monic cubic x^3 + b x^2 + c x + d = 0: the largest one, and
+// whether it is the only real root (the discriminant is clearly of that sign). Closed
 // form (Cardano with one real root, the trigonometric form with three) and one Newton
 // step, which recovers the digits the closed form loses near a double root.
-inline double largest_root_monic_cubic(double b, double c, double d) {
+struct CubicRoot {
+  double x = 0;
+  bool only_real = false;  // one real root and a complex pair, by a margin of 1e-10
+};
+inline CubicRoot largest_root_monic_cubic_info(double b, double c, double d) {
   const double b3 = b * (1.0 / 3.0);
   const double p = c - b * b3;                             // depressed: t^3 + p t + q
   const double q = (2.0 / 27.0) * b * b * b - b3 * c + d;  // x = t - b/3
-  const double h = 0.25 * q * q + (p * p * p) * (1.0 / 27.0);
+  const double q2 = 0.25 * q * q, p3 = (p * p * p) * (1.0 / 27.0);
+  const double h = q2 + p3;
+  CubicRoot out;
+  out.only_real = h > 1e-10 * (q2 + std::fabs(p3));
   double t;
   if (h > 0) {
     const double u = cbrt_fast(-0.5 * q - std::copysign(std::sqrt(h), q));
@@ -57,7 +65,11 @@ inline double largest_root_monic_cubic(double b, double c, double d) {
   const double f = ((x + b) * x + c) * x + d;
   const double df = (3.0 * x + 2.0 * b) * x + c;
   if (df != 0) x -= f / df;
-  return x;
+  out.x = x;
+  return out;
+}
+inline double largest_root_monic_cubic(double b, double c, double d) {
+  return largest_root_monic_cubic_info(b, c, d).x;
 }
 
 // All real roots of the monic cubic x^3 + b x^2 + c x + d = 0 (1 or 3; repeated roots

@@ -1,6 +1,6 @@
 // Ding et al.'s adjoint P3P solver (Y. Ding, J. Yang, V. Larsson, C. Olsson, K. Astrom,
 // "Revisiting the P3P Problem", CVPR 2023), re-implemented from the paper's description
-// (docs/pose.md §4.1); not the authors' code, a self-written baseline. The depths l
+// (docs/pose.md §4.2); not the authors' code, a self-written baseline. The depths l
 // satisfy two homogeneous conics D1, D2; one real root g of det(D1 + g D2) = 0 gives a
 // degenerate conic, a pair of lines, split through its adjugate without an
 // eigen-decomposition; each line cut with a conic gives a quadratic in a depth ratio, the

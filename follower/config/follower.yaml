@@ -9,7 +9,7 @@ pipeline:
   use_history: true        # previous good pose for continuity
   max_history_ms: 100
   centre: subpixel         # subpixel | bbox
-  solver: inscribed-angle  # inscribed-angle | lambda-twist
+  solver: inscribed-angle  # inscribed-angle | lambda-twist | ding
   use_imu_gravity: false
 filter:
   kind: low-pass           # low-pass (paper) | alpha-beta

@@ -104,7 +104,9 @@ void add_pose_options(CLI::App* v, PoseArgs& a) {
   v->add_option("--centre", a.centre,
                 "Ball centres given to P3P: subpixel (area centroid) or bbox (bounding-box centre)")
       ->capture_default_str();
-  v->add_option("--solver", a.solver, "P3P solver: inscribed-angle or lambda-twist")
+  v->add_option(
+       "--solver", a.solver,
+       "P3P solver: inscribed-angle, lambda-twist or ding (the last two: self-written baselines)")
       ->capture_default_str();
   v->add_option("--rate-hz", a.rate_hz,
                 "Frame rate (Hz): the previous pose is 1 / rate old for the continuity gate")
@@ -147,8 +149,11 @@ follower::PipelineConfig pipeline_config(const PoseArgs& a, imageio::FrameOption
     c.pose.solver = pose::P3PSolver::InscribedAngle;
   } else if (a.solver == "lambda-twist") {
     c.pose.solver = pose::P3PSolver::LambdaTwist;
+  } else if (a.solver == "ding") {
+    c.pose.solver = pose::P3PSolver::Ding;
   } else {
-    throw Failure("--solver: expected inscribed-angle or lambda-twist, got '" + a.solver + "'");
+    throw Failure("--solver: expected inscribed-angle, lambda-twist or ding, got '" + a.solver +
+                  "'");
   }
   if (!(a.rate_hz > 0) || !std::isfinite(a.rate_hz)) {
     throw Failure("--rate-hz must be a positive number of frames per second");

@@ -71,6 +71,8 @@ pipeline: {centre: bbox, solver: lambda-twist, track: false}
   CHECK(c.pipeline.centre == CentreKind::BoundingBox);
   CHECK(c.pipeline.pose.solver == tandem::pose::P3PSolver::LambdaTwist);
   CHECK_FALSE(c.pipeline.track);
+  CHECK(parse_follower_yaml("pipeline: {solver: ding}\n").pipeline.pose.solver ==
+        tandem::pose::P3PSolver::Ding);
   CHECK(parse_follower_yaml("").controller.lateral.kp == ControllerConfig{}.lateral.kp);
   CHECK(parse_follower_yaml("control:\n  roll:\n").controller.lateral.kp ==
         ControllerConfig{}.lateral.kp);  // empty sections keep the defaults

@@ -132,12 +132,12 @@ TEST_CASE("tandem pose over a directory of rendered frames matches the ground tr
   CHECK(r.err.find("4 inputs: 4 ok, 0 ambiguous") != std::string::npos);
   CHECK(r.err.find("median per frame") != std::string::npos);
 
-  // The configuration files given explicitly (the defaults' YAML), the other solver, the
+  // The configuration files given explicitly (the defaults' YAML), the other solvers, the
   // bounding-box centres, detector tracking and no history: the same poses.
   for (const std::string& opts :
        {" --pattern " + kConfig + "/pattern.yaml --extrinsics " + kConfig + "/mount.yaml",
-        std::string(" --solver lambda-twist"), std::string(" --centre bbox"),
-        std::string(" --track --no-history --rate-hz 30")}) {
+        std::string(" --solver lambda-twist"), std::string(" --solver ding"),
+        std::string(" --centre bbox"), std::string(" --track --no-history --rate-hz 30")}) {
     INFO(opts);
     r = run("pose " + d.string() + kCamera + opts + " --json");
     REQUIRE(r.status == 0);
@@ -233,7 +233,7 @@ TEST_CASE("tandem pose: malformed configuration is a usage error before any fram
        (d / "bad.yaml").string() + ": malformed YAML"},
       {kCamera + " --extrinsics " + (d / "away.yaml").string(),
        (d / "away.yaml").string() + ": pose estimator: the camera does not see the pattern"},
-      {kCamera + " --solver p4p", "--solver: expected inscribed-angle or lambda-twist"},
+      {kCamera + " --solver p4p", "--solver: expected inscribed-angle, lambda-twist or ding"},
       {kCamera + " --centre middle", "--centre: expected subpixel or bbox"},
       {kCamera + " --rate-hz 0", "--rate-hz must be a positive number"},
       {kCamera + " --bayer XYZW", "--bayer: unknown Bayer phase 'XYZW'"},

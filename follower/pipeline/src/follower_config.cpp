@@ -80,7 +80,8 @@ Schema make_schema(FollowerConfig* c) {
                        {{"subpixel", CentreKind::Subpixel}, {"bbox", CentreKind::BoundingBox}});
   s.choice<pose::P3PSolver>("pipeline.solver", &p.pose.solver,
                             {{"inscribed-angle", pose::P3PSolver::InscribedAngle},
-                             {"lambda-twist", pose::P3PSolver::LambdaTwist}});
+                             {"lambda-twist", pose::P3PSolver::LambdaTwist},
+                             {"ding", pose::P3PSolver::Ding}});
   FilterConfig& f = c->filter;
   s.choice<FilterKind>("filter.kind", &f.kind,
                        {{"low-pass", FilterKind::LowPass}, {"alpha-beta", FilterKind::AlphaBeta}});

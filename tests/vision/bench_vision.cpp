@@ -68,6 +68,13 @@ void fetch_lines(const std::vector<uint8_t>& f, int every, int rows) {
   fetch_sink = fetch_sink + sum;
 }
 
+// The grey-world estimate alone (vision::grey_world_gains over the whole frame).
+volatile float grey_sink = 0;
+void grey_world(const std::vector<uint8_t>& f) {
+  const auto g = vision::grey_world_gains(bayer_view(f), vision::WhiteBalanceConfig{});
+  grey_sink = grey_sink + (g ? g->r : 0.0f);
+}
+
 #ifdef TANDEM_HAVE_OPENCV
 // The reference pipeline doing the same job with OpenCV: demosaic, HSV, the same colour
 // box (vision::ColorModel), external contours, minimum enclosing circles; keep the three
@@ -172,6 +179,9 @@ int main(int argc, char** argv) {
   render::Renderer renderer;
   const vision::ColorLut lut = vision::ColorLut::from_model(vision::ColorModel{});
   vision::Detector full(kW, kH, lut), trk(kW, kH, lut);
+  vision::DetectorConfig plain_cfg;  // the same without the per-frame white balance
+  plain_cfg.white_balance.enabled = false;
+  vision::Detector plain(kW, kH, lut, plain_cfg);
   // The defaults before the scenario grid (no grow box, RHT inliers 0.75): timed on the
   // same frames, so the cost of the new defaults is measured in this run.
   vision::ColorModel before_model;
@@ -264,8 +274,9 @@ int main(int argc, char** argv) {
 
   // ---- 3. Timing: 60 Hz hover sequences, the same frames for every method ---------------
   std::vector<double> t_full, t_track, t_cv, c_full, c_track, c_cv, t_before, c_before;
-  std::vector<double> c_fetch_all, c_fetch_probe, t_fetch;  // the memory bound, same frames
-  int n_tracked = 0, cv_found = 0, our_found = 0;
+  std::vector<double> c_fetch_all, c_fetch_probe, t_fetch;       // the memory bound, same frames
+  std::vector<double> c_plain, t_plain, c_grey, t_grey, f_full;  // the phases' shares
+  int n_tracked = 0, cv_found = 0, our_found = 0, n_rebalanced = 0;
   const int per_seq = std::max(2, n_timing / 5);
   std::vector<std::vector<uint8_t>> callgrind_frames;
 #ifdef TANDEM_HAVE_OPENCV
@@ -285,6 +296,18 @@ int main(int argc, char** argv) {
       run(fr, true);  // the result, counted once
     }
   };
+  // The first call on each frame with the frame cached (every line fetched first): what
+  // the cold call would cost if the fetch were free. Between it and the warm time is the
+  // cost of a frame not seen before (branch history), which no fetch order removes.
+  auto time_first_cached = [&](auto run, std::vector<double>& out) {
+    for (const Frame& fr : frames) {
+      test::evict(fr);
+      fetch_lines(fr, 1, 1);
+      const auto t0 = Clock::now();
+      run(fr);
+      out.push_back(test::elapsed_us(t0));
+    }
+  };
   for (int q = 0; q < 5; ++q) {
     render::HoverOptions o;
     o.distance_m = 0.8 + 0.5 * q;
@@ -297,9 +320,13 @@ int main(int argc, char** argv) {
     time_method(
         [&](const Frame& f, bool count) {
           const vision::Detection& d = full.detect(bayer_view(f));
-          if (count) our_found += d.status == vision::DetectionStatus::Ok;
+          if (!count) return;
+          our_found += d.status == vision::DetectionStatus::Ok;
+          n_rebalanced += d.rebalanced;
         },
         c_full, t_full);
+    time_method([&](const Frame& f, bool) { plain.detect(bayer_view(f)); }, c_plain, t_plain);
+    time_method([&](const Frame& f, bool) { grey_world(f); }, c_grey, t_grey);
     time_method([&](const Frame& f, bool) { fetch_lines(f, 1, 1); }, c_fetch_all, t_fetch);
     time_method([&](const Frame& f, bool) { fetch_lines(f, 4, 2); }, c_fetch_probe, t_fetch);
     time_method([&](const Frame& f, bool) { before.detect(bayer_view(f)); }, c_before, t_before);
@@ -323,6 +350,7 @@ int main(int argc, char** argv) {
         },
         c_cv, t_cv);
 #endif
+    time_first_cached([&](const Frame& f) { full.detect(bayer_view(f)); }, f_full);
   }
   const Quantiles qf = quantiles(t_full), qt = quantiles(t_track), qa = quantiles(t_full_acc);
   const Quantiles cf = quantiles(c_full), ct = quantiles(c_track);
@@ -335,6 +363,18 @@ int main(int argc, char** argv) {
       "|---|---|---|---|---|---|\n");
   std::printf("| full-frame detection | %.4f | %.4f | %.4f | %.4f | %d |\n", cf.median / 1e3,
               cf.p99 / 1e3, qf.median / 1e3, qf.p99 / 1e3, our_found);
+  const Quantiles ff = quantiles(f_full);
+  std::printf(
+      "| full-frame detection, first call on the frame with it cached | %.4f | %.4f | | | |\n",
+      ff.median / 1e3, ff.p99 / 1e3);
+  const Quantiles cpl = quantiles(c_plain), qpl = quantiles(t_plain);
+  std::printf("| full-frame detection, white balance off | %.4f | %.4f | %.4f | %.4f | |\n",
+              cpl.median / 1e3, cpl.p99 / 1e3, qpl.median / 1e3, qpl.p99 / 1e3);
+  const Quantiles cg = quantiles(c_grey), qg = quantiles(t_grey);
+  std::printf(
+      "| grey world alone, as a pass of its own (1 200 quads on 600 lines; not the detector's "
+      "way) | %.4f | %.4f | %.4f | %.4f | |\n",
+      cg.median / 1e3, cg.p99 / 1e3, qg.median / 1e3, qg.p99 / 1e3);
   const Quantiles fa = quantiles(c_fetch_all), fp = quantiles(c_fetch_probe);
   std::printf(
       "| memory bound: fetch every line of the frame (4 800), no work | %.4f | %.4f | | | |\n",
@@ -365,11 +405,19 @@ int main(int argc, char** argv) {
       "the lowest cold median the full scan could reach, warm median + the fetch of every line: "
       "%.4f ms; the OpenCV ratio there %.1fx\n",
       (qf.median + fa.median) / 1e3, cc.median / (qf.median + fa.median));
+  std::printf(
+      "OpenCV cold / full-frame first call on a cached frame (no fetch at all): %.1fx\n"
+      "full-frame cold median = warm %.4f + first sight of the frame %.4f + memory %.4f ms\n",
+      cc.median / ff.median, qf.median / 1e3, (ff.median - qf.median) / 1e3,
+      (cf.median - ff.median) / 1e3);
 #else
   std::printf(
       "| OpenCV reference pipeline | not built (libopencv-dev missing: scripts/bootstrap bench) | "
       "| | | |\n");
 #endif
+  std::printf(
+      "full-frame frames scanned twice (their white balance moved off the last gains): %d of %zu\n",
+      n_rebalanced, t_full.size());
   std::printf(
       "full-frame detection on the %zu accuracy frames: median %.4f ms, p99 %.4f ms (one call "
       "each)\n",

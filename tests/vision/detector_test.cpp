@@ -44,6 +44,19 @@ bool same_markers(const vision::Detection& a, const vision::Detection& b) {
   return true;
 }
 
+// The same count, and every centre and radius within tol_px.
+bool close_markers(const vision::Detection& a, const vision::Detection& b, double tol_px) {
+  if (a.count != b.count) return false;
+  for (int i = 0; i < a.count; ++i) {
+    const auto &p = a.markers[size_t(i)], &q = b.markers[size_t(i)];
+    if (std::hypot(p.x_px - q.x_px, p.y_px - q.y_px) > tol_px ||
+        std::fabs(p.radius_px - q.radius_px) > tol_px) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool same(const vision::Detection& a, const vision::Detection& b) {
   return a.status == b.status && same_markers(a, b);
 }
@@ -138,22 +151,32 @@ TEST_CASE("tracking mode gives the full scan's result, and falls back to it", "[
   render::HoverOptions o;
   const render::HoverSequence seq(21, o);
   vision::Detection prev;
-  int tracked = 0, equal_sets = 0;
+  int tracked = 0, equal_sets = 0, same_gains = 0;
   for (int k = 0; k < 90; ++k) {
     const auto frame = r.render(seq.frame(k), nullptr);
     const vision::Detection a = full.detect(view(frame, PixelFormat::BayerRggb));
     const vision::Detection& b = trk.track(view(frame, PixelFormat::BayerRggb), prev);
-    INFO("frame " << k);
+    INFO("frame " << k << ", gains R/B: full scan " << a.gain_r << " / " << a.gain_b
+                  << ", tracking " << b.gain_r << " / " << b.gain_b);
     REQUIRE(a.status == DetectionStatus::Ok);
     if (k == 0) CHECK(b.full_scan);  // nothing to track yet
+    // Tracking keeps the last full scan's white balance; the full scan's own estimate
+    // moves by a step of 1/128 now and then as the scene moves under the same light.
+    const bool gains = a.gain_r == b.gain_r && a.gain_b == b.gain_b;
+    same_gains += gains;
+    CHECK(std::fabs(a.gain_r - b.gain_r) <= 2.0f / 128);
+    CHECK(std::fabs(a.gain_b - b.gain_b) <= 2.0f / 128);
     if (b.tracked) {
       ++tracked;
       // The windows probe a subset of the full scan's grid and grow the very same regions:
-      // the markers are the same to the last bit. Only round regions elsewhere, which the
-      // windows do not see, can make the full scan's status ambiguous.
+      // with the same gains the markers are the same to the last bit. Only round regions
+      // elsewhere, which the windows do not see, can make the full scan's status ambiguous.
       CHECK(b.counters.probes < a.counters.probes / 5);
-      CHECK(same_markers(a, b));
-      if (b.counters.round_regions == a.counters.round_regions) {
+      if (!gains) {
+        CHECK(close_markers(a, b, 0.1));
+      } else if (!same_markers(a, b)) {
+        FAIL_CHECK("tracked markers differ from the full scan's with the same gains");
+      } else if (b.counters.round_regions == a.counters.round_regions) {
         ++equal_sets;
         CHECK(same(a, b));
       } else {
@@ -164,6 +187,7 @@ TEST_CASE("tracking mode gives the full scan's result, and falls back to it", "[
     }
     prev = b;
   }
+  CHECK(same_gains >= 60);
   CHECK(tracked >= 85);
   CHECK(equal_sets >= 5);  // frames where the clutter had no round region of its own
   // Markers from somewhere else entirely: the windows find nothing, the full scan runs.

@@ -71,3 +71,40 @@ TEST_CASE("the detector keeps the last gains on a frame that cannot tell the lig
   Detector fresh(kW, kH, lut, DetectorConfig{});
   CHECK(fresh.detect(view(region)).gain_r == 1.0f);  // nothing known yet: identity
 }
+
+TEST_CASE("the gains are held while the estimate stays within hold_steps of them") {
+  const WhiteBalanceConfig cfg;  // hold_steps 1: one step of 1/128
+  const WhiteBalanceGains last{0.75f, 2.0f}, none{0.0f, 0.0f};
+  const auto held = [&](float r, float b, const WhiteBalanceGains& l) {
+    return held_gains(WhiteBalanceGains{r, b}, l, cfg);
+  };
+  CHECK(held(0.75f + 1.0f / 128, 2.0f - 1.0f / 128, last).r == 0.75f);  // flicker: kept
+  CHECK(held(0.75f + 2.0f / 128, 2.0f, last).r == 0.75f + 2.0f / 128);  // a new light
+  CHECK(held(0.75f, 2.0f + 2.0f / 128, last).b == 2.0f + 2.0f / 128);
+  CHECK(held(0.8f, 1.9f, none).r == 0.8f);               // nothing to hold yet
+  CHECK(held_gains(std::nullopt, last, cfg).b == 2.0f);  // cannot tell: the last
+  CHECK(held_gains(std::nullopt, none, cfg).r == 1.0f);  // nor any before: identity
+}
+
+TEST_CASE("the detector's grey world is the frame's own, taken during its scan") {
+  // Two lights in turn: each frame is classified with its own gains (a second scan when
+  // they move), so a detector that saw the other light first reports the same gains as a
+  // fresh one.
+  const ColorLut lut = ColorLut::from_model(ColorModel{});
+  Detector d(kW, kH, lut, DetectorConfig{});
+  const auto warm = flat_rggb(120, 100, 30), cool = flat_rggb(60, 100, 90);
+  const Detection a = d.detect(view(warm));
+  CHECK(a.rebalanced);  // identity before: a second scan
+  const Detection b = d.detect(view(cool));
+  CHECK(b.rebalanced);
+  CHECK(d.detect(view(cool)).rebalanced == false);  // the same light: one scan
+  Detector fresh(kW, kH, lut, DetectorConfig{});
+  const Detection c = fresh.detect(view(cool));
+  CHECK(b.gain_r == c.gain_r);
+  CHECK(b.gain_b == c.gain_b);
+  CHECK(a.gain_r != b.gain_r);
+  const auto g = grey_world_gains(view(cool), WhiteBalanceConfig{});
+  REQUIRE(g.has_value());
+  CHECK(c.gain_r == g->r);
+  CHECK(c.gain_b == g->b);
+}

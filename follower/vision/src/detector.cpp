@@ -28,6 +28,7 @@ const char* to_string(DetectionStatus s) {
 namespace {
 
 using detail::bayer_cells;
+using detail::BayerCells;
 using detail::line_edges;
 using detail::YuyvCells;
 
@@ -91,58 +92,75 @@ bool Detector::begin_frame(const ImageView& f) {
     result_.status = DetectionStatus::InvalidFrame;
     return false;
   }
+  next_tag();
+  return true;
+}
+
+// A new tag: every cell's cached verdict becomes unknown.
+void Detector::next_tag() {
   uint16_t tag = static_cast<uint16_t>(tag_ >> 2);
   if (++tag > kMaxTag) {
     std::fill(marks_.begin(), marks_.end(), uint16_t{0});
     tag = 1;
   }
   tag_ = static_cast<uint16_t>(tag << 2);
-  return true;
 }
 
-// The frame's grey-world gains as bin tables (rebuilt only when they change). A frame that
-// cannot tell (dark, or mostly black as a simulation's region-only frame) keeps the last
-// gains: the light changes over seconds, not frames.
-const BalancedBins* Detector::balance(const ImageView& frame) {
-  const std::optional<WhiteBalanceGains> est = grey_world_gains(frame, cfg_.white_balance);
-  const bool have_last = bins_.gains.r > 0.0f;
-  const WhiteBalanceGains g = est ? *est : (have_last ? bins_.gains : WhiteBalanceGains{});
+// This frame's gains (held_gains) as bin tables, rebuilt only when they change; true if
+// they did.
+bool Detector::apply_gains(const std::optional<WhiteBalanceGains>& est) {
+  const WhiteBalanceGains last = bins_.gains;
+  const WhiteBalanceGains g = held_gains(est, last, cfg_.white_balance);
   balanced_bins(g, &bins_);
   result_.gain_r = g.r;
   result_.gain_b = g.b;
-  return &bins_;
+  return g.r != last.r || g.b != last.b;
 }
 
 const Detection& Detector::detect(const ImageView& frame) {
   if (!begin_frame(frame)) return result_;
-  if (is_bayer(frame.format)) {
-    run(bayer_cells(frame, balance(frame)), lut_rgb_.data(), nullptr, 0);
-  } else {
-    run(YuyvCells{frame.data, frame.stride}, lut_yuv_.data(), nullptr, 0);
-  }
+  scan_frame(frame);
+  finish();
   return result_;
 }
 
+// The windows use the last full scan's gains, as the light changes over seconds: a new
+// light is picked up by the next full scan, which runs whenever the windows find fewer
+// than three round regions (or no gains are known yet).
 const Detection& Detector::track(const ImageView& frame, const Detection& previous) {
   Marker prev[3];
   const int n_prev = std::clamp(previous.count, 0, 3);
   std::copy(previous.markers.begin(), previous.markers.begin() + n_prev, prev);
   if (!begin_frame(frame)) return result_;
-  if (is_bayer(frame.format)) {
-    run(bayer_cells(frame, balance(frame)), lut_rgb_.data(), prev, n_prev);
-  } else {
-    run(YuyvCells{frame.data, frame.stride}, lut_yuv_.data(), prev, n_prev);
+  const bool bayer = is_bayer(frame.format);
+  const bool windows = n_prev > 0 && (!bayer || bins_.gains.r > 0.0f);
+  if (windows) {
+    if (bayer) {
+      result_.gain_r = bins_.gains.r;
+      result_.gain_b = bins_.gains.b;
+      scan_windows(bayer_cells(frame, &bins_), lut_rgb_.data(), prev, n_prev);
+    } else {
+      scan_windows(YuyvCells{frame.data, frame.stride}, lut_yuv_.data(), prev, n_prev);
+    }
+    if (n_regions_ >= 3) {
+      result_.tracked = true;
+      finish();
+      return result_;
+    }
   }
+  scan_frame(frame);
+  finish();
   return result_;
 }
 
+// Probes windows around the previous markers, aligned to the global probe grid, so
+// tracking probes a subset of the full scan's probes and finds the very same regions.
 template <class Cells>
-void Detector::run(const Cells& cells, const uint8_t* lut, const Marker* prev, int n_prev) {
+void Detector::scan_windows(const Cells& cells, const uint8_t* lut, const Marker* prev,
+                            int n_prev) {
   for (int i = 0; i < n_prev; ++i) {
     const Marker& m = prev[i];
     const float half = float(cfg_.track_radius_scale) * m.radius_px + float(cfg_.track_margin_px);
-    // Cell windows aligned to the global probe grid, so tracking probes a subset of the
-    // full scan's probes and finds the very same regions.
     int qx0 = int(std::floor((m.x_px - half) * 0.5f)), qx1 = int(std::ceil((m.x_px + half) * 0.5f));
     int qy0 = int(std::floor((m.y_px - half) * 0.5f)), qy1 = int(std::ceil((m.y_px + half) * 0.5f));
     qx0 = std::max(0, qx0);
@@ -151,19 +169,40 @@ void Detector::run(const Cells& cells, const uint8_t* lut, const Marker* prev, i
     qy1 = std::min(ch_ - 1, qy1);
     qx0 = (qx0 + step_ - 1) / step_ * step_;
     qy0 = (qy0 + step_ - 1) / step_ * step_;
-    if (qx0 <= qx1 && qy0 <= qy1) scan(cells, lut, qx0, qx1, qy0, qy1);
+    if (qx0 <= qx1 && qy0 <= qy1) scan(cells, lut, qx0, qx1, qy0, qy1, true, nullptr);
   }
-  if (n_prev > 0 && n_regions_ >= 3) {
-    result_.tracked = true;
-  } else {
-    result_.full_scan = true;
-    scan(cells, lut, 0, cw_ - 1, 0, ch_ - 1);
+}
+
+// The full scan, on the last gains (identity before any): the light changes over seconds,
+// so in a running loop they are this frame's too. The scan takes the frame's grey world
+// from its own probe rows as it reads them (the samples are a subset of the probes), and
+// only if that gives other gains does it start over with them, on cached lines now; a
+// frame is thus always classified with its own white balance. After track()'s windows
+// (which ran on the last gains too) the full scan continues with their cells' verdicts.
+void Detector::scan_frame(const ImageView& frame) {
+  result_.full_scan = true;
+  if (!is_bayer(frame.format)) {
+    scan(YuyvCells{frame.data, frame.stride}, lut_yuv_.data(), 0, cw_ - 1, 0, ch_ - 1, true,
+         nullptr);
+    return;
   }
-  finish();
+  if (!(bins_.gains.r > 0.0f)) balanced_bins(WhiteBalanceGains{}, &bins_);
+  result_.gain_r = bins_.gains.r;
+  result_.gain_b = bins_.gains.b;
+  const BayerCells cells = bayer_cells(frame, &bins_);
+  GreyWorld grey(frame, cfg_.white_balance);
+  scan(cells, lut_rgb_.data(), 0, cw_ - 1, 0, ch_ - 1, true, &grey);
+  if (!apply_gains(grey.gains())) return;
+  next_tag();  // the verdicts so far are the old gains'
+  n_regions_ = 0;
+  result_.counters = DetectionCounters{};
+  result_.rebalanced = true;
+  scan(cells, lut_rgb_.data(), 0, cw_ - 1, 0, ch_ - 1, false, nullptr);
 }
 
 template <class Cells>
-void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1) {
+void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1,
+                    bool cold, GreyWorld* grey) {
   const uint16_t fg = static_cast<uint16_t>(tag_ | kFg);
   const int step = step_;
   uint32_t probes = 0;
@@ -171,14 +210,14 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   const Cells local = cells;
   const uint16_t* marks = marks_.data();
   const size_t cw = size_t(cw_);
-  // A frame fresh from the camera's DMA is in no cache: load the first two probe rows'
-  // cells now, and while each probe row is scanned prefetch the next one's (every pixel
-  // row of it: the fills and measurements read the rows between the probes too).
-  fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + 2 * step - 1), false);
+  // `cold` (a tracking window in a frame fresh from the camera): load the first two probe
+  // rows' cells now, and while each probe row is scanned prefetch the next one's (every
+  // pixel row of it: the fills and measurements read the rows between the probes too).
+  if (cold) fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + 2 * step - 1), false);
   for (int qy = qy0; qy <= qy1; qy += step) {
     const uint8_t* row = local.cell(0, qy);
     const uint16_t* mrow = marks + size_t(qy) * cw;
-    if (qy + step <= qy1) {
+    if (cold && qy + step <= qy1) {
       fetch_rows(local, qx0, qx1, qy + step, std::min(qy1, qy + 2 * step - 1), true);
     }
     for (int qx = qx0; qx <= qx1; qx += step) {
@@ -189,6 +228,11 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
       if (lut[local.key(c)] != ColorLut::kMarker) continue;  // kGrow bins seed nothing
       if (mrow[qx] == fg) continue;                          // already in a region
       fill(cells, lut, qx, qy);
+    }
+    if (grey != nullptr) {  // the grey world's rows of this band, cached by now
+      for (int r = qy; r < std::min(qy + step, qy1 + 1); ++r) {
+        if (grey->samples_row(r)) grey->add_row(r);
+      }
     }
     probes += uint32_t((qx1 - qx0) / step + 1);
   }

@@ -7,50 +7,79 @@
 
 namespace tandem::vision {
 
-std::optional<WhiteBalanceGains> grey_world_gains(const ImageView& f,
-                                                  const WhiteBalanceConfig& cfg) {
-  WhiteBalanceGains g;
-  if (!cfg.enabled || !is_bayer(f.format)) return g;
-  if (f.data == nullptr) return std::nullopt;
-  int o[3] = {0, 0, 0}, o_g2 = 0;  // byte offsets of R, G1, B and G2 inside a quad
+GreyWorld::GreyWorld(const ImageView& f, const WhiteBalanceConfig& cfg)
+    : f_(f),
+      cfg_(cfg),
+      active_(cfg.enabled && is_bayer(f.format) && f.data != nullptr),
+      step_(std::max(1, cfg.sample_step_cells)) {
+  if (!active_) return;
   bool first_green = true;
   for (int dy = 0; dy < 2; ++dy) {
     for (int dx = 0; dx < 2; ++dx) {
       const int ch = bayer_channel(f.format, dx, dy);
       const int off = dy * f.stride + dx;
       if (ch == 1 && !first_green) {
-        o_g2 = off;
+        o_g2_ = off;
       } else {
-        o[ch] = off;
+        o_[ch] = off;
         first_green = first_green && ch != 1;
       }
     }
   }
-  const int step = std::max(1, cfg.sample_step_cells);
-  uint32_t sum[3] = {0, 0, 0};
+}
+
+void GreyWorld::add_row(int qy) {
+  const uint8_t* row = f_.data + size_t(2 * qy) * size_t(f_.stride);
+  uint32_t s0 = 0, s1 = 0, s2 = 0;
   int sampled = 0, lit = 0;
-  for (int qy = 0; qy < f.height / 2; qy += step) {
-    const uint8_t* row = f.data + size_t(2 * qy) * size_t(f.stride);
-    for (int qx = 0; qx < f.width / 2; qx += step) {
-      const uint8_t* c = row + 2 * qx;
-      const int vr = c[o[0]], vg = (c[o[1]] + c[o_g2]) >> 1, vb = c[o[2]];
-      const int peak = std::max({vr, vg, vb});
-      ++sampled;
-      lit += peak >= cfg.lit_floor_dn;
-      if (peak >= 250) continue;
-      sum[0] += uint32_t(vr);
-      sum[1] += uint32_t(vg);
-      sum[2] += uint32_t(vb);
-    }
+  for (int qx = 0; qx < f_.width / 2; qx += step_) {
+    const uint8_t* c = row + 2 * qx;
+    const int vr = c[o_[0]], vg = (c[o_[1]] + c[o_g2_]) >> 1, vb = c[o_[2]];
+    const int peak = std::max({vr, vg, vb});
+    ++sampled;
+    lit += peak >= cfg_.lit_floor_dn;
+    if (peak >= 250) continue;
+    s0 += uint32_t(vr);
+    s1 += uint32_t(vg);
+    s2 += uint32_t(vb);
   }
-  if (sum[0] < 64 || sum[1] < 64 || sum[2] < 64) return std::nullopt;  // too dark to tell
-  if (double(lit) < cfg.min_lit_fraction * double(sampled)) return std::nullopt;
-  const double lo = 1.0 / cfg.max_gain, hi = cfg.max_gain;
+  sum_[0] += s0;
+  sum_[1] += s1;
+  sum_[2] += s2;
+  sampled_ += sampled;
+  lit_ += lit;
+}
+
+std::optional<WhiteBalanceGains> GreyWorld::gains() const {
+  WhiteBalanceGains g;
+  if (!cfg_.enabled || !is_bayer(f_.format)) return g;
+  if (f_.data == nullptr) return std::nullopt;
+  if (sum_[0] < 64 || sum_[1] < 64 || sum_[2] < 64) return std::nullopt;  // too dark to tell
+  if (double(lit_) < cfg_.min_lit_fraction * double(sampled_)) return std::nullopt;
+  const double lo = 1.0 / cfg_.max_gain, hi = cfg_.max_gain;
   // In steps of 1/128: the tables are rebuilt only when the light changes.
   auto q = [](double v) { return float(std::round(v * 128.0) / 128.0); };
-  g.r = q(std::clamp(cfg.grey_r_over_g * double(sum[1]) / double(sum[0]), lo, hi));
-  g.b = q(std::clamp(cfg.grey_b_over_g * double(sum[1]) / double(sum[2]), lo, hi));
+  g.r = q(std::clamp(cfg_.grey_r_over_g * double(sum_[1]) / double(sum_[0]), lo, hi));
+  g.b = q(std::clamp(cfg_.grey_b_over_g * double(sum_[1]) / double(sum_[2]), lo, hi));
   return g;
+}
+
+std::optional<WhiteBalanceGains> grey_world_gains(const ImageView& f,
+                                                  const WhiteBalanceConfig& cfg) {
+  GreyWorld gw(f, cfg);
+  for (int qy = 0; qy < f.height / 2; ++qy) {
+    if (gw.samples_row(qy)) gw.add_row(qy);
+  }
+  return gw.gains();
+}
+
+WhiteBalanceGains held_gains(const std::optional<WhiteBalanceGains>& est,
+                             const WhiteBalanceGains& last, const WhiteBalanceConfig& cfg) {
+  const bool have_last = last.r > 0.0f;
+  if (!est) return have_last ? last : WhiteBalanceGains{};
+  const float band = float(cfg.hold_steps) / 128.0f + 1e-6f;  // the gains are multiples of 1/128
+  const bool near = std::fabs(est->r - last.r) <= band && std::fabs(est->b - last.b) <= band;
+  return have_last && near ? last : *est;
 }
 
 std::array<uint8_t, 256> scaled_values(float gain) {

@@ -49,6 +49,7 @@ struct Detection {
   bool tracked = false;                // tracking windows alone found three round regions
   bool full_scan = false;              // the full-frame scan ran
   float gain_r = 1.0f, gain_b = 1.0f;  // white balance applied before the colour look-up
+  bool rebalanced = false;  // the full scan ran twice: this frame's gains were not the last
 };
 
 }  // namespace tandem::vision

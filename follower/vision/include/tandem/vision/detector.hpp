@@ -12,6 +12,7 @@
 
 #include <stdint.h>
 
+#include <optional>
 #include <vector>
 
 #include "tandem/vision/color_lut.hpp"
@@ -140,11 +141,14 @@ class Detector {
   // Per frame: scan the probe grid (near the previous markers first), grow, evaluate and
   // measure each region found, then choose the three (finish).
   bool begin_frame(const ImageView& frame);
-  const BalancedBins* balance(const ImageView& frame);
+  void next_tag();
+  bool apply_gains(const std::optional<WhiteBalanceGains>& estimate);
   template <class Cells>
-  void run(const Cells& cells, const uint8_t* lut, const Marker* prev, int n_prev);
+  void scan_windows(const Cells& cells, const uint8_t* lut, const Marker* prev, int n_prev);
+  void scan_frame(const ImageView& frame);
   template <class Cells>
-  void scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1);
+  void scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1, bool cold,
+            GreyWorld* grey);
   template <class Cells>
   void fetch_rows(const Cells& cells, int qx0, int qx1, int qy0, int qy1, bool prefetch);
   // Growing one region.

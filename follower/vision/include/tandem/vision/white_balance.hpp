@@ -2,7 +2,7 @@
 // (a 3000 K lamp against 6500 K daylight moves raw R/G by 1.6x and B/G by 2.3x) moves the
 // balls' raw hue across the colour model's box, so R and B are scaled first until the
 // frame's grey world (mean R/G and B/G of a sparse sample of its cells) is the reference
-// scene's. Cheap (a few hundred cells) and from rows the probe scan reads anyway.
+// scene's. Cheap (1 200 cells) and taken while the detector fetches the frame anyway.
 #pragma once
 
 #include <stdint.h>
@@ -27,18 +27,51 @@ struct WhiteBalanceConfig {
   // region-only frame with black around the leader, keeps the previous gains).
   double min_lit_fraction = 0.5;
   int lit_floor_dn = 4;
+  // The last gains are kept while a new estimate is within this many steps of 1/128 of
+  // them: a scene moving under one light flickers by one step from frame to frame, and a
+  // change of gains costs the detector a second scan.
+  int hold_steps = 1;
 };
 
 struct WhiteBalanceGains {
   float r = 1.0f, b = 1.0f;  // multiply raw R and B by these (G stays)
 };
 
-// Grey world of a Bayer frame: sums over every sample_step_cells-th quad in x and y,
-// leaving out quads with a channel at 250 DN or above (clipped: their colour is not the
-// light's). Identity gains for YUYV (already balanced by the camera) or when disabled;
-// nothing when the sample cannot tell (too dark, or less than min_lit_fraction lit).
+// The grey world of a Bayer frame, taken one cell row at a time so that the detector can
+// take it in the pass that fetches the frame (docs/vision.md §1.9): sums over every
+// sample_step_cells-th quad in x and y, leaving out quads with a channel at 250 DN or above
+// (clipped: their colour is not the light's).
+class GreyWorld {
+ public:
+  GreyWorld(const ImageView& frame, const WhiteBalanceConfig& cfg);
+  // Whether cell row qy holds samples (every sample_step_cells-th row from 0).
+  bool samples_row(int qy) const { return active_ && qy % step_ == 0; }
+  // Adds the samples of cell row qy (reads its two pixel rows).
+  void add_row(int qy);
+  // Identity for YUYV (already balanced by the camera) or when disabled; nothing when the
+  // samples cannot tell (too dark, or less than min_lit_fraction lit).
+  std::optional<WhiteBalanceGains> gains() const;
+
+ private:
+  ImageView f_;
+  WhiteBalanceConfig cfg_;
+  bool active_;  // a Bayer frame with the balance enabled
+  int step_;
+  int o_[3] = {0, 0, 0}, o_g2_ = 0;  // byte offsets of R, G1, B and G2 inside a quad
+  uint32_t sum_[3] = {0, 0, 0};
+  int sampled_ = 0, lit_ = 0;
+};
+
+// The grey world of the whole frame at once (GreyWorld over every sampled row).
 std::optional<WhiteBalanceGains> grey_world_gains(const ImageView& frame,
                                                   const WhiteBalanceConfig& cfg);
+
+// The gains a frame is classified with: the estimate, unless it is within hold_steps of
+// `last` or there is none (a frame that cannot tell: dark, or mostly black as a
+// simulation's region-only frame; the light changes over seconds, not frames); then
+// `last`, or identity when there is no last (last.r == 0).
+WhiteBalanceGains held_gains(const std::optional<WhiteBalanceGains>& estimate,
+                             const WhiteBalanceGains& last, const WhiteBalanceConfig& cfg);
 
 // 8-bit value -> the value scaled by `gain`, rounded and clipped to 255.
 std::array<uint8_t, 256> scaled_values(float gain);

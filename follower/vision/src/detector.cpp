@@ -398,7 +398,7 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   // Roundness: the RHT on the sub-pixel edge points, their second moments made isotropic
   // first (a ball drawn out by motion blur is an ellipse; a square stays a square).
   EdgePoint* pts = points_.data();
-  std::copy(pts, pts + n, raw_points_.data());
+  if (second_chance(g)) std::copy(pts, pts + n, raw_points_.data());  // partial_circle's
   float mx, my;
   const float axis_ratio = normalize_moments(pts, n, &mx, &my);
   // The bbox aspect test again on the edge points' moments: a grown region's bbox takes
@@ -432,8 +432,7 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
 // centre and radius taken from the circle, as its chords are cut short.
 RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed) {
   RhtResult none;
-  if (cfg_.partial_rht.min_inlier_fraction <= 0 || g.radius_px < float(cfg_.partial_min_radius_px))
-    return none;
+  if (!second_chance(g)) return none;
   const EdgePoint* pts = raw_points_.data();
   float mx = 0, my = 0;
   for (int i = 0; i < n; ++i) {
@@ -451,6 +450,12 @@ RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed) {
   g.cy_px = p.cy;
   g.radius_px = p.r;
   return p;
+}
+
+// Whether a region that fails the main circle test gets the partial one.
+bool Detector::second_chance(const Region& g) const {
+  return cfg_.partial_rht.min_inlier_fraction > 0 &&
+         g.radius_px >= float(cfg_.partial_min_radius_px);
 }
 
 // A ball cut by something in front of it: the edge points off its circle lie on the cut,

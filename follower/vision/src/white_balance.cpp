@@ -29,24 +29,26 @@ GreyWorld::GreyWorld(const ImageView& f, const WhiteBalanceConfig& cfg)
 }
 
 void GreyWorld::add_row(int qy) {
-  const uint8_t* row = f_.data + size_t(2 * qy) * size_t(f_.stride);
+  const uint8_t* c = f_.data + size_t(2 * qy) * size_t(f_.stride);
   uint32_t s0 = 0, s1 = 0, s2 = 0;
-  int sampled = 0, lit = 0;
-  for (int qx = 0; qx < f_.width / 2; qx += step_) {
-    const uint8_t* c = row + 2 * qx;
-    const int vr = c[o_[0]], vg = (c[o_[1]] + c[o_g2_]) >> 1, vb = c[o_[2]];
-    const int peak = std::max({vr, vg, vb});
-    ++sampled;
-    lit += peak >= cfg_.lit_floor_dn;
-    if (peak >= 250) continue;
-    s0 += uint32_t(vr);
-    s1 += uint32_t(vg);
-    s2 += uint32_t(vb);
+  int lit = 0;
+  const int o_r = o_[0], o_g1 = o_[1], o_b = o_[2], o_g2 = o_g2_, floor = cfg_.lit_floor_dn;
+  const int n = (f_.width / 2 + step_ - 1) / step_;
+  const size_t advance = size_t(2 * step_);
+  for (int i = 0; i < n; ++i, c += advance) {
+    const int vr = c[o_r], vg = (c[o_g1] + c[o_g2]) >> 1, vb = c[o_b];
+    const int peak = std::max(vr, std::max(vg, vb));
+    lit += peak >= floor ? 1 : 0;
+    // Without a branch: the detector runs this on every frame.
+    const uint32_t keep = peak < 250 ? ~0u : 0u;
+    s0 += uint32_t(vr) & keep;
+    s1 += uint32_t(vg) & keep;
+    s2 += uint32_t(vb) & keep;
   }
   sum_[0] += s0;
   sum_[1] += s1;
   sum_[2] += s2;
-  sampled_ += sampled;
+  sampled_ += n;
   lit_ += lit;
 }
 

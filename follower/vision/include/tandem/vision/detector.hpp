@@ -164,6 +164,7 @@ class Detector {
   void evaluate(const Cells& cells, const uint8_t* lut, Region& r);
   bool passes_shape(Region& r);
   RhtResult partial_circle(Region& r, int n_points, uint32_t seed);
+  bool second_chance(const Region& r) const;
   bool outliers_inside(const EdgePoint* pts, int n, const RhtResult& circle) const;
   template <class Cells>
   bool measure(const Cells& cells, const uint8_t* lut, Region& r, int* n_points);

@@ -126,16 +126,17 @@ const Detection& Detector::detect(const ImageView& frame) {
 
 // The windows use the last full scan's gains, as the light changes over seconds: a new
 // light is picked up by the next full scan, which runs whenever the windows find fewer
-// than three round regions (or no gains are known yet).
+// than three round regions.
 const Detection& Detector::track(const ImageView& frame, const Detection& previous) {
   Marker prev[3];
   const int n_prev = std::clamp(previous.count, 0, 3);
   std::copy(previous.markers.begin(), previous.markers.begin() + n_prev, prev);
   if (!begin_frame(frame)) return result_;
   const bool bayer = is_bayer(frame.format);
-  const bool windows = n_prev > 0 && (!bayer || bins_.gains.r > 0.0f);
-  if (windows) {
+  if (n_prev > 0) {
     if (bayer) {
+      // No full scan yet: this frame's own gains, from a pass of their own (once).
+      if (!(bins_.gains.r > 0.0f)) apply_gains(grey_world_gains(frame, cfg_.white_balance));
       result_.gain_r = bins_.gains.r;
       result_.gain_b = bins_.gains.b;
       scan_windows(bayer_cells(frame, &bins_), lut_rgb_.data(), prev, n_prev);

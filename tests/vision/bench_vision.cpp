@@ -10,7 +10,8 @@
 // fresh from the camera's DMA; the method's own tables and buffers warm from a call on the
 // previous frame, as in a running loop); "warm" the fastest of three calls in a row (the machine is
 // shared). Median and p99 over frames. The memory bound rows time only the fetch of the frame's
-// cache lines.
+// cache lines; "first call, cached" is one call on a frame fetched just before, which splits
+// the cold time into warm + first sight of the frame + memory (printed after the ratios).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -211,9 +211,9 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   const Cells local = cells;
   const uint16_t* marks = marks_.data();
   const size_t cw = size_t(cw_);
-  // `cold` (a tracking window in a frame fresh from the camera): load the first two probe
-  // rows' cells now, and while each probe row is scanned prefetch the next one's (every
-  // pixel row of it: the fills and measurements read the rows between the probes too).
+  // `cold` (the frame is fresh from the camera's DMA, in no cache): load the first two
+  // probe rows' cells now, and while each probe row is scanned prefetch the next one's
+  // (every pixel row of it: the fills and measurements read the rows between the probes too).
   if (cold) fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + 2 * step - 1), false);
   for (int qy = qy0; qy <= qy1; qy += step) {
     const uint8_t* row = local.cell(0, qy);

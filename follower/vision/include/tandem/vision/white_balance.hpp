@@ -2,7 +2,7 @@
 // (a 3000 K lamp against 6500 K daylight moves raw R/G by 1.6x and B/G by 2.3x) moves the
 // balls' raw hue across the colour model's box, so R and B are scaled first until the
 // frame's grey world (mean R/G and B/G of a sparse sample of its cells) is the reference
-// scene's. Cheap (1 200 cells) and taken while the detector fetches the frame anyway.
+// scene's. Cheap (1 200 cells), taken by the detector's scan from probe rows it reads anyway.
 #pragma once
 
 #include <stdint.h>
@@ -37,8 +37,8 @@ struct WhiteBalanceGains {
   float r = 1.0f, b = 1.0f;  // multiply raw R and B by these (G stays)
 };
 
-// The grey world of a Bayer frame, taken one cell row at a time so that the detector can
-// take it in the pass that fetches the frame (docs/vision.md §1.9): sums over every
+// The grey world of a Bayer frame, taken one cell row at a time so that the detector's scan
+// can take it from each probe row as it reads it (docs/vision.md §1.3): sums over every
 // sample_step_cells-th quad in x and y, leaving out quads with a channel at 250 DN or above
 // (clipped: their colour is not the light's).
 class GreyWorld {

@@ -9,6 +9,7 @@ add_library(tandem_vision STATIC
   src/color_calibration.cpp
   src/rht.cpp
   src/white_balance.cpp
+  src/pattern_scale.cpp
   src/detector.cpp
 )
 target_include_directories(tandem_vision PUBLIC include)

@@ -37,6 +37,7 @@ nlohmann::json detection_json(const vision::Detection& d) {
             {"rejected_contrast", c.rejected_contrast},
             {"rejected_roundness", c.rejected_roundness},
             {"round_regions", c.round_regions},
+            {"ragged_regions", c.ragged_regions},
             {"region_overflow", c.region_overflow}}}};
 }
 

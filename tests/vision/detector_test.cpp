@@ -210,7 +210,8 @@ TEST_CASE("counters account for every region", "[vision]") {
     const auto frame = r.render(render::hover_scene(seed, o), nullptr);
     const auto& c = det.detect(view(frame, PixelFormat::BayerRggb)).counters;
     CHECK(c.regions == c.rejected_border + c.rejected_size + c.rejected_aspect + c.rejected_fill +
-                           c.rejected_contrast + c.rejected_roundness + c.round_regions);
+                           c.rejected_contrast + c.rejected_roundness + c.round_regions +
+                           c.ragged_regions);
     CHECK(c.cells_classified >= c.probes);
   }
 }

@@ -367,14 +367,23 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   const uint32_t seed = region_seed(g.x0, g.y0, g.x1, g.y1, g.cells);
   RhtResult rht = rht_circle_test(pts, n, mx, my, g.radius_px, seed, cfg_.rht);
   g.partial = false;
-  if (!rht.round) rht = partial_circle(g, n, seed);
+  // A ragged contour may be a ball cut by a rotor guard (its centre is then the circle's);
+  // otherwise it is round only by the loose thresholds: a dim, noisy or blurred ball, or
+  // a square or some clutter, which only the pattern tests of the triple tell apart.
+  g.ragged = false;
+  if (!rht.round || rht.inlier_fraction < float(cfg_.whole_inlier_fraction) ||
+      rht.vote_fraction < float(cfg_.whole_vote_fraction)) {
+    const RhtResult p = partial_circle(g, n, seed);
+    g.ragged = rht.round && !p.round;
+    if (!g.ragged) rht = p;
+  }
   g.roundness = rht.inlier_fraction;
   g.votes = rht.vote_fraction;
   if (!rht.round) {
     ++c.rejected_roundness;
     return;
   }
-  ++c.round_regions;
+  ++(g.ragged ? c.ragged_regions : c.round_regions);
   if (n_regions_ >= cfg_.max_regions) {
     ++c.region_overflow;
     return;
@@ -401,7 +410,7 @@ RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed) {
   if (!p.round || !outliers_inside(pts, n, p)) return none;
   // Round without the normalisation after all (a shaded side can bend the normalised
   // contour): a whole ball, measured by its chords. Otherwise a cut one.
-  if (p.inlier_fraction >= float(cfg_.rht.min_inlier_fraction)) return p;
+  if (p.inlier_fraction >= float(cfg_.whole_inlier_fraction)) return p;
   g.partial = true;
   g.cx_px = p.cx;
   g.cy_px = p.cy;
@@ -505,14 +514,14 @@ bool Detector::consistent(int i, int j, int k) const {
   if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
   if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
   const float rmean = (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
-  if (cfg_.max_spread_radii > 0) {
-    const float lim = float(cfg_.max_spread_radii) * rmean;
-    for (int a = 0; a < 3; ++a) {
-      const Region* p = t[a];
-      const Region* q = t[(a + 1) % 3];
-      const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
-      if (dx * dx + dy * dy > lim * lim) return false;
-    }
+  const float lim = float(cfg_.max_spread_radii) * rmean;
+  for (int a = 0; a < 3; ++a) {
+    const Region* p = t[a];
+    const Region* q = t[(a + 1) % 3];
+    const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
+    const float gap = float(cfg_.min_pair_gap) * (p->radius_px + q->radius_px);
+    if (cfg_.max_spread_radii > 0 && dx * dx + dy * dy > lim * lim) return false;
+    if (dx * dx + dy * dy < gap * gap) return false;
   }
   return plausible_triangle(t, rmean);
 }
@@ -555,19 +564,34 @@ bool Detector::plausible_triangle(const Region* const t[3], float rmean) const {
   const float along = (vx * ux + vy * uy) / len, off = std::fabs(vy * ux - vx * uy) / len;
   if (cfg_.max_middle_offset > 0 && off > float(cfg_.max_middle_offset)) return false;
   const float lo = float(cfg_.middle_span_min);
-  return along >= lo && along <= 1.0f - lo;
+  if (along < lo || along > 1.0f - lo) return false;
+  return plausible_scale(a, b, m, rmean);
 }
 
-// The largest consistent triple (by total area) among the `top` largest; false if none.
+// The ball radius the triangle's image implies against the measured one (pattern_scale.hpp).
+bool Detector::plausible_scale(const Region* a, const Region* b, const Region* m,
+                               float rmean) const {
+  if (cfg_.max_scale_ratio <= 0) return true;
+  const float s = implied_ball_radius_px({a->cx_px, a->cy_px}, {b->cx_px, b->cy_px},
+                                         {m->cx_px, m->cy_px}, cfg_.pattern);
+  const float k = float(cfg_.max_scale_ratio);
+  return rmean <= k * s && s <= k * rmean;
+}
+
+// The best consistent triple among the `top` largest; false if none.
 bool Detector::pick_triple(int top, int pick[3]) const {
   bool found = false;
-  int32_t best = -1;
+  int64_t best = -1;
   for (int i = 0; i < top; ++i) {
     for (int j = i + 1; j < top; ++j) {
       for (int k = j + 1; k < top; ++k) {
-        const int32_t area = ranked(i).solid + ranked(j).solid + ranked(k).solid;
-        if (area <= best || !consistent(i, j, k)) continue;
-        best = area;
+        // Fewest ragged members first (they fill in for a ball only where no clean
+        // region does), then the largest area.
+        const int clean = 3 - int(ranked(i).ragged) - int(ranked(j).ragged) - int(ranked(k).ragged);
+        const int64_t score =
+            (int64_t(clean) << 32) + (ranked(i).solid + ranked(j).solid + ranked(k).solid);
+        if (score <= best || !consistent(i, j, k)) continue;
+        best = score;
         pick[0] = i;
         pick[1] = j;
         pick[2] = k;
@@ -606,8 +630,10 @@ int32_t Detector::report_markers(const int pick[3], int count) {
 // Another round region, nearly as large as the smallest picked one, that could stand in
 // for one of the three.
 bool Detector::is_ambiguous(int top, const int pick[3], int32_t smallest) const {
+  const bool ragged = ranked(pick[0]).ragged || ranked(pick[1]).ragged || ranked(pick[2]).ragged;
   for (int i = 0; i < top; ++i) {
     if (i == pick[0] || i == pick[1] || i == pick[2]) continue;
+    if (ranked(i).ragged && !ragged) continue;  // no doubt on three clean balls from a ragged one
     if (double(ranked(i).solid) < cfg_.ambiguity_area_ratio * double(smallest)) continue;
     if (consistent(i, pick[1], pick[2]) || consistent(pick[0], i, pick[2]) ||
         consistent(pick[0], pick[1], i)) {
@@ -638,17 +664,19 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
 // mean colour (1); linear in the ball's coverage of a cell, as colours mix linearly at an
 // edge. False if there is no background or no colour contrast to measure with.
 template <class Cells>
-bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, const Window& win) {
-  double bg[3] = {0, 0, 0};
+bool Detector::project(const Cells& cells, const uint8_t* lut, Region& g, const Window& win) {
+  double bg[3] = {0, 0, 0}, bg2[3][3] = {};
   int n_bg = 0;
   auto add_bg = [&](int x, int y) {
     const uint8_t* c = cells.cell(x, y);
     if (lut[cells.key(c)]) return;
     int col[3];
     cells.colour(c, col);
-    bg[0] += col[0];
-    bg[1] += col[1];
-    bg[2] += col[2];
+    for (int i = 0; i < 3; ++i) {
+      bg[i] += col[i];
+      for (int j = 0; j < 3; ++j)
+        bg2[i][j] += double(col[i] * col[j]);
+    }
     ++n_bg;
   };
   for (int x = win.x0; x <= win.x1; ++x) {
@@ -668,6 +696,8 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, 
   const float dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   const float min_dd = std::max(16.0f, float(cfg_.min_contrast * cfg_.min_contrast));
   if (dd < min_dd) return false;
+  g.ring_spread = ring_spread(bg, bg2, n_bg, d, dd);
+  if (float(cfg_.min_contrast_to_noise) * g.ring_spread > 1.0f) return false;
   const float k0 = d[0] / dd, k1 = d[1] / dd, k2 = d[2] / dd;
   const float off = k0 * mg[0] + k1 * mg[1] + k2 * mg[2];
   float* s = scratch_.data();
@@ -681,6 +711,21 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, 
     }
   }
   return true;
+}
+
+// The standard deviation of the background ring's colours along d (the background to
+// region colour), in units of |d|: the region's contrast against the sensor noise and
+// texture around it. A noise speck in a large dim object stands 1-3 of them out.
+float Detector::ring_spread(const double sum[3], const double sum2[3][3], int n, const float d[3],
+                            float dd) {
+  double var = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double cov = sum2[i][j] / n - (sum[i] / n) * (sum[j] / n);
+      var += double(d[i]) * double(d[j]) * cov;
+    }
+  }
+  return float(std::sqrt(std::max(0.0, var)) / double(dd));
 }
 
 // Edges of every row (lo_/hi_[0..h)) and column (lo_/hi_[h..h+w)) of the region in

@@ -38,6 +38,8 @@ struct DetectionCounters {
   uint32_t rejected_contrast = 0;   // no colour contrast or too few edges to measure
   uint32_t rejected_roundness = 0;  // RHT said no
   uint32_t round_regions = 0;       // passed everything
+  uint32_t ragged_regions = 0;      // passed, round only by the loose thresholds (candidates
+                                    // that the triple's pattern tests must confirm)
   uint32_t region_overflow = 0;     // candidates dropped: max_regions reached
 };
 

@@ -16,6 +16,7 @@
 
 #include "tandem/vision/color_lut.hpp"
 #include "tandem/vision/detection.hpp"
+#include "tandem/vision/pattern_scale.hpp"
 #include "tandem/vision/pixel_format.hpp"
 #include "tandem/vision/rht.hpp"
 #include "tandem/vision/white_balance.hpp"
@@ -42,18 +43,27 @@ struct DetectorConfig {
   // colour projection's scale: 2R, G1 + G2, 2B, so 0..510 per channel); below it there is
   // nothing to measure edges with, or it is noise in a dim patch of a similar colour.
   double min_contrast = 16.0;
-  // 0.70 of the edge points on the circle (RhtConfig's 0.75 is for clean contours): a
-  // ball's shaded or blurred side gives ragged edges; the triangle tests below and
-  // min_contrast keep the clutter out instead.
+  // The same contrast over the background ring's standard deviation along it (sensor
+  // noise at the frame's gain, and texture): a speck of noise in a large dim object of a
+  // similar colour stands 0.8-1.2 of it out, a ball 1.6 and more (scenario grid). 0: off.
+  double min_contrast_to_noise = 1.4;
+  // 0.55 of the edge points on the circle and 0.1 of the votes (RhtConfig's 0.75 / 0.3
+  // are for clean contours): a dim, noisy or blurred ball's shaded side gives ragged
+  // edges (0.60-0.75 inliers, 0.15-0.40 votes on the scenario grid). The pattern tests
+  // below (triangle, scale, pair gap) and the contrast tests keep the clutter out instead.
   RhtConfig rht = [] {
     RhtConfig c;
-    c.min_inlier_fraction = 0.70;
+    c.min_inlier_fraction = 0.55;
+    c.min_vote_fraction = 0.1;
     return c;
   }();
-  // A region that fails `rht` gets a second test as a partly hidden ball (a rotor guard
-  // across 10-30 % of it): a circle through at least 0.6 of its raw edge points, at least
-  // partial_min_radius_px (round there with rht's inlier fraction: a whole ball after
+  // A region that fails `rht`, or passes it with fewer than whole_inlier_fraction of its
+  // points on the circle, gets a second test as a partly hidden ball (a rotor guard across
+  // 10-30 % of it): a circle through at least 0.6 of its raw edge points, at least
+  // partial_min_radius_px (round there with whole_inlier_fraction: a whole ball after
   // all); at most one partial member per triple. min_inlier_fraction 0: off.
+  double whole_inlier_fraction = 0.70;
+  double whole_vote_fraction = 0.3;  // with whole_inlier_fraction: round without doubt
   RhtConfig partial_rht = [] {
     RhtConfig c;
     c.min_inlier_fraction = 0.6;
@@ -80,6 +90,14 @@ struct DetectorConfig {
   double min_spread_radii = 5.5;
   double middle_span_min = 0.1;     // along the outer pair's line, 0..1 (and 1 - this)
   double max_middle_offset = 0.35;  // off it, times the outer distance
+  // The triangle and the balls' size together (pattern_scale.hpp): the ball radius the
+  // triangle's image implies under weak perspective and the members' mean measured radius
+  // differ by at most this factor (true triples on the scenario grid: 0.79-1.27; 0: off).
+  double max_scale_ratio = 1.5;
+  PatternShape pattern;
+  // Two members' centres at least this times the sum of their radii apart: two balls
+  // whose discs overlapped would be one region (true triples on the grid: >= 2.06).
+  double min_pair_gap = 1.0;
   // Largest difference between the members' mean colours, each channel as a share of
   // the three channels' sum (0: off).
   double max_colour_difference = 0.0;
@@ -118,6 +136,8 @@ class Detector {
     float cx_px, cy_px, radius_px;  // sub-pixel measurement
     float roundness, votes;         // RHT
     bool partial;                   // round only as a partly hidden circle
+    bool ragged;                    // round only by `rht`'s loose thresholds
+    float ring_spread;              // background ring's spread along the contrast (1 = contrast)
   };
 
   struct Flood {  // the flood fill's working state (fill, visit_neighbours)
@@ -164,7 +184,9 @@ class Detector {
   template <class Cells>
   bool measure(const Cells& cells, const uint8_t* lut, Region& r, int* n_points);
   template <class Cells>
-  bool project(const Cells& cells, const uint8_t* lut, const Region& r, const Window& win);
+  bool project(const Cells& cells, const uint8_t* lut, Region& r, const Window& win);
+  static float ring_spread(const double sum[3], const double sum2[3][3], int n, const float d[3],
+                           float dd);
   void line_edges_of(const Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);
   void centroid_centre(Region& r, const Window& win);
@@ -174,6 +196,7 @@ class Detector {
   const Region& ranked(int i) const;
   bool consistent(int i, int j, int k) const;
   bool plausible_triangle(const Region* const t[3], float rmean) const;
+  bool plausible_scale(const Region* a, const Region* b, const Region* m, float rmean) const;
   bool similar_colour(const Region* const t[3]) const;
   bool pick_triple(int top, int pick[3]) const;
   int32_t report_markers(const int pick[3], int count);

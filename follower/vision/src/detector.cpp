@@ -383,6 +383,7 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
     ++c.rejected_roundness;
     return;
   }
+  if (cfg_.outer_arc_centre && !g.partial) outer_arc_centre(g, n, g.long_chord_px);
   ++(g.ragged ? c.ragged_regions : c.round_regions);
   if (n_regions_ >= cfg_.max_regions) {
     ++c.region_overflow;
@@ -654,6 +655,7 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
   line_edges_of(g, win, &max_row, &max_col);
   const int n = chord_centre(g, win, max_row, max_col);
   if (n < 0) return false;
+  g.long_chord_px = std::max(max_row, max_col);  // cells = the diameter / 2 px
   if (cfg_.subpixel == SubpixelMethod::Centroid) centroid_centre(g, win);
   *n_points = n;
   return true;
@@ -802,6 +804,47 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
   g.cy_px = float(sm_y / sw_y);
   g.radius_px = 0.5f * (max_row + max_col);  // chord lengths in cells = diameters / 2 px
   return n;
+}
+
+// The centre of the circle of radius r_px (the longest chord: a lit cap's, or a cut
+// ball's, crosses the whole ball) through the contour's outer arc (raw edge points), by
+// reweighted Gauss-Newton from the chords' centre. Points inside the circle count less
+// and less (their weight's width shrinks from 0.4 r to the edge noise): on a shaded ball
+// the region ends at the terminator, before the ball does, and the chord midpoints move
+// towards the light with it. Kept as it is when the arc does not fix the centre.
+void Detector::outer_arc_centre(Region& g, int n, float r_px) {
+  const EdgePoint* pts = raw_points_.data();
+  const float r = r_px;
+  const float band = std::max(1.0f, 0.08f * r);
+  const float widths[] = {0.4f * r, 0.25f * r, 0.15f * r, band, band, band};
+  float cx = g.cx_px, cy = g.cy_px;
+
+  for (const float w : widths) {
+    float a = 0, b = 0, c = 0, ex = 0, ey = 0, sw = 0;  // normal matrix [a b; b c], right side
+    for (int i = 0; i < n; ++i) {
+      const float dx = pts[i].x - cx, dy = pts[i].y - cy;
+      const float d = std::sqrt(dx * dx + dy * dy);
+      if (d <= 0.0f) continue;
+      const float e = std::min(d - r, 2.0f * band);
+      const float k = e < 0.0f ? std::exp(-(e * e) / (w * w)) : 1.0f;
+      const float ux = dx / d, uy = dy / d;
+      a += k * ux * ux;
+      b += k * ux * uy;
+      c += k * uy * uy;
+      ex += k * e * ux;
+      ey += k * e * uy;
+      sw += k;
+    }
+    const float det = a * c - b * b;
+    if (det <= 0.05f * sw * sw) return;  // the arc is too short to fix both coordinates
+    cx += (c * ex - b * ey) / det;
+    cy += (a * ey - b * ex) / det;
+  }
+  // A small shift is the fit's noise on a ball the chords measured well already.
+  const float shift = std::hypot(cx - g.cx_px, cy - g.cy_px);
+  if (shift > 0.5f * r || shift < float(cfg_.arc_min_shift_px)) return;
+  g.cx_px = cx;
+  g.cy_px = cy;
 }
 
 // SubpixelMethod::Centroid: the centroid of scratch_'s weights clamped to [0, 1].

@@ -104,6 +104,10 @@ struct DetectorConfig {
   double ambiguity_area_ratio = 0.5;  // another round region >= ratio * the smallest chosen
                                       // one that could stand in for one of them -> ambiguous
   SubpixelMethod subpixel = SubpixelMethod::Chords;
+  // The chords' centre moved onto the circle of the measured radius through the
+  // contour's outer arc (a shaded ball's lit cap; docs/vision.md §1.5).
+  bool outer_arc_centre = true;
+  double arc_min_shift_px = 0.75;  // smaller corrections are left out (the fit's own noise)
   // Tracking: search a window of +-(track_radius_scale * radius + track_margin_px)
   // around each previous marker, then fall back to the full scan.
   double track_radius_scale = 2.0;
@@ -137,6 +141,7 @@ class Detector {
     float roundness, votes;         // RHT
     bool partial;                   // round only as a partly hidden circle
     bool ragged;                    // round only by `rht`'s loose thresholds
+    float long_chord_px;            // the longest row or column chord / 2 (a radius)
     float ring_spread;              // background ring's spread along the contrast (1 = contrast)
   };
 
@@ -189,6 +194,7 @@ class Detector {
                            float dd);
   void line_edges_of(const Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);
+  void outer_arc_centre(Region& r, int n_points, float r_px);
   void centroid_centre(Region& r, const Window& win);
   // Choosing the three markers among the round regions.
   void finish();

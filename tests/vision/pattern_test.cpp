@@ -1,0 +1,167 @@
+// The pattern-level decisions of the detector (docs/vision.md §1.5-§1.7): the ball radius
+// the triangle implies, the triple tests that reject noise-speck triples, and the centre
+// of a lit cap (crescent) and of a ball cut by a rotor guard on synthetic frames.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "tandem/render/renderer.hpp"
+#include "tandem/render/scenario_grid.hpp"
+#include "tandem/vision/detector.hpp"
+#include "tandem/vision/pattern_scale.hpp"
+
+using namespace tandem;
+using vision::DetectionStatus;
+using vision::Detector;
+using vision::DetectorConfig;
+
+namespace {
+
+vision::ColorLut model_lut() {
+  return vision::ColorLut::from_model(vision::ColorModel{});
+}
+
+// The pattern (outer balls 11 radii apart along y, the middle 5 radii along x) seen
+// under weak perspective from yaw `yaw` and elevation `elev`, image roll `roll`, scale s.
+void project(double yaw, double elev, double roll, double s, vision::ImagePoint out[3]) {
+  const double pts[3][3] = {{0, -5.5, 0}, {0, 5.5, 0}, {5, 0, 0}};  // a, b, middle
+  // Viewing direction d; image axes u (horizontal), v = d x u.
+  const double d[3] = {-std::cos(elev) * std::cos(yaw), -std::cos(elev) * std::sin(yaw),
+                       -std::sin(elev)};
+  const double u[3] = {-std::sin(yaw), std::cos(yaw), 0};
+  const double v[3] = {d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2],
+                       d[0] * u[1] - d[1] * u[0]};
+  for (int i = 0; i < 3; ++i) {
+    const double x = pts[i][0] * u[0] + pts[i][1] * u[1] + pts[i][2] * u[2];
+    const double y = pts[i][0] * v[0] + pts[i][1] * v[1] + pts[i][2] * v[2];
+    out[i].x_px = float(300 + s * (std::cos(roll) * x - std::sin(roll) * y));
+    out[i].y_px = float(200 + s * (std::sin(roll) * x + std::cos(roll) * y));
+  }
+}
+
+// A 640x480 RGGB frame: a grey background at the reference grey world (gains 1) and one
+// 4x4-supersampled orange disc at (cx, cy), radius r px, lit where lit(x, y) (dark
+// elsewhere: the shaded side below the colour model) and hidden where hidden(x, y) (a
+// dark rotor-guard rim in front of it).
+template <class Lit, class Hidden>
+std::vector<uint8_t> disc_frame(double cx, double cy, double r, Lit lit, Hidden hidden) {
+  std::vector<uint8_t> f(640 * 480);
+  const double bg[3] = {85, 110, 69}, ball[3] = {200, 125, 40}, shade[3] = {6, 4, 2},
+               guard[3] = {20, 20, 20};
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      const int ch = (y & 1) + (x & 1);  // RGGB: 0 R, 1 G, 2 B
+      double sum = 0;
+      for (int sy = 0; sy < 4; ++sy) {
+        for (int sx = 0; sx < 4; ++sx) {
+          const double px = x + (sx + 0.5) / 4, py = y + (sy + 0.5) / 4;
+          const double* c = bg;
+          if (hidden(px, py)) {
+            c = guard;
+          } else if (std::hypot(px - cx, py - cy) < r) {
+            c = lit(px, py) ? ball : shade;
+          }
+          sum += c[ch];
+        }
+      }
+      f[size_t(y) * 640 + size_t(x)] = uint8_t(std::lround(sum / 16));
+    }
+  }
+  return f;
+}
+
+double centre_error(const vision::Detection& d, double cx, double cy) {
+  if (d.count < 1) return 1e9;
+  return std::hypot(d.markers[0].x_px - cx, d.markers[0].y_px - cy);
+}
+
+}  // namespace
+
+TEST_CASE("implied ball radius: the triangle's weak-perspective image gives the ball's size",
+          "[vision]") {
+  vision::ImagePoint p[3];
+  for (double yaw : {0.0, 0.3, -0.6}) {
+    for (double elev : {0.0, 0.4, 0.8}) {
+      for (double roll : {0.0, 1.2}) {
+        for (double s : {4.0, 15.0}) {
+          project(yaw, elev, roll, s, p);
+          INFO("yaw " << yaw << " elev " << elev << " roll " << roll << " s " << s);
+          CHECK(vision::implied_ball_radius_px(p[0], p[1], p[2]) == Approx(s).epsilon(1e-4));
+          // The outer pair's order does not matter.
+          CHECK(vision::implied_ball_radius_px(p[1], p[0], p[2]) == Approx(s).epsilon(1e-4));
+        }
+      }
+    }
+  }
+  CHECK(vision::implied_ball_radius_px(p[0], p[0], p[2]) == 0.0f);  // outer balls coincide
+}
+
+TEST_CASE("noise-speck triples: each pattern test rejects one the others let through", "[vision]") {
+  // Pattern-free scenario-grid frames in which three small regions fitted the triangle's
+  // layout (docs/vision.md §3.6): each claims the marker with one test off, none with all.
+  struct Case {
+    int cell;
+    uint64_t seed;
+    void (*off)(DetectorConfig*);
+  };
+  const Case cases[] = {
+      {4, 7304500000ull, [](DetectorConfig* c) { c->min_pair_gap = 0; }},  // discs overlap
+      {24, 13024500005ull, [](DetectorConfig* c) { c->max_scale_ratio = 0; }},
+      {30, 9330500021ull, [](DetectorConfig* c) { c->min_contrast_to_noise = 0; }},
+      {9, 13009500013ull, [](DetectorConfig* c) { c->min_contrast_to_noise = 0; }},
+  };
+  const auto cells = render::scenario_grid_cells();
+  render::Renderer r;
+  std::vector<uint8_t> frame(640 * 480);
+  Detector all(640, 480, model_lut());
+  for (const Case& c : cases) {
+    const render::GridConditions g = render::draw_grid_conditions(cells[size_t(c.cell)], c.seed);
+    const render::Scene s = render::grid_scene(g, c.seed, false);
+    r.render(s, frame.data(), frame.size());
+    const vision::ImageView v{frame.data(), 640, 480, 640, s.sensor.format};
+    DetectorConfig cfg;
+    c.off(&cfg);
+    Detector loose(640, 480, model_lut(), cfg);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK(loose.detect(v).status == DetectionStatus::Ok);
+    CHECK(all.detect(v).status == DetectionStatus::TooFew);
+  }
+}
+
+TEST_CASE("a lit cap (crescent): its centre is the ball's, from the contour's outer arc",
+          "[vision]") {
+  const double cx = 321.3, cy = 240.6, r = 12.0;
+  // Light from +x: the half of the ball beyond 0.5 r on the other side is in shade.
+  const auto frame = disc_frame(
+      cx, cy, r, [&](double x, double) { return x > cx - 0.5 * r; },
+      [](double, double) { return false; });
+  const vision::ImageView v{frame.data(), 640, 480, 640, vision::PixelFormat::BayerRggb};
+  DetectorConfig chords;  // the partial-ball circle off, so only the chords measure it
+  chords.partial_rht.min_inlier_fraction = 0;
+  chords.outer_arc_centre = false;
+  DetectorConfig arc = chords;
+  arc.outer_arc_centre = true;
+  Detector a(640, 480, model_lut(), chords), b(640, 480, model_lut(), arc);
+  Detector dflt(640, 480, model_lut());
+  const double e_chords = centre_error(a.detect(v), cx, cy);
+  const double e_arc = centre_error(b.detect(v), cx, cy);
+  const double e_default = centre_error(dflt.detect(v), cx, cy);
+  INFO("chords " << e_chords << " px, outer arc " << e_arc << " px, default " << e_default);
+  CHECK(e_chords > 2.0);  // the cap's chord midpoints move a quarter radius towards the light
+  CHECK(e_arc < 0.75);
+  CHECK(e_default < 0.75);
+}
+
+TEST_CASE("a ball cut by a rotor guard: centred on its circle, not on the part seen", "[vision]") {
+  const double cx = 300.4, cy = 250.7, r = 14.0;
+  // A guard rim 6 px wide across the ball, 0.55 r from its centre.
+  const auto frame = disc_frame(
+      cx, cy, r, [](double, double) { return true; },
+      [&](double x, double) { return x > cx + 0.55 * r && x < cx + 0.55 * r + 6; });
+  const vision::ImageView v{frame.data(), 640, 480, 640, vision::PixelFormat::BayerRggb};
+  Detector det(640, 480, model_lut());
+  const vision::Detection& d = det.detect(v);
+  REQUIRE(d.count == 1);
+  CHECK(d.counters.round_regions == 1u);
+  CHECK(centre_error(d, cx, cy) < 0.75);
+}

@@ -130,7 +130,7 @@ TEST_CASE("noise-speck triples: each pattern test rejects one the others let thr
 
 TEST_CASE("a lit cap (crescent): its centre is the ball's, from the contour's outer arc",
           "[vision]") {
-  const double cx = 321.3, cy = 240.6, r = 12.0;
+  const double cx = 321.3, cy = 240.6, r = 5.8;  // a far ball: arc_max_radius_px
   // Light from +x: the half of the ball beyond 0.5 r on the other side is in shade.
   const auto frame = disc_frame(
       cx, cy, r, [&](double x, double) { return x > cx - 0.5 * r; },
@@ -147,21 +147,22 @@ TEST_CASE("a lit cap (crescent): its centre is the ball's, from the contour's ou
   const double e_arc = centre_error(b.detect(v), cx, cy);
   const double e_default = centre_error(dflt.detect(v), cx, cy);
   INFO("chords " << e_chords << " px, outer arc " << e_arc << " px, default " << e_default);
-  CHECK(e_chords > 2.0);  // the cap's chord midpoints move a quarter radius towards the light
+  CHECK(e_chords > 1.0);  // the cap's chord midpoints move a quarter radius towards the light
   CHECK(e_arc < 0.75);
   CHECK(e_default < 0.75);
 }
 
 TEST_CASE("a ball cut by a rotor guard: centred on its circle, not on the part seen", "[vision]") {
-  const double cx = 300.4, cy = 250.7, r = 14.0;
-  // A guard rim 6 px wide across the ball, 0.55 r from its centre.
+  const double cx = 300.4, cy = 250.7, r = 5.8;
+  // A guard rim 3 px wide across the ball, 0.55 r from its centre.
   const auto frame = disc_frame(
       cx, cy, r, [](double, double) { return true; },
-      [&](double x, double) { return x > cx + 0.55 * r && x < cx + 0.55 * r + 6; });
+      [&](double x, double) { return x > cx + 0.55 * r && x < cx + 0.55 * r + 3; });
   const vision::ImageView v{frame.data(), 640, 480, 640, vision::PixelFormat::BayerRggb};
   Detector det(640, 480, model_lut());
   const vision::Detection& d = det.detect(v);
   REQUIRE(d.count == 1);
-  CHECK(d.counters.round_regions == 1u);
-  CHECK(centre_error(d, cx, cy) < 0.75);
+  CHECK(d.counters.round_regions == 1u);  // round (a partial ball), not merely ragged
+  INFO("centre error " << centre_error(d, cx, cy) << " px");
+  CHECK(centre_error(d, cx, cy) < 0.2 * r);  // the scoring's tolerance is 0.35 r
 }

@@ -383,7 +383,9 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
     ++c.rejected_roundness;
     return;
   }
-  if (cfg_.outer_arc_centre && !g.partial) outer_arc_centre(g, n, g.long_chord_px);
+  if (cfg_.outer_arc_centre && !g.partial &&
+      (g.ragged || g.long_chord_px <= float(cfg_.arc_max_radius_px)))
+    outer_arc_centre(g, n, g.long_chord_px);
   ++(g.ragged ? c.ragged_regions : c.round_regions);
   if (n_regions_ >= cfg_.max_regions) {
     ++c.region_overflow;
@@ -667,18 +669,22 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
 // edge. False if there is no background or no colour contrast to measure with.
 template <class Cells>
 bool Detector::project(const Cells& cells, const uint8_t* lut, Region& g, const Window& win) {
-  double bg[3] = {0, 0, 0}, bg2[3][3] = {};
+  int64_t bg[3] = {0, 0, 0}, bg2[6] = {0, 0, 0, 0, 0, 0};  // sums; products rr rg rb gg gb bb
   int n_bg = 0;
   auto add_bg = [&](int x, int y) {
     const uint8_t* c = cells.cell(x, y);
     if (lut[cells.key(c)]) return;
     int col[3];
     cells.colour(c, col);
-    for (int i = 0; i < 3; ++i) {
-      bg[i] += col[i];
-      for (int j = 0; j < 3; ++j)
-        bg2[i][j] += double(col[i] * col[j]);
-    }
+    bg[0] += col[0];
+    bg[1] += col[1];
+    bg[2] += col[2];
+    bg2[0] += col[0] * col[0];
+    bg2[1] += col[0] * col[1];
+    bg2[2] += col[0] * col[2];
+    bg2[3] += col[1] * col[1];
+    bg2[4] += col[1] * col[2];
+    bg2[5] += col[2] * col[2];
     ++n_bg;
   };
   for (int x = win.x0; x <= win.x1; ++x) {
@@ -692,7 +698,7 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, Region& g, const 
   if (n_bg == 0) return false;
   float mg[3], d[3];
   for (int k = 0; k < 3; ++k) {
-    mg[k] = float(bg[k] / n_bg);
+    mg[k] = float(double(bg[k]) / n_bg);
     d[k] = float(g.sum[k]) / float(g.cells) - mg[k];
   }
   const float dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -718,15 +724,13 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, Region& g, const 
 // The standard deviation of the background ring's colours along d (the background to
 // region colour), in units of |d|: the region's contrast against the sensor noise and
 // texture around it. A noise speck in a large dim object stands 1-3 of them out.
-float Detector::ring_spread(const double sum[3], const double sum2[3][3], int n, const float d[3],
+float Detector::ring_spread(const int64_t sum[3], const int64_t sum2[6], int n, const float d[3],
                             float dd) {
-  double var = 0;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      const double cov = sum2[i][j] / n - (sum[i] / n) * (sum[j] / n);
-      var += double(d[i]) * double(d[j]) * cov;
-    }
-  }
+  const double m[3] = {double(sum[0]) / n, double(sum[1]) / n, double(sum[2]) / n};
+  auto cov = [&](int k, int i, int j) { return double(sum2[k]) / n - m[i] * m[j]; };
+  const double var =
+      d[0] * d[0] * cov(0, 0, 0) + d[1] * d[1] * cov(3, 1, 1) + d[2] * d[2] * cov(5, 2, 2) +
+      2.0 * (d[0] * d[1] * cov(1, 0, 1) + d[0] * d[2] * cov(2, 0, 2) + d[1] * d[2] * cov(4, 1, 2));
   return float(std::sqrt(std::max(0.0, var)) / double(dd));
 }
 
@@ -809,25 +813,33 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
 // The centre of the circle of radius r_px (the longest chord: a lit cap's, or a cut
 // ball's, crosses the whole ball) through the contour's outer arc (raw edge points), by
 // reweighted Gauss-Newton from the chords' centre. Points inside the circle count less
-// and less (their weight's width shrinks from 0.4 r to the edge noise): on a shaded ball
-// the region ends at the terminator, before the ball does, and the chord midpoints move
+// and less (their biweight's width shrinks from 0.4 r to the edge noise in three steps): on a
+// shaded ball the region ends at the terminator, before the ball does, and the chord midpoints move
 // towards the light with it. Kept as it is when the arc does not fix the centre.
 void Detector::outer_arc_centre(Region& g, int n, float r_px) {
   const EdgePoint* pts = raw_points_.data();
   const float r = r_px;
   const float band = std::max(1.0f, 0.08f * r);
-  const float widths[] = {0.4f * r, 0.25f * r, 0.15f * r, band, band, band};
   float cx = g.cx_px, cy = g.cy_px;
-
-  for (const float w : widths) {
+  int inside = 0;  // no point well inside the circle: nothing to correct
+  const float in2 = (r - band) * (r - band);
+  for (int i = 0; i < n; ++i) {
+    const float dx = pts[i].x - cx, dy = pts[i].y - cy;
+    inside += dx * dx + dy * dy < in2 ? 1 : 0;
+  }
+  if (inside == 0) return;
+  for (const float w : {0.4f * r, 0.15f * r, band}) {
     float a = 0, b = 0, c = 0, ex = 0, ey = 0, sw = 0;  // normal matrix [a b; b c], right side
+    const float inv_w2 = 1.0f / (w * w);
     for (int i = 0; i < n; ++i) {
       const float dx = pts[i].x - cx, dy = pts[i].y - cy;
-      const float d = std::sqrt(dx * dx + dy * dy);
-      if (d <= 0.0f) continue;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 <= 0.0f) continue;
+      const float inv_d = 1.0f / std::sqrt(d2), d = d2 * inv_d;
       const float e = std::min(d - r, 2.0f * band);
-      const float k = e < 0.0f ? std::exp(-(e * e) / (w * w)) : 1.0f;
-      const float ux = dx / d, uy = dy / d;
+      const float t = std::max(0.0f, 1.0f - e * e * inv_w2);  // biweight inside, 1 outside
+      const float k = e < 0.0f ? t * t : 1.0f;
+      const float ux = dx * inv_d, uy = dy * inv_d;
       a += k * ux * ux;
       b += k * ux * uy;
       c += k * uy * uy;

@@ -108,6 +108,7 @@ struct DetectorConfig {
   // contour's outer arc (a shaded ball's lit cap; docs/vision.md §1.5).
   bool outer_arc_centre = true;
   double arc_min_shift_px = 0.75;  // smaller corrections are left out (the fit's own noise)
+  double arc_max_radius_px = 6.0;  // larger clean balls keep the chords' centre
   // Tracking: search a window of +-(track_radius_scale * radius + track_margin_px)
   // around each previous marker, then fall back to the full scan.
   double track_radius_scale = 2.0;
@@ -190,7 +191,7 @@ class Detector {
   bool measure(const Cells& cells, const uint8_t* lut, Region& r, int* n_points);
   template <class Cells>
   bool project(const Cells& cells, const uint8_t* lut, Region& r, const Window& win);
-  static float ring_spread(const double sum[3], const double sum2[3][3], int n, const float d[3],
+  static float ring_spread(const int64_t sum[3], const int64_t sum2[6], int n, const float d[3],
                            float dd);
   void line_edges_of(const Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);

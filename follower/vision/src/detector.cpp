@@ -383,8 +383,7 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
     ++c.rejected_roundness;
     return;
   }
-  if (cfg_.outer_arc_centre && !g.partial &&
-      (g.ragged || g.long_chord_px <= float(cfg_.arc_max_radius_px)))
+  if (cfg_.outer_arc_centre && !g.partial && g.long_chord_px <= float(cfg_.arc_max_radius_px))
     outer_arc_centre(g, n, g.long_chord_px);
   ++(g.ragged ? c.ragged_regions : c.round_regions);
   if (n_regions_ >= cfg_.max_regions) {

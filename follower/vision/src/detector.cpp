@@ -399,7 +399,8 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   // Roundness: the RHT on the sub-pixel edge points, their second moments made isotropic
   // first (a ball drawn out by motion blur is an ellipse; a square stays a square).
   EdgePoint* pts = points_.data();
-  if (second_chance(g)) std::copy(pts, pts + n, raw_points_.data());  // partial_circle's
+  // The points before normalisation, for the partial test and the outer-arc fit only.
+  if (second_chance(g) || arc_centre(g)) std::copy(pts, pts + n, raw_points_.data());
   float mx, my;
   const float axis_ratio = normalize_moments(pts, n, &mx, &my);
   // The bbox aspect test again on the edge points' moments: a grown region's bbox takes
@@ -412,14 +413,24 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   const uint32_t seed = region_seed(g.x0, g.y0, g.x1, g.y1, g.cells);
   RhtResult rht = rht_circle_test(pts, n, mx, my, g.radius_px, seed, cfg_.rht);
   g.partial = false;
-  if (!rht.round) rht = partial_circle(g, n, seed);
+  // A ragged contour may be a ball cut by a rotor guard (its centre is then the circle's);
+  // otherwise it is round only by the loose thresholds: a dim, noisy or blurred ball, or
+  // a square or some clutter, which only the pattern tests of the triple tell apart.
+  g.ragged = false;
+  if (!rht.round || rht.inlier_fraction < float(cfg_.whole_inlier_fraction) ||
+      rht.vote_fraction < float(cfg_.whole_vote_fraction)) {
+    const RhtResult p = partial_circle(g, n, seed);
+    g.ragged = rht.round && !p.round;
+    if (!g.ragged) rht = p;
+  }
   g.roundness = rht.inlier_fraction;
   g.votes = rht.vote_fraction;
   if (!rht.round) {
     ++c.rejected_roundness;
     return;
   }
-  ++c.round_regions;
+  if (!g.partial && arc_centre(g)) outer_arc_centre(g, n, g.long_chord_px);
+  ++(g.ragged ? c.ragged_regions : c.round_regions);
   if (n_regions_ >= cfg_.max_regions) {
     ++c.region_overflow;
     return;
@@ -445,12 +456,17 @@ RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed) {
   if (!p.round || !outliers_inside(pts, n, p)) return none;
   // Round without the normalisation after all (a shaded side can bend the normalised
   // contour): a whole ball, measured by its chords. Otherwise a cut one.
-  if (p.inlier_fraction >= float(cfg_.rht.min_inlier_fraction)) return p;
+  if (p.inlier_fraction >= float(cfg_.whole_inlier_fraction)) return p;
   g.partial = true;
   g.cx_px = p.cx;
   g.cy_px = p.cy;
   g.radius_px = p.r;
   return p;
+}
+
+// Whether a small ball's centre is refitted to its outer arc (outer_arc_centre).
+bool Detector::arc_centre(const Region& g) const {
+  return cfg_.outer_arc_centre && g.long_chord_px <= float(cfg_.arc_max_radius_px);
 }
 
 // Whether a region that fails the main circle test gets the partial one.
@@ -555,14 +571,14 @@ bool Detector::consistent(int i, int j, int k) const {
   if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
   if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
   const float rmean = (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
-  if (cfg_.max_spread_radii > 0) {
-    const float lim = float(cfg_.max_spread_radii) * rmean;
-    for (int a = 0; a < 3; ++a) {
-      const Region* p = t[a];
-      const Region* q = t[(a + 1) % 3];
-      const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
-      if (dx * dx + dy * dy > lim * lim) return false;
-    }
+  const float lim = float(cfg_.max_spread_radii) * rmean;
+  for (int a = 0; a < 3; ++a) {
+    const Region* p = t[a];
+    const Region* q = t[(a + 1) % 3];
+    const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
+    const float gap = float(cfg_.min_pair_gap) * (p->radius_px + q->radius_px);
+    if (cfg_.max_spread_radii > 0 && dx * dx + dy * dy > lim * lim) return false;
+    if (dx * dx + dy * dy < gap * gap) return false;
   }
   return plausible_triangle(t, rmean);
 }
@@ -605,19 +621,34 @@ bool Detector::plausible_triangle(const Region* const t[3], float rmean) const {
   const float along = (vx * ux + vy * uy) / len, off = std::fabs(vy * ux - vx * uy) / len;
   if (cfg_.max_middle_offset > 0 && off > float(cfg_.max_middle_offset)) return false;
   const float lo = float(cfg_.middle_span_min);
-  return along >= lo && along <= 1.0f - lo;
+  if (along < lo || along > 1.0f - lo) return false;
+  return plausible_scale(a, b, m, rmean);
 }
 
-// The largest consistent triple (by total area) among the `top` largest; false if none.
+// The ball radius the triangle's image implies against the measured one (pattern_scale.hpp).
+bool Detector::plausible_scale(const Region* a, const Region* b, const Region* m,
+                               float rmean) const {
+  if (cfg_.max_scale_ratio <= 0) return true;
+  const float s = implied_ball_radius_px({a->cx_px, a->cy_px}, {b->cx_px, b->cy_px},
+                                         {m->cx_px, m->cy_px}, cfg_.pattern);
+  const float k = float(cfg_.max_scale_ratio);
+  return rmean <= k * s && s <= k * rmean;
+}
+
+// The best consistent triple among the `top` largest; false if none.
 bool Detector::pick_triple(int top, int pick[3]) const {
   bool found = false;
-  int32_t best = -1;
+  int64_t best = -1;
   for (int i = 0; i < top; ++i) {
     for (int j = i + 1; j < top; ++j) {
       for (int k = j + 1; k < top; ++k) {
-        const int32_t area = ranked(i).solid + ranked(j).solid + ranked(k).solid;
-        if (area <= best || !consistent(i, j, k)) continue;
-        best = area;
+        // Fewest ragged members first (they fill in for a ball only where no clean
+        // region does), then the largest area.
+        const int clean = 3 - int(ranked(i).ragged) - int(ranked(j).ragged) - int(ranked(k).ragged);
+        const int64_t score =
+            (int64_t(clean) << 32) + (ranked(i).solid + ranked(j).solid + ranked(k).solid);
+        if (score <= best || !consistent(i, j, k)) continue;
+        best = score;
         pick[0] = i;
         pick[1] = j;
         pick[2] = k;
@@ -656,8 +687,10 @@ int32_t Detector::report_markers(const int pick[3], int count) {
 // Another round region, nearly as large as the smallest picked one, that could stand in
 // for one of the three.
 bool Detector::is_ambiguous(int top, const int pick[3], int32_t smallest) const {
+  const bool ragged = ranked(pick[0]).ragged || ranked(pick[1]).ragged || ranked(pick[2]).ragged;
   for (int i = 0; i < top; ++i) {
     if (i == pick[0] || i == pick[1] || i == pick[2]) continue;
+    if (ranked(i).ragged && !ragged) continue;  // no doubt on three clean balls from a ragged one
     if (double(ranked(i).solid) < cfg_.ambiguity_area_ratio * double(smallest)) continue;
     if (consistent(i, pick[1], pick[2]) || consistent(pick[0], i, pick[2]) ||
         consistent(pick[0], pick[1], i)) {
@@ -678,6 +711,7 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
   line_edges_of(g, win, &max_row, &max_col);
   const int n = chord_centre(g, win, max_row, max_col);
   if (n < 0) return false;
+  g.long_chord_px = std::max(max_row, max_col);  // cells = the diameter / 2 px
   if (cfg_.subpixel == SubpixelMethod::Centroid) centroid_centre(g, win);
   *n_points = n;
   return true;
@@ -688,8 +722,8 @@ bool Detector::measure(const Cells& cells, const uint8_t* lut, Region& g, int* n
 // mean colour (1); linear in the ball's coverage of a cell, as colours mix linearly at an
 // edge. False if there is no background or no colour contrast to measure with.
 template <class Cells>
-bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, const Window& win) {
-  double bg[3] = {0, 0, 0};
+bool Detector::project(const Cells& cells, const uint8_t* lut, Region& g, const Window& win) {
+  int64_t bg[3] = {0, 0, 0}, bg2[6] = {0, 0, 0, 0, 0, 0};  // sums; products rr rg rb gg gb bb
   int n_bg = 0;
   auto add_bg = [&](int x, int y) {
     const uint8_t* c = cells.cell(x, y);
@@ -699,6 +733,12 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, 
     bg[0] += col[0];
     bg[1] += col[1];
     bg[2] += col[2];
+    bg2[0] += col[0] * col[0];
+    bg2[1] += col[0] * col[1];
+    bg2[2] += col[0] * col[2];
+    bg2[3] += col[1] * col[1];
+    bg2[4] += col[1] * col[2];
+    bg2[5] += col[2] * col[2];
     ++n_bg;
   };
   for (int x = win.x0; x <= win.x1; ++x) {
@@ -712,12 +752,14 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, 
   if (n_bg == 0) return false;
   float mg[3], d[3];
   for (int k = 0; k < 3; ++k) {
-    mg[k] = float(bg[k] / n_bg);
+    mg[k] = float(double(bg[k]) / n_bg);
     d[k] = float(g.sum[k]) / float(g.cells) - mg[k];
   }
   const float dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   const float min_dd = std::max(16.0f, float(cfg_.min_contrast * cfg_.min_contrast));
   if (dd < min_dd) return false;
+  g.ring_spread = ring_spread(bg, bg2, n_bg, d, dd);
+  if (float(cfg_.min_contrast_to_noise) * g.ring_spread > 1.0f) return false;
   const float k0 = d[0] / dd, k1 = d[1] / dd, k2 = d[2] / dd;
   const float off = k0 * mg[0] + k1 * mg[1] + k2 * mg[2];
   float* s = scratch_.data();
@@ -731,6 +773,19 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, const Region& g, 
     }
   }
   return true;
+}
+
+// The standard deviation of the background ring's colours along d (the background to
+// region colour), in units of |d|: the region's contrast against the sensor noise and
+// texture around it. A noise speck in a large dim object stands 1-3 of them out.
+float Detector::ring_spread(const int64_t sum[3], const int64_t sum2[6], int n, const float d[3],
+                            float dd) {
+  const double m[3] = {double(sum[0]) / n, double(sum[1]) / n, double(sum[2]) / n};
+  auto cov = [&](int k, int i, int j) { return double(sum2[k]) / n - m[i] * m[j]; };
+  const double var =
+      d[0] * d[0] * cov(0, 0, 0) + d[1] * d[1] * cov(3, 1, 1) + d[2] * d[2] * cov(5, 2, 2) +
+      2.0 * (d[0] * d[1] * cov(1, 0, 1) + d[0] * d[2] * cov(2, 0, 2) + d[1] * d[2] * cov(4, 1, 2));
+  return float(std::sqrt(std::max(0.0, var)) / double(dd));
 }
 
 // Edges of every row (lo_/hi_[0..h)) and column (lo_/hi_[h..h+w)) of the region in
@@ -807,6 +862,55 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
   g.cy_px = float(sm_y / sw_y);
   g.radius_px = 0.5f * (max_row + max_col);  // chord lengths in cells = diameters / 2 px
   return n;
+}
+
+// The centre of the circle of radius r_px (the longest chord: a lit cap's, or a cut
+// ball's, crosses the whole ball) through the contour's outer arc (raw edge points), by
+// reweighted Gauss-Newton from the chords' centre. Points inside the circle count less
+// and less (their biweight's width shrinks from 0.4 r to the edge noise in three steps): on a
+// shaded ball the region ends at the terminator, before the ball does, and the chord midpoints move
+// towards the light with it. Kept as it is when the arc does not fix the centre.
+void Detector::outer_arc_centre(Region& g, int n, float r_px) {
+  const EdgePoint* pts = raw_points_.data();
+  const float r = r_px;
+  const float band = std::max(1.0f, 0.08f * r);
+  float cx = g.cx_px, cy = g.cy_px;
+  int inside = 0;  // no point well inside the circle: nothing to correct
+  const float in2 = (r - band) * (r - band);
+  for (int i = 0; i < n; ++i) {
+    const float dx = pts[i].x - cx, dy = pts[i].y - cy;
+    inside += dx * dx + dy * dy < in2 ? 1 : 0;
+  }
+  if (inside == 0) return;
+  for (const float w : {0.4f * r, 0.15f * r, band}) {
+    float a = 0, b = 0, c = 0, ex = 0, ey = 0, sw = 0;  // normal matrix [a b; b c], right side
+    const float inv_w2 = 1.0f / (w * w);
+    for (int i = 0; i < n; ++i) {
+      const float dx = pts[i].x - cx, dy = pts[i].y - cy;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 <= 0.0f) continue;
+      const float inv_d = 1.0f / std::sqrt(d2), d = d2 * inv_d;
+      const float e = std::min(d - r, 2.0f * band);
+      const float t = std::max(0.0f, 1.0f - e * e * inv_w2);  // biweight inside, 1 outside
+      const float k = e < 0.0f ? t * t : 1.0f;
+      const float ux = dx * inv_d, uy = dy * inv_d;
+      a += k * ux * ux;
+      b += k * ux * uy;
+      c += k * uy * uy;
+      ex += k * e * ux;
+      ey += k * e * uy;
+      sw += k;
+    }
+    const float det = a * c - b * b;
+    if (det <= 0.05f * sw * sw) return;  // the arc is too short to fix both coordinates
+    cx += (c * ex - b * ey) / det;
+    cy += (a * ey - b * ex) / det;
+  }
+  // A small shift is the fit's noise on a ball the chords measured well already.
+  const float shift = std::hypot(cx - g.cx_px, cy - g.cy_px);
+  if (shift > 0.5f * r || shift < float(cfg_.arc_min_shift_px)) return;
+  g.cx_px = cx;
+  g.cy_px = cy;
 }
 
 // SubpixelMethod::Centroid: the centroid of scratch_'s weights clamped to [0, 1].

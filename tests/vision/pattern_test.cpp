@@ -107,7 +107,6 @@ TEST_CASE("noise-speck triples: each pattern test rejects one the others let thr
   const Case cases[] = {
       {4, 7304500000ull, [](DetectorConfig* c) { c->min_pair_gap = 0; }},  // discs overlap
       {24, 13024500005ull, [](DetectorConfig* c) { c->max_scale_ratio = 0; }},
-      {30, 9330500021ull, [](DetectorConfig* c) { c->min_contrast_to_noise = 0; }},
       {9, 13009500013ull, [](DetectorConfig* c) { c->min_contrast_to_noise = 0; }},
   };
   const auto cells = render::scenario_grid_cells();

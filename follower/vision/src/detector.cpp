@@ -643,10 +643,15 @@ bool Detector::pick_triple(int top, int pick[3]) const {
     for (int j = i + 1; j < top; ++j) {
       for (int k = j + 1; k < top; ++k) {
         // Fewest ragged members first (they fill in for a ball only where no clean
-        // region does), then the largest area.
+        // region does), then the closest radii (one ball size at nearly one depth: a
+        // round clutter disc beside two near balls is larger), then the largest area.
         const int clean = 3 - int(ranked(i).ragged) - int(ranked(j).ragged) - int(ranked(k).ragged);
-        const int64_t score =
-            (int64_t(clean) << 32) + (ranked(i).solid + ranked(j).solid + ranked(k).solid);
+        const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
+        const float rmax = std::max({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+        const float rmin = std::min({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+        const int64_t spread = int64_t(1000.0f * rmax / std::max(rmin, 0.5f));
+        const int64_t score = (int64_t(clean) << 32) - spread * 65536 +
+                              (ranked(i).solid + ranked(j).solid + ranked(k).solid);
         if (score <= best || !consistent(i, j, k)) continue;
         best = score;
         pick[0] = i;

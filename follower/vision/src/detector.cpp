@@ -562,11 +562,17 @@ const Detector::Region& Detector::ranked(int i) const {
   return regions_[size_t(order_[size_t(i)])];
 }
 
+// The smallest and largest radius of a triple.
+void Detector::radius_range(const Region* const t[3], float* rmin, float* rmax) {
+  *rmax = std::max({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+  *rmin = std::min({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+}
+
 // Whether ranked regions i, j, k can be the one rigid pattern (size ratio and spread).
 bool Detector::consistent(int i, int j, int k) const {
   const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
-  const float rmax = std::max({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
-  const float rmin = std::min({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+  float rmin, rmax;
+  radius_range(t, &rmin, &rmax);
   if (cfg_.max_radius_ratio > 0 && rmax > float(cfg_.max_radius_ratio) * rmin) return false;
   if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
   if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
@@ -645,13 +651,13 @@ bool Detector::pick_triple(int top, int pick[3]) const {
         // Fewest ragged members first (they fill in for a ball only where no clean
         // region does), then the closest radii (one ball size at nearly one depth: a
         // round clutter disc beside two near balls is larger), then the largest area.
-        const int clean = 3 - int(ranked(i).ragged) - int(ranked(j).ragged) - int(ranked(k).ragged);
         const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
-        const float rmax = std::max({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
-        const float rmin = std::min({t[0]->radius_px, t[1]->radius_px, t[2]->radius_px});
+        const int clean = 3 - int(t[0]->ragged) - int(t[1]->ragged) - int(t[2]->ragged);
+        float rmin, rmax;
+        radius_range(t, &rmin, &rmax);
         const int64_t spread = int64_t(1000.0f * rmax / std::max(rmin, 0.5f));
-        const int64_t score = (int64_t(clean) << 32) - spread * 65536 +
-                              (ranked(i).solid + ranked(j).solid + ranked(k).solid);
+        const int64_t score =
+            (int64_t(clean) << 32) - spread * 65536 + (t[0]->solid + t[1]->solid + t[2]->solid);
         if (score <= best || !consistent(i, j, k)) continue;
         best = score;
         pick[0] = i;

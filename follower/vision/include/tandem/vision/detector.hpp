@@ -192,6 +192,7 @@ class Detector {
   RhtResult partial_circle(Region& r, int n_points, uint32_t seed);
   bool second_chance(const Region& r) const;
   bool arc_centre(const Region& r) const;
+  static void radius_range(const Region* const t[3], float* rmin, float* rmax);
   bool outliers_inside(const EdgePoint* pts, int n, const RhtResult& circle) const;
   template <class Cells>
   bool measure(const Cells& cells, const uint8_t* lut, Region& r, int* n_points);

@@ -33,11 +33,11 @@ tandem_add_bench(bench_vision)
 
 # bench_vision_grid (make bench): the built-in colour model across the scenario grid.
 add_executable(bench_vision_grid bench_vision_grid.cpp)
-target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render nlohmann_json::nlohmann_json)
+target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render tandem_follower_pipeline nlohmann_json::nlohmann_json)
 tandem_add_bench(bench_vision_grid)
 
 # A fixed-seed sample of the scenario grid (bench_vision_grid: more frames per cell).
-add_executable(vision_grid_tests grid_test.cpp)
-target_link_libraries(vision_grid_tests PRIVATE tandem_vision tandem_render Catch2::Catch2WithMain)
+add_executable(vision_grid_tests grid_test.cpp pose_judge_test.cpp)
+target_link_libraries(vision_grid_tests PRIVATE tandem_vision tandem_render tandem_follower_pipeline Catch2::Catch2WithMain)
 tandem_hosted(vision_grid_tests)
 tandem_catch_tests(vision_grid_tests "host:vision:")

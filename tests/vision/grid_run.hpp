@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "pose_judge.hpp"
 #include "scoring.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenario_grid.hpp"
@@ -24,7 +25,31 @@ struct CellResult {
   int frames = 0, detected = 0, ambiguous = 0;   // pattern shown
   int fp_frames = 0, false_positive = 0;         // pattern hidden
   std::vector<uint64_t> missed_seeds, fp_seeds;  // for a look (tandem render --grid-cell)
+  // With a PoseJudge: pattern frames detected that also give an ok pose, and pattern-free
+  // frames that give one (mount's up / IMU gravity): what the follower acts on.
+  int pose_ok_mount = 0, pose_ok_gravity = 0, pose_fp_mount = 0, pose_fp_gravity = 0;
 };
+
+// One frame's counts into `out`.
+inline void tally(const vision::Detection& d, const render::GroundTruth& t,
+                  const render::Scene& scene, uint64_t seed, PoseJudge* judge, CellResult* out) {
+  const FrameScore sc = score(d, t, 0.5);
+  const PoseVerdict v = judge && sc.claimed ? judge->judge(d, scene) : PoseVerdict{};
+  if (t.pattern_present) {
+    ++out->frames;
+    out->detected += sc.detected ? 1 : 0;
+    out->ambiguous += sc.detected && d.status == vision::DetectionStatus::Ambiguous ? 1 : 0;
+    out->pose_ok_mount += sc.detected && v.ok_mount_up ? 1 : 0;
+    out->pose_ok_gravity += sc.detected && v.ok_gravity ? 1 : 0;
+    if (!sc.detected) out->missed_seeds.push_back(seed);
+  } else {
+    ++out->fp_frames;
+    out->false_positive += sc.claimed ? 1 : 0;
+    out->pose_fp_mount += v.ok_mount_up ? 1 : 0;
+    out->pose_fp_gravity += v.ok_gravity ? 1 : 0;
+    if (sc.claimed) out->fp_seeds.push_back(seed);
+  }
+}
 
 // Seeds: frame i of cell c is seed_base + 1 000 000 c + i with the pattern, + 500 000
 // without.
@@ -53,7 +78,8 @@ inline uint64_t grid_seed(uint64_t seed_base, int cell, int i, bool pattern) {
 // `tandem detect --report` or a look.
 inline CellResult run_grid_cell(const render::GridCell& cell, int cell_index, int frames,
                                 int fp_frames, uint64_t seed_base, vision::Detector* det,
-                                render::Renderer* r, const std::string& save_dir = "") {
+                                render::Renderer* r, const std::string& save_dir = "",
+                                PoseJudge* judge = nullptr) {
   CellResult out;
   std::vector<uint8_t> frame(size_t(det->width()) * size_t(det->height()));
   for (int pass = 0; pass < 2; ++pass) {
@@ -65,23 +91,8 @@ inline CellResult run_grid_cell(const render::GridCell& cell, int cell_index, in
       const render::GroundTruth t = r->render(s, frame.data(), frame.size());
       const vision::Detection& d =
           det->detect({frame.data(), det->width(), det->height(), det->width(), s.sensor.format});
-      const FrameScore sc = score(d, t, 0.5);
       if (!save_dir.empty()) save_frame(save_dir, seed, frame, t);
-      if (pattern) {
-        ++out.frames;
-        if (sc.detected) {
-          ++out.detected;
-          out.ambiguous += d.status == vision::DetectionStatus::Ambiguous ? 1 : 0;
-        } else {
-          out.missed_seeds.push_back(seed);
-        }
-      } else {
-        ++out.fp_frames;
-        if (sc.claimed) {
-          ++out.false_positive;
-          out.fp_seeds.push_back(seed);
-        }
-      }
+      tally(d, t, s, seed, judge, &out);
     }
   }
   return out;
@@ -109,6 +120,18 @@ inline render::GroundTruth truth_from_json(const nlohmann::json& j) {
   return t;
 }
 
+// The rebuilt scene puts the pattern where the saved truth says (to 1 um): the frame was
+// rendered from this scene.
+inline bool same_pose(const render::Scene& s, const nlohmann::json& j) {
+  const Eigen::Vector3d t =
+      (s.world_from_camera.inverse() * s.world_from_leader * s.pattern.leader_from_pattern)
+          .translation();
+  if (!j.contains("pose") || !j["pose"].contains("camera_from_pattern")) return false;
+  const auto& saved = j["pose"]["camera_from_pattern"].value("translation_m", nlohmann::json{});
+  if (saved.size() != 3) return false;
+  return (t - Eigen::Vector3d(saved[0], saved[1], saved[2])).norm() < 1e-6;
+}
+
 // The 8-bit raw body of a P5 PGM save_frame() wrote (header: magic, one comment, size,
 // maxval); empty if it is not one.
 inline std::vector<uint8_t> read_saved_pgm(const std::string& path, size_t size) {
@@ -125,8 +148,10 @@ inline std::vector<uint8_t> read_saved_pgm(const std::string& path, size_t size)
 
 // The frames of one cell saved with save_frame() (DIR/SEED.pgm + SEED.json), scored as
 // run_grid_cell() scores them: the detector's changes tried on the same frames without
-// rendering them again. Unreadable frames are counted in *bad.
-inline CellResult score_saved_cell(const std::string& dir, vision::Detector* det, int* bad) {
+// rendering them again. Unreadable frames are counted in *bad. The scene (for the pose
+// judge's gravity) is rebuilt from the cell and the seed, without rendering.
+inline CellResult score_saved_cell(const std::string& dir, const render::GridCell& cell,
+                                   vision::Detector* det, int* bad, PoseJudge* judge = nullptr) {
   CellResult out;
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -145,17 +170,17 @@ inline CellResult score_saved_cell(const std::string& dir, vision::Detector* det
     const uint64_t seed = std::stoull(f.stem().string());
     const vision::Detection& d =
         det->detect({frame.data(), det->width(), det->height(), det->width(), t.format});
-    const FrameScore sc = score(d, t, 0.5);
-    if (t.pattern_present) {
-      ++out.frames;
-      out.detected += sc.detected ? 1 : 0;
-      out.ambiguous += sc.detected && d.status == vision::DetectionStatus::Ambiguous ? 1 : 0;
-      if (!sc.detected) out.missed_seeds.push_back(seed);
-    } else {
-      ++out.fp_frames;
-      out.false_positive += sc.claimed ? 1 : 0;
-      if (sc.claimed) out.fp_seeds.push_back(seed);
+    render::Scene scene;
+    if (judge) {
+      scene = render::grid_scene(render::draw_grid_conditions(cell, seed), seed, t.pattern_present);
+      if (!same_pose(scene, j)) {
+        std::fprintf(stderr, "%s: not the scene its seed gives (another renderer's frame?)\n",
+                     f.string().c_str());
+        ++*bad;
+        continue;
+      }
     }
+    tally(d, t, scene, seed, judge, &out);
   }
   return out;
 }

@@ -1,0 +1,50 @@
+// What the follower would act on in a scenario-grid frame: the detector's three markers
+// through the follower's own pose step (FramePipeline::solve: P3P, then the plausibility
+// test of docs/pose.md: in range, pattern upright, seen from behind). A detector false
+// positive only matters to the follower when it comes out as an ok pose, so the grid
+// reports both. Two variants of "up", as the follower can run: the camera mount's up
+// (follower.yaml's default, use_imu_gravity: false) and gravity from the follower's IMU
+// (here the scene's exact gravity: a perfect IMU).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "tandem/follower/frame_pipeline.hpp"
+#include "tandem/render/scene.hpp"
+#include "tandem/vision/detection.hpp"
+
+namespace tandem::vision_scoring {
+
+struct PoseVerdict {
+  bool ok_mount_up = false;  // an ok pose with the mount's up (the shipped default)
+  bool ok_gravity = false;   // an ok pose with the IMU's gravity
+};
+
+class PoseJudge {
+ public:
+  PoseJudge() : pipeline_(config()) {}
+
+  // Independent frames: no tracking or pose history carries over.
+  PoseVerdict judge(const vision::Detection& d, const render::Scene& scene) {
+    PoseVerdict v;
+    pipeline_.reset();
+    v.ok_mount_up = pipeline_.solve(d, 0).status == follower::FrameStatus::Ok;
+    pipeline_.reset();
+    // Scene frames: world NED (z down), so gravity is world +z, seen in the camera.
+    const Eigen::Vector3d down_cam =
+        scene.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
+    v.ok_gravity = pipeline_.solve(d, 0, down_cam).status == follower::FrameStatus::Ok;
+    return v;
+  }
+
+ private:
+  static follower::PipelineConfig config() {
+    follower::PipelineConfig c;
+    c.track = false;
+    c.use_history = false;
+    return c;
+  }
+  follower::FramePipeline pipeline_;
+};
+
+}  // namespace tandem::vision_scoring

@@ -60,8 +60,9 @@ int main(int argc, char** argv) {
   } else {
     std::printf("scenario grid: the frames saved in %s\n", load.c_str());
   }
-  std::printf("%-22s %9s %8s %5s %9s %7s %8s %11s\n", "cell", "detected", "rate", "amb",
-              "false pos", "rate", "pose ok m/g", "pose fp m/g");
+  // Pose columns: ok poses with the mount's up (m) and with IMU gravity (g).
+  std::printf("%-22s %9s %8s %5s %9s %7s %5s %5s %5s %5s\n", "cell", "detected", "rate", "amb",
+              "false pos", "rate", "ok m", "ok g", "fp m", "fp g");
   const auto t0 = std::chrono::steady_clock::now();
   double worst_rate = 2, worst_fp = -1;
   std::string worst_cell, worst_fp_cell;
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench_vision_grid: %d unreadable frames in %s\n", bad, saved.c_str());
     const double rate = res.frames ? double(res.detected) / res.frames : 0;
     const double fp = res.fp_frames ? double(res.false_positive) / res.fp_frames : 0;
-    std::printf("%-22s %4d/%-4d %7.2f%% %5d %4d/%-4d %6.2f%% %5d/%-5d %5d/%-5d%s\n",
+    std::printf("%-22s %4d/%-4d %7.2f%% %5d %4d/%-4d %6.2f%% %5d %5d %5d %5d%s\n",
                 cells[c].name.c_str(), res.detected, res.frames, 100 * rate, res.ambiguous,
                 res.false_positive, res.fp_frames, 100 * fp, res.pose_ok_mount, res.pose_ok_gravity,
                 res.pose_fp_mount, res.pose_fp_gravity,

@@ -2,7 +2,7 @@
 // tracking, and an OpenCV reference pipeline on the same frames) and its instruction
 // count under callgrind.
 //
-//   bench_vision [--frames N] [--timing-frames M] [--no-callgrind]
+//   bench_vision [--frames N] [--timing-frames M] [--no-callgrind] [--print-markers]
 //   bench_vision --callgrind-child MODE FILE   (run by the bench itself under valgrind)
 //
 // Frames are rendered by tandem_render with fixed seeds; every figure is measured in this
@@ -67,6 +67,21 @@ void fetch_lines(const std::vector<uint8_t>& f, int every, int rows) {
       sum += p[b];
   }
   fetch_sink = fetch_sink + sum;
+}
+
+// --print-markers: every detection of parts 1-3 in full precision, one line each, so two
+// builds' outputs can be compared byte for byte (a speed change must not move a result).
+bool print_markers = false;
+void print_detection(const char* part, size_t i, const vision::Detection& d) {
+  if (!print_markers) return;
+  std::printf("%s %zu %s %d %d %.9g %.9g", part, i, vision::to_string(d.status), d.count,
+              int(d.rebalanced), double(d.gain_r), double(d.gain_b));
+  for (int k = 0; k < d.count; ++k) {
+    const vision::Marker& m = d.markers[size_t(k)];
+    std::printf(" | %.9g %.9g %.9g %.9g %.9g %d", double(m.x_px), double(m.y_px),
+                double(m.radius_px), double(m.roundness), double(m.votes), m.area_px);
+  }
+  std::printf("\n");
 }
 
 // The grey-world estimate alone (vision::grey_world_gains over the whole frame).
@@ -171,9 +186,12 @@ int main(int argc, char** argv) {
       n_timing = std::max(10, std::atoi(argv[++i]));
     } else if (a == "--no-callgrind") {
       callgrind = false;
+    } else if (a == "--print-markers") {
+      print_markers = true;
     } else {
       std::fprintf(stderr,
-                   "usage: bench_vision [--frames N] [--timing-frames M] [--no-callgrind]\n");
+                   "usage: bench_vision [--frames N] [--timing-frames M] [--no-callgrind] "
+                   "[--print-markers]\n");
       return 2;
     }
   }
@@ -214,6 +232,7 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     const vision::Detection& d = full.detect(bayer_view(frame));
     t_full_acc.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    print_detection("accuracy", size_t(i), d);
     const auto sc = vision_scoring::score(d, t);
     for (Bin* bn : {&bins[b], &all}) {
       ++bn->frames;
@@ -264,6 +283,7 @@ int main(int argc, char** argv) {
     const render::Scene s = render::hover_scene(2000000 + uint64_t(i), o);
     const render::GroundTruth t = renderer.render(s, frame.data(), frame.size());
     const vision::Detection& d = full.detect(bayer_view(frame));
+    print_detection("pattern-free", size_t(i), d);
     claimed += vision_scoring::score(d, t).claimed;
     any_region += d.count > 0;
   }
@@ -322,6 +342,7 @@ int main(int argc, char** argv) {
         [&](const Frame& f, bool count) {
           const vision::Detection& d = full.detect(bayer_view(f));
           if (!count) return;
+          print_detection("timing-full", c_full.size(), d);
           our_found += d.status == vision::DetectionStatus::Ok;
           n_rebalanced += d.rebalanced;
         },
@@ -337,6 +358,7 @@ int main(int argc, char** argv) {
         [&](const Frame& f, bool count) {
           const vision::Detection& tr = trk.track(bayer_view(f), start);
           if (!count) return;
+          print_detection("timing-track", c_track.size(), tr);
           n_tracked += tr.tracked;
           prev = tr;
           start = prev;

@@ -215,21 +215,34 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   // probe rows' cells now, and while each probe row is scanned prefetch the next one's
   // (every pixel row of it: the fills and measurements read the rows between the probes too).
   if (cold) fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + 2 * step - 1), false);
+  if constexpr (Cells::kHasPre) update_probe_filter();
+  const detail::ProbeFilter pf = probe_filter_;
   for (int qy = qy0; qy <= qy1; qy += step) {
     const uint8_t* row = local.cell(0, qy);
     const uint16_t* mrow = marks + size_t(qy) * cw;
     if (cold && qy + step <= qy1) {
       fetch_rows(local, qx0, qx1, qy + step, std::min(qy1, qy + 2 * step - 1), true);
     }
-    for (int qx = qx0; qx <= qx1; qx += step) {
+    auto probe = [&](int qx) {
       const uint8_t* c = row + qx * Cells::kCellBytes;
       if constexpr (Cells::kHasPre) {
-        if (!pre_rb_[size_t(local.pre_key(c))]) continue;
+        if (!pre_rb_[size_t(local.pre_key(c))]) return;
       }
-      if (lut[local.key(c)] != ColorLut::kMarker) continue;  // kGrow bins seed nothing
-      if (mrow[qx] == fg) continue;                          // already in a region
+      if (lut[local.key(c)] != ColorLut::kMarker) return;  // kGrow bins seed nothing
+      if (mrow[qx] == fg) return;                          // already in a region
       fill(cells, lut, qx, qy);
+    };
+    int qx = qx0;
+    if constexpr (Cells::kHasPre) {
+      // 32 cells (16 probes) at a time through the vector pre-filter, in the same order.
+      for (; step == 2 && qx + 31 <= qx1; qx += 32) {
+        if (!local.any_candidate16(row + qx * Cells::kCellBytes, pf)) continue;
+        for (int k = qx; k < qx + 32; k += 2)
+          probe(k);
+      }
     }
+    for (; qx <= qx1; qx += step)
+      probe(qx);
     if (grey != nullptr) {  // the grey world's rows of this band, cached by now
       for (int r = qy; r < std::min(qy + step, qy1 + 1); ++r) {
         if (grey->samples_row(r)) grey->add_row(r);
@@ -239,6 +252,13 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   }
   result_.counters.probes += probes;
   result_.counters.cells_classified += probes;
+}
+
+// The vector pre-filter for the frame's gains (cells.hpp), rebuilt when they change.
+void Detector::update_probe_filter() {
+  if (probe_gains_.r == bins_.gains.r && probe_gains_.b == bins_.gains.b) return;
+  probe_filter_ = detail::probe_filter(pre_rb_.data(), bins_);
+  probe_gains_ = bins_.gains;
 }
 
 // Every 64-byte line of the pixel rows of cell rows qy0..qy1 between cells qx0 and qx1, in

@@ -24,6 +24,16 @@
 
 namespace tandem::vision {
 
+namespace detail {
+// The probe loop's first, cheap test on raw R and B, a superset of the exact (R, B) pre-test
+// at the frame's gains (cells.hpp probe_filter): R >= r_min and B * k <= 32 R, in 16-bit
+// lanes (k <= 128: no product overflows).
+struct ProbeFilter {
+  int16_t r_min = 0;
+  int16_t k = 0;  // 0..128 (0: every R >= r_min passes)
+};
+}  // namespace detail
+
 enum class SubpixelMethod : uint8_t {
   Chords,    // midpoints of rows/columns between local half-level edge crossings
   Centroid,  // centroid of the colour-projection weights clamped to [0, 1]
@@ -175,6 +185,7 @@ class Detector {
   template <class Cells>
   void scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, int qy0, int qy1, bool cold,
             GreyWorld* grey);
+  void update_probe_filter();
   template <class Cells>
   void fetch_rows(const Cells& cells, int qx0, int qx1, int qy0, int qy1, bool prefetch);
   // Growing one region.
@@ -219,10 +230,12 @@ class Detector {
   DetectorConfig cfg_;
   int width_, height_, cw_, ch_, step_;
   ColorLut lut_rgb_, lut_yuv_;
-  std::vector<uint8_t> pre_rb_;  // (R bin, B bin) -> some G bin is in the LUT
-  BalancedBins bins_{};          // this frame's white balance as bin tables
-  std::vector<uint16_t> marks_;  // per cell: frame tag << 2 | state
-  uint16_t tag_ = 0;             // this frame's tag << 2
+  std::vector<uint8_t> pre_rb_;                // (R bin, B bin) -> some G bin is in the LUT
+  BalancedBins bins_{};                        // this frame's white balance as bin tables
+  detail::ProbeFilter probe_filter_;           // the probe loop's vector pre-filter for bins_
+  WhiteBalanceGains probe_gains_{0.0f, 0.0f};  // the gains it was built for
+  std::vector<uint16_t> marks_;                // per cell: frame tag << 2 | state
+  uint16_t tag_ = 0;                           // this frame's tag << 2
   std::vector<uint32_t> stack_;
   // Per row / column of the region being grown: extreme cells, valid where *_seen_ ==
   // serial_. They give the outer contour (holes left out) in a canonical order.

@@ -19,3 +19,10 @@ add_test(NAME arm:follower-runtime:tests COMMAND follower_runtime_tests_armhf)
 if(TANDEM_ARMHF_FOLLOWER)
   add_subdirectory(iidc)
 endif()
+
+# The detector's vector probe filter (GCC vector extensions: NEON here, SSE2 on the host).
+add_executable(vision_probe_tests_armhf ${PROJECT_SOURCE_DIR}/tests/vision/probe_filter_test.cpp)
+target_link_libraries(vision_probe_tests_armhf PRIVATE tandem_vision tandem_catch_main_armhf)
+tandem_hosted(vision_probe_tests_armhf)
+tandem_arm_binary_check(vision_probe_tests_armhf)
+add_test(NAME arm:vision:probe-filter COMMAND vision_probe_tests_armhf)

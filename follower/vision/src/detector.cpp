@@ -34,6 +34,10 @@ using detail::YuyvCells;
 
 constexpr uint16_t kBg = 1, kFg = 2;
 constexpr uint16_t kMaxTag = 16383;  // tags 1..16383 in the top 14 bits of a mark
+// The scan prefetches this many probe rows ahead: with the vector pre-filter a probe row
+// takes ~0.2 us, less than a line's trip from memory (bench_vision: 2 and 3 rows ahead cost
+// 4-7 us less on a cold frame than 1).
+constexpr int kAhead = 3;
 
 uint32_t region_seed(int x0, int y0, int x1, int y1, int area) {
   uint32_t h = 2166136261u;
@@ -211,17 +215,18 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   const Cells local = cells;
   const uint16_t* marks = marks_.data();
   const size_t cw = size_t(cw_);
-  // `cold` (the frame is fresh from the camera's DMA, in no cache): load the first two
-  // probe rows' cells now, and while each probe row is scanned prefetch the next one's
-  // (every pixel row of it: the fills and measurements read the rows between the probes too).
-  if (cold) fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + 2 * step - 1), false);
+  // `cold` (the frame is fresh from the camera's DMA, in no cache): load the first kAhead
+  // probe rows' cells now, and while each probe row is scanned prefetch the one kAhead rows
+  // on (every pixel row of it: the fills and measurements read the rows between the probes too).
+  if (cold) fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + kAhead * step - 1), false);
   if constexpr (Cells::kHasPre) update_probe_filter();
   const detail::ProbeFilter pf = probe_filter_;
   for (int qy = qy0; qy <= qy1; qy += step) {
     const uint8_t* row = local.cell(0, qy);
     const uint16_t* mrow = marks + size_t(qy) * cw;
-    if (cold && qy + step <= qy1) {
-      fetch_rows(local, qx0, qx1, qy + step, std::min(qy1, qy + 2 * step - 1), true);
+    if (cold && qy + kAhead * step <= qy1) {
+      const int next = qy + kAhead * step;
+      fetch_rows(local, qx0, qx1, next, std::min(qy1, next + step - 1), true);
     }
     auto probe = [&](int qx) {
       const uint8_t* c = row + qx * Cells::kCellBytes;

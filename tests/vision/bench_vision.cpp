@@ -3,6 +3,7 @@
 // count under callgrind.
 //
 //   bench_vision [--frames N] [--timing-frames M] [--no-callgrind] [--print-markers]
+//                [--save-frames FILE]   (keep part 4's frames, for a callgrind run by hand)
 //   bench_vision --callgrind-child MODE FILE   (run by the bench itself under valgrind)
 //
 // Frames are rendered by tandem_render with fixed seeds; every figure is measured in this
@@ -177,6 +178,7 @@ int callgrind_child(const std::string& mode, const std::string& file) {
 int main(int argc, char** argv) {
   int n_frames = 10000, n_timing = 1000;
   bool callgrind = true;
+  std::string save_frames;  // part 4's frames are kept there (and written even without callgrind)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--callgrind-child" && i + 2 < argc) return callgrind_child(argv[i + 1], argv[i + 2]);
@@ -188,10 +190,12 @@ int main(int argc, char** argv) {
       callgrind = false;
     } else if (a == "--print-markers") {
       print_markers = true;
+    } else if (a == "--save-frames" && i + 1 < argc) {
+      save_frames = argv[++i];
     } else {
       std::fprintf(stderr,
                    "usage: bench_vision [--frames N] [--timing-frames M] [--no-callgrind] "
-                   "[--print-markers]\n");
+                   "[--print-markers] [--save-frames FILE]\n");
       return 2;
     }
   }
@@ -449,6 +453,11 @@ int main(int argc, char** argv) {
   // ---- 4. Instructions per frame under callgrind ----------------------------------------
   std::printf("\n4. Instructions per frame (callgrind, %zu frames of the 1.8 m sequence)\n",
               callgrind_frames.size() - 1);
+  if (!save_frames.empty()) {
+    test::write_frames(save_frames, callgrind_frames, callgrind_frames.size());
+    std::printf("   frames written to %s (--callgrind-child full|track %s)\n", save_frames.c_str(),
+                save_frames.c_str());
+  }
 #ifdef TANDEM_HAVE_CALLGRIND
   if (callgrind && test::have_valgrind()) {
     const std::string file =

@@ -10,6 +10,7 @@ add_library(tandem_vision STATIC
   src/rht.cpp
   src/white_balance.cpp
   src/pattern_scale.cpp
+  src/known_radius_circle.cpp
   src/detector.cpp
 )
 target_include_directories(tandem_vision PUBLIC include)

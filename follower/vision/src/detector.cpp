@@ -8,6 +8,7 @@
 
 #include "cells.hpp"
 #include "line_edges.hpp"
+#include "tandem/vision/known_radius_circle.hpp"
 
 namespace tandem::vision {
 
@@ -82,6 +83,7 @@ Detector::Detector(int width, int height, const ColorLut& lut, const DetectorCon
   points_.assign(size_t(4 * side), {0, 0});
   raw_points_.assign(size_t(4 * side), {0, 0});
   order_.assign(size_t(cfg_.max_regions + 1), 0);
+  arc_points_.assign(size_t(cfg_.max_regions + 1) * size_t(kArcPoints), {0, 0});
 }
 
 bool Detector::begin_frame(const ImageView& f) {
@@ -396,40 +398,9 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
     ++c.rejected_size;
     return;
   }
-  // Roundness: the RHT on the sub-pixel edge points, their second moments made isotropic
-  // first (a ball drawn out by motion blur is an ellipse; a square stays a square).
-  EdgePoint* pts = points_.data();
-  // The points before normalisation, for the partial test and the outer-arc fit only.
-  if (second_chance(g) || arc_centre(g)) std::copy(pts, pts + n, raw_points_.data());
-  float mx, my;
-  const float axis_ratio = normalize_moments(pts, n, &mx, &my);
-  // The bbox aspect test again on the edge points' moments: a grown region's bbox takes
-  // in the blurred rim, which makes a long ellipse look squarer than it is.
-  const float short_px = 2.0f * float(std::min(g.x1 - g.x0, g.y1 - g.y0) + 1);
-  if (axis_ratio > float(cfg_.max_aspect) * (1.0f + 1.0f / short_px)) {
-    ++c.rejected_aspect;
-    return;
-  }
-  const uint32_t seed = region_seed(g.x0, g.y0, g.x1, g.y1, g.cells);
-  RhtResult rht = rht_circle_test(pts, n, mx, my, g.radius_px, seed, cfg_.rht);
-  g.partial = false;
-  // A ragged contour may be a ball cut by a rotor guard (its centre is then the circle's);
-  // otherwise it is round only by the loose thresholds: a dim, noisy or blurred ball, or
-  // a square or some clutter, which only the pattern tests of the triple tell apart.
-  g.ragged = false;
-  if (!rht.round || rht.inlier_fraction < float(cfg_.whole_inlier_fraction) ||
-      rht.vote_fraction < float(cfg_.whole_vote_fraction)) {
-    const RhtResult p = partial_circle(g, n, seed);
-    g.ragged = rht.round && !p.round;
-    if (!g.ragged) rht = p;
-  }
-  g.roundness = rht.inlier_fraction;
-  g.votes = rht.vote_fraction;
-  if (!rht.round) {
-    ++c.rejected_roundness;
-    return;
-  }
-  if (!g.partial && arc_centre(g)) outer_arc_centre(g, n, g.long_chord_px);
+  if (!round_enough(g, n)) return;
+  if (!g.partial && arc_centre(g)) outer_arc_centre(g, raw_points_.data(), n, g.long_chord_px);
+  keep_arc(g, n);
   ++(g.ragged ? c.ragged_regions : c.round_regions);
   if (n_regions_ >= cfg_.max_regions) {
     ++c.region_overflow;
@@ -438,11 +409,64 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
   ++n_regions_;
 }
 
+// Roundness: the RHT on the sub-pixel edge points, their second moments made isotropic
+// first (a ball drawn out by motion blur is an ellipse; a square stays a square). Sets
+// g.partial, g.ragged, g.roundness, g.votes; false (counted) if the region is no ball.
+bool Detector::round_enough(Region& g, int n) {
+  auto& c = result_.counters;
+  EdgePoint* pts = points_.data();
+  // The points before normalisation, for the partial test and the outer-arc fit only.
+  std::copy(pts, pts + n, raw_points_.data());
+  float mx, my;
+  const float axis_ratio = normalize_moments(pts, n, &mx, &my);
+  // The bbox aspect test again on the edge points' moments: a grown region's bbox takes
+  // in the blurred rim, which makes a long ellipse look squarer than it is. A ball that a
+  // rotor guard cuts along a chord is long too: it may still pass as a partial one.
+  const float short_px = 2.0f * float(std::min(g.x1 - g.x0, g.y1 - g.y0) + 1);
+  const bool elongated = axis_ratio > float(cfg_.max_aspect) * (1.0f + 1.0f / short_px);
+  const uint32_t seed = region_seed(g.x0, g.y0, g.x1, g.y1, g.cells);
+  if (elongated && !cfg_.elongated_partial) {
+    ++c.rejected_aspect;
+    return false;
+  }
+  RhtResult rht;
+  if (!elongated) rht = rht_circle_test(pts, n, mx, my, g.radius_px, seed, cfg_.rht);
+  g.partial = g.cap = false;
+  // A ragged contour may be a ball cut by a rotor guard (its centre is then the circle's);
+  // otherwise it is round only by the loose thresholds: a dim, noisy or blurred ball, or
+  // a square or some clutter, which only the pattern tests of the triple tell apart.
+  g.ragged = false;
+  if (!rht.round || rht.inlier_fraction < float(cfg_.whole_inlier_fraction) ||
+      rht.vote_fraction < float(cfg_.whole_vote_fraction)) {
+    const RhtResult p = partial_circle(g, n, seed, elongated);
+    g.ragged = rht.round && !p.round;  // round by the loose thresholds only
+    if (!g.ragged) rht = p;
+    // Long edge points that fit a circle after all: a cut ball, or a long piece of clutter
+    // with a round end; only a triple can tell, where it ranks below the clean regions.
+    g.ragged |= elongated;
+  }
+  g.roundness = rht.inlier_fraction;
+  g.votes = rht.vote_fraction;
+  // No circle test passed, but a ball seen only in part (a lit cap, a crescent) may still
+  // be one: a cap, which only a triple can confirm, by the circle of the radius its two
+  // partners imply through its outer arc (confirm_cap). Its radius is the longest chord's.
+  if (!rht.round && cfg_.cap_min_fraction > 0 && second_chance(g)) {
+    g.cap = g.partial = g.ragged = true;
+    g.radius_px = g.long_chord_px;
+    return true;
+  }
+  if (!rht.round) {
+    ++(elongated ? c.rejected_aspect : c.rejected_roundness);
+    return false;
+  }
+  return true;
+}
+
 // Second chance, on the raw edge points (no moment normalisation: it bends the arc of a
 // ball partly hidden by a rotor guard, or of one whose shaded side is lost): a circle
 // through most of them. Below the main inlier fraction the region is a partial ball, its
 // centre and radius taken from the circle, as its chords are cut short.
-RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed) {
+RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed, bool elongated) {
   RhtResult none;
   if (!second_chance(g)) return none;
   const EdgePoint* pts = raw_points_.data();
@@ -455,13 +479,24 @@ RhtResult Detector::partial_circle(Region& g, int n, uint32_t seed) {
                                       seed ^ 0x9e3779b9u, cfg_.partial_rht);
   if (!p.round || !outliers_inside(pts, n, p)) return none;
   // Round without the normalisation after all (a shaded side can bend the normalised
-  // contour): a whole ball, measured by its chords. Otherwise a cut one.
-  if (p.inlier_fraction >= float(cfg_.whole_inlier_fraction)) return p;
+  // contour): a whole ball, measured by its chords. Otherwise, or if its edge points are
+  // too long for a whole ball, a cut one.
+  if (p.inlier_fraction >= float(cfg_.whole_inlier_fraction) && !elongated) return p;
   g.partial = true;
   g.cx_px = p.cx;
   g.cy_px = p.cy;
   g.radius_px = p.r;
   return p;
+}
+
+// The region's raw edge points, at most kArcPoints of them evenly spread over the contour,
+// kept with it for the triple's refit (refit_small_members, confirm_cap).
+void Detector::keep_arc(Region& g, int n) {
+  EdgePoint* out = arc_points_.data() + size_t(n_regions_) * size_t(kArcPoints);
+  const int k = std::min(n, kArcPoints);
+  for (int i = 0; i < k; ++i)
+    out[i] = raw_points_[size_t(int64_t(i) * n / k)];
+  g.n_arc = static_cast<int16_t>(k);
 }
 
 // Whether a small ball's centre is refitted to its outer arc (outer_arc_centre).
@@ -532,6 +567,7 @@ void Detector::finish() {
   int pick[3] = {0, 1, 2};
   const bool found = top < 3 || pick_triple(top, pick);  // fewer than three: nothing to choose
   const int count = std::min(n, 3);
+  if (found && count == 3 && top >= 3) refit_small_members(pick);
   const int32_t smallest = report_markers(pick, count);
   result_.count = count;
   result_.status = count < 3 ? DetectionStatus::TooFew : DetectionStatus::Ok;
@@ -541,6 +577,84 @@ void Detector::finish() {
     return;
   }
   if (is_ambiguous(top, pick, smallest)) result_.status = DetectionStatus::Ambiguous;
+}
+
+// A member of the chosen triple clearly smaller than its partners imply is a ball seen
+// only in part: a lit cap (the shaded side is darker than the colour model) or one cut by
+// a rotor guard. Its chords' centre moves towards the part seen; the circle of the
+// expected radius through its outer arc does not (docs/vision.md §1.7). The outer balls
+// are at one depth; the middle one is 10 cm nearer (f = 600 px, 40 mm balls: d = 12 m /
+// r px, so its radius is r / (1 - r / 120 px)).
+void Detector::refit_small_members(const int pick[3]) {
+  if (cfg_.member_refit_ratio <= 0) return;
+  Region* t[3] = {&regions_[size_t(order_[size_t(pick[0])])],
+                  &regions_[size_t(order_[size_t(pick[1])])],
+                  &regions_[size_t(order_[size_t(pick[2])])]};
+  const Region* ct[3] = {t[0], t[1], t[2]};
+  const int m = middle_member(ct);
+  float expect[3];
+  for (int i = 0; i < 3; ++i)
+    expect[i] = expected_radius(ct, i, m);
+  for (int i = 0; i < 3; ++i) {
+    Region& g = *t[i];
+    if (!g.cap && g.radius_px >= float(cfg_.member_refit_ratio) * expect[i]) continue;
+    const KnownRadiusFit f = arc_fit(g, expect[i]);
+    if (!f.found) continue;
+    g.cx_px = f.cx;
+    g.cy_px = f.cy;
+    if (g.cap) g.radius_px = expect[i];
+  }
+}
+
+// The radius member i of a triple should have, from its partners (m: the middle one). The
+// outer balls are at one depth; the middle one is 10 cm nearer (f = 600 px, 40 mm balls:
+// d = 12 m / r px, so its radius is r / (1 - r / 120 px)).
+float Detector::expected_radius(const Region* const t[3], int i, int m) {
+  if (i != m) return t[3 - i - m]->radius_px;  // the other outer ball
+  const float r = std::max(t[(m + 1) % 3]->radius_px, t[(m + 2) % 3]->radius_px);
+  return r / std::max(0.5f, 1.0f - r / 120.0f);
+}
+
+// The centre of the circle of radius r_px through region g's outer arc (its kept points).
+KnownRadiusFit Detector::arc_fit(const Region& g, float r_px) const {
+  const size_t slot = size_t(&g - regions_.data());
+  return known_radius_centre(arc_points_.data() + slot * size_t(kArcPoints), g.n_arc, r_px, g.cx_px,
+                             g.cy_px, 0.6f * r_px);
+}
+
+// A triple with a cap member (at most one partial member: consistent() checks first) holds
+// it only if the circle its partners imply fits its outer arc; *fixed is then the cap with
+// that circle's centre and radius, for the pattern tests. True if there is no cap.
+bool Detector::confirm_cap(const Region* t[3], Region* fixed) const {
+  int c = -1;
+  for (int i = 0; i < 3; ++i)
+    if (t[i]->cap) c = i;
+  if (c < 0) return true;
+  const int m = middle_member(t);
+  const float r = expected_radius(t, c, m);
+  const KnownRadiusFit f = arc_fit(*t[c], r);
+  const int n = t[c]->n_arc;
+  if (!f.found || float(f.inliers) < float(cfg_.cap_min_fraction) * float(n) ||
+      float(f.outside) > float(cfg_.partial_max_outside) * float(n)) {
+    return false;
+  }
+  *fixed = *t[c];
+  fixed->cx_px = f.cx;
+  fixed->cy_px = f.cy;
+  fixed->radius_px = r;
+  t[c] = fixed;
+  return true;
+}
+
+// Which of three members is the middle ball: the one not in the farthest-apart pair.
+int Detector::middle_member(const Region* const t[3]) {
+  float d2[3];
+  for (int a = 0; a < 3; ++a) {
+    const float dx = t[a]->cx_px - t[(a + 1) % 3]->cx_px, dy = t[a]->cy_px - t[(a + 1) % 3]->cy_px;
+    d2[a] = dx * dx + dy * dy;
+  }
+  const int o = int(std::max_element(d2, d2 + 3) - d2);  // outer pair: o, o + 1
+  return (o + 2) % 3;
 }
 
 // order_[0..top): the `top` largest round regions, largest first; ties broken by
@@ -571,10 +685,12 @@ void Detector::radius_range(const Region* const t[3], float* rmin, float* rmax) 
 // Whether ranked regions i, j, k can be the one rigid pattern (size ratio and spread).
 bool Detector::consistent(int i, int j, int k) const {
   const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
+  if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
+  Region fixed;
+  if (!confirm_cap(t, &fixed)) return false;
   float rmin, rmax;
   radius_range(t, &rmin, &rmax);
   if (cfg_.max_radius_ratio > 0 && rmax > float(cfg_.max_radius_ratio) * rmin) return false;
-  if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
   if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
   const float rmean = (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
   const float lim = float(cfg_.max_spread_radii) * rmean;
@@ -881,8 +997,7 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
 // and less (their biweight's width shrinks from 0.4 r to the edge noise in three steps): on a
 // shaded ball the region ends at the terminator, before the ball does, and the chord midpoints move
 // towards the light with it. Kept as it is when the arc does not fix the centre.
-void Detector::outer_arc_centre(Region& g, int n, float r_px) {
-  const EdgePoint* pts = raw_points_.data();
+void Detector::outer_arc_centre(Region& g, const EdgePoint* pts, int n, float r_px) {
   const float r = r_px;
   const float band = std::max(1.0f, 0.08f * r);
   float cx = g.cx_px, cy = g.cy_px;

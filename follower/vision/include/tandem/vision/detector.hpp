@@ -17,6 +17,7 @@
 
 #include "tandem/vision/color_lut.hpp"
 #include "tandem/vision/detection.hpp"
+#include "tandem/vision/known_radius_circle.hpp"
 #include "tandem/vision/pattern_scale.hpp"
 #include "tandem/vision/pixel_format.hpp"
 #include "tandem/vision/rht.hpp"
@@ -71,7 +72,16 @@ struct DetectorConfig {
     return c;
   }();
   double partial_min_radius_px = 4.0;
+  // A region whose edge points fail the aspect test (a ball cut along a chord is long) may
+  // still pass as a partial ball or a cap.
+  bool elongated_partial = true;
   double partial_max_outside = 0.10;  // of the edge points outside its circle (a cut is inside)
+  // A region of at least partial_min_radius_px that fails every circle test is a cap
+  // candidate (a lit cap or crescent: the shaded side is darker than the colour model):
+  // partial and ragged, in a triple only if at least cap_min_fraction of its edge points
+  // lie on the circle of the radius its partners imply, at most partial_max_outside
+  // outside it (docs/vision.md §1.7). 0: off.
+  double cap_min_fraction = 0.45;
   // Bayer frames: the colour look-up sees R and B scaled by the frame's grey world
   // (white_balance.hpp); the LUT is in that balanced space.
   WhiteBalanceConfig white_balance;
@@ -110,6 +120,9 @@ struct DetectorConfig {
   bool outer_arc_centre = true;
   double arc_min_shift_px = 0.75;  // smaller corrections are left out (the fit's own noise)
   double arc_max_radius_px = 6.0;  // larger clean balls keep the chords' centre
+  // A member of the chosen triple whose radius is below this times the one its partners
+  // imply is refitted to its outer arc with that radius (a lit cap, a guarded ball). 0: off.
+  double member_refit_ratio = 0.95;
   // Tracking: search a window of +-(track_radius_scale * radius + track_margin_px)
   // around each previous marker, then fall back to the full scan.
   double track_radius_scale = 2.0;
@@ -142,10 +155,13 @@ class Detector {
     float cx_px, cy_px, radius_px;  // sub-pixel measurement
     float roundness, votes;         // RHT
     bool partial;                   // round only as a partly hidden circle
-    bool ragged;                    // round only by `rht`'s loose thresholds
+    bool ragged;                    // round only by `rht`'s loose thresholds, or a cap
+    bool cap;                       // no circle test passed: a lit cap if a triple confirms it
     float long_chord_px;            // the longest row or column chord / 2 (a radius)
     float ring_spread;              // background ring's spread along the contrast (1 = contrast)
+    int16_t n_arc;                  // raw edge points kept in arc_points_ (its slot)
   };
+  static constexpr int kArcPoints = 64;
 
   struct Flood {  // the flood fill's working state (fill, visit_neighbours)
     uint16_t* marks;
@@ -189,7 +205,8 @@ class Detector {
   template <class Cells>
   void evaluate(const Cells& cells, const uint8_t* lut, Region& r);
   bool passes_shape(Region& r);
-  RhtResult partial_circle(Region& r, int n_points, uint32_t seed);
+  bool round_enough(Region& r, int n_points);
+  RhtResult partial_circle(Region& r, int n_points, uint32_t seed, bool elongated);
   bool second_chance(const Region& r) const;
   bool arc_centre(const Region& r) const;
   static void radius_range(const Region* const t[3], float* rmin, float* rmax);
@@ -202,7 +219,13 @@ class Detector {
                            float dd);
   void line_edges_of(const Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);
-  void outer_arc_centre(Region& r, int n_points, float r_px);
+  void outer_arc_centre(Region& r, const EdgePoint* pts, int n_points, float r_px);
+  void keep_arc(Region& r, int n_points);
+  void refit_small_members(const int pick[3]);
+  static int middle_member(const Region* const t[3]);
+  static float expected_radius(const Region* const t[3], int i, int m);
+  KnownRadiusFit arc_fit(const Region& g, float r_px) const;
+  bool confirm_cap(const Region* t[3], Region* fixed) const;
   void centroid_centre(Region& r, const Window& win);
   // Choosing the three markers among the round regions.
   void finish();
@@ -237,6 +260,7 @@ class Detector {
   std::vector<Region> regions_;        // round candidates
   int n_regions_ = 0;
   std::vector<int> order_;
+  std::vector<EdgePoint> arc_points_;  // per region slot: kArcPoints raw edge points
   Detection result_;
   volatile uint32_t touched_ = 0;  // sink of fetch_rows()' loads
 };

@@ -1,0 +1,89 @@
+#include "tandem/vision/known_radius_circle.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem::vision {
+
+namespace {
+
+// Points on the circle (c, r) minus twice those outside it; *on counts the former, *out the
+// latter.
+int score_centre(const EdgePoint* pts, int n, float cx, float cy, float r, float band, int* on,
+                 int* out = nullptr) {
+  int in_band = 0, outside = 0;
+  for (int i = 0; i < n; ++i) {
+    const float d = std::hypot(pts[i].x - cx, pts[i].y - cy);
+    in_band += std::fabs(d - r) <= band ? 1 : 0;
+    outside += d > r + band ? 1 : 0;
+  }
+  *on = in_band;
+  if (out != nullptr) *out = outside;
+  return in_band - 2 * outside;
+}
+
+// Gauss-Newton on the points within 2 bands of the circle, radius fixed.
+void refine_centre(const EdgePoint* pts, int n, float r, float band, float* cx, float* cy) {
+  for (int it = 0; it < 3; ++it) {
+    float a = 0, b = 0, c = 0, ex = 0, ey = 0;
+    for (int i = 0; i < n; ++i) {
+      const float dx = pts[i].x - *cx, dy = pts[i].y - *cy;
+      const float d = std::hypot(dx, dy);
+      if (d <= 0.0f || std::fabs(d - r) > 2.0f * band) continue;
+      const float ux = dx / d, uy = dy / d, e = d - r;
+      a += ux * ux;
+      b += ux * uy;
+      c += uy * uy;
+      ex += e * ux;
+      ey += e * uy;
+    }
+    const float det = a * c - b * b;
+    if (det <= 1e-3f) return;
+    *cx += (c * ex - b * ey) / det;
+    *cy += (a * ey - b * ex) / det;
+  }
+}
+
+}  // namespace
+
+KnownRadiusFit known_radius_centre(const EdgePoint* pts, int n, float r, float cx0, float cy0,
+                                   float max_shift, float min_inlier_fraction) {
+  KnownRadiusFit out;
+  if (n < 5 || !(r > 0)) return out;
+  const float band = std::max(1.0f, 0.08f * r);
+  int on = 0;
+  int best = score_centre(pts, n, cx0, cy0, r, band, &on);
+  float bx = cx0, by = cy0;
+  const int stride = std::max(1, n / 16);
+  for (const int offset : {n / 2, n / 3, n / 5}) {
+    for (int i = 0; i < n; i += stride) {
+      const EdgePoint& p = pts[i];
+      const EdgePoint& q = pts[(i + std::max(offset, 1)) % n];
+      const float mx = 0.5f * (p.x + q.x), my = 0.5f * (p.y + q.y);
+      const float hx = 0.5f * (q.x - p.x), hy = 0.5f * (q.y - p.y);
+      const float h2 = hx * hx + hy * hy;
+      if (h2 < 0.09f * r * r || h2 >= r * r) continue;  // too close (unstable) or too far
+      const float t = std::sqrt((r * r - h2) / h2);
+      for (const float sign : {-1.0f, 1.0f}) {
+        const float cx = mx - sign * t * hy, cy = my + sign * t * hx;
+        if (std::hypot(cx - cx0, cy - cy0) > max_shift) continue;
+        int k = 0;
+        const int s = score_centre(pts, n, cx, cy, r, band, &k);
+        if (s > best) {
+          best = s;
+          bx = cx;
+          by = cy;
+        }
+      }
+    }
+  }
+  refine_centre(pts, n, r, band, &bx, &by);
+  if (std::hypot(bx - cx0, by - cy0) > max_shift) return out;
+  score_centre(pts, n, bx, by, r, band, &out.inliers, &out.outside);
+  out.found = float(out.inliers) >= min_inlier_fraction * float(n);
+  out.cx = bx;
+  out.cy = by;
+  return out;
+}
+
+}  // namespace tandem::vision

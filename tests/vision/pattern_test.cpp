@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "scoring.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenario_grid.hpp"
 #include "tandem/vision/detector.hpp"
@@ -164,4 +165,39 @@ TEST_CASE("a ball cut by a rotor guard: centred on its circle, not on the part s
   CHECK(d.counters.round_regions == 1u);  // round (a partial ball), not merely ragged
   INFO("centre error " << centre_error(d, cx, cy) << " px");
   CHECK(centre_error(d, cx, cy) < 0.2 * r);  // the scoring's tolerance is 0.35 r
+}
+
+TEST_CASE("balls seen only in part: each decision finds a triple the detector missed without it",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §3.6) in which one ball is a lit cap or cut
+  // by the rotor guard: found with every decision on, missed with the one named off.
+  struct Case {
+    int cell;
+    uint64_t seed;
+    void (*off)(DetectorConfig*);
+  };
+  const Case cases[] = {
+      // a cut ball's chords centre 3 px into the part seen: recentred on its partners' radius
+      {11, 7311000001ull, [](DetectorConfig* c) { c->member_refit_ratio = 0; }},
+      // a lit cap that fails every circle test: a cap, confirmed by its partners' circle
+      {15, 7315000004ull, [](DetectorConfig* c) { c->cap_min_fraction = 0; }},
+      // a guarded ball whose edge points fail the aspect test: partial after all
+      {18, 7318000019ull, [](DetectorConfig* c) { c->elongated_partial = false; }},
+  };
+  const auto cells = render::scenario_grid_cells();
+  render::Renderer r;
+  std::vector<uint8_t> frame(640 * 480);
+  Detector all(640, 480, model_lut());
+  for (const Case& c : cases) {
+    const render::GridConditions g = render::draw_grid_conditions(cells[size_t(c.cell)], c.seed);
+    const render::Scene s = render::grid_scene(g, c.seed, true);
+    const render::GroundTruth t = r.render(s, frame.data(), frame.size());
+    const vision::ImageView v{frame.data(), 640, 480, 640, s.sensor.format};
+    DetectorConfig cfg;
+    c.off(&cfg);
+    Detector without(640, 480, model_lut(), cfg);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK_FALSE(vision_scoring::score(without.detect(v), t, 0.5).detected);
+    CHECK(vision_scoring::score(all.detect(v), t, 0.5).detected);
+  }
 }

@@ -22,6 +22,30 @@ vision::ColorLut model_lut() {
   return vision::ColorLut::from_model(vision::ColorModel{});
 }
 
+// A scenario-grid frame, and the detector's config with one decision turned off.
+struct GridCase {
+  int cell;
+  uint64_t seed;
+  void (*off)(DetectorConfig*);
+};
+
+struct GridFrame {
+  std::vector<uint8_t> pixels = std::vector<uint8_t>(640 * 480);
+  render::GroundTruth truth;
+  vision::ImageView view;
+  DetectorConfig without;  // the case's decision off
+};
+
+void render_case(const GridCase& c, bool pattern, render::Renderer* r, GridFrame* f) {
+  const auto cells = render::scenario_grid_cells();
+  const render::GridConditions g = render::draw_grid_conditions(cells[size_t(c.cell)], c.seed);
+  const render::Scene s = render::grid_scene(g, c.seed, pattern);
+  f->truth = r->render(s, f->pixels.data(), f->pixels.size());
+  f->view = {f->pixels.data(), 640, 480, 640, s.sensor.format};
+  f->without = DetectorConfig{};
+  c.off(&f->without);
+}
+
 // The pattern (outer balls 11 radii apart along y, the middle 5 radii along x) seen
 // under weak perspective from yaw `yaw` and elevation `elev`, image roll `roll`, scale s.
 void project(double yaw, double elev, double roll, double s, vision::ImagePoint out[3]) {
@@ -100,28 +124,18 @@ TEST_CASE("implied ball radius: the triangle's weak-perspective image gives the 
 TEST_CASE("noise-speck triples: each pattern test rejects one the others let through", "[vision]") {
   // Pattern-free scenario-grid frames in which three small regions fitted the triangle's
   // layout (docs/vision.md §3.6): each claims the marker with one test off, none with all.
-  struct Case {
-    int cell;
-    uint64_t seed;
-    void (*off)(DetectorConfig*);
-  };
-  const Case cases[] = {
+  const GridCase cases[] = {
       {4, 7304500000ull, [](DetectorConfig* c) { c->min_pair_gap = 0; }},  // discs overlap
       {24, 13024500005ull, [](DetectorConfig* c) { c->max_scale_ratio = 0; }},
       {9, 13009500013ull, [](DetectorConfig* c) { c->min_contrast_to_noise = 0; }},
   };
-  const auto cells = render::scenario_grid_cells();
   render::Renderer r;
-  std::vector<uint8_t> frame(640 * 480);
+  GridFrame f;
   Detector all(640, 480, model_lut());
-  for (const Case& c : cases) {
-    const render::GridConditions g = render::draw_grid_conditions(cells[size_t(c.cell)], c.seed);
-    const render::Scene s = render::grid_scene(g, c.seed, false);
-    r.render(s, frame.data(), frame.size());
-    const vision::ImageView v{frame.data(), 640, 480, 640, s.sensor.format};
-    DetectorConfig cfg;
-    c.off(&cfg);
-    Detector loose(640, 480, model_lut(), cfg);
+  for (const GridCase& c : cases) {
+    render_case(c, false, &r, &f);
+    Detector loose(640, 480, model_lut(), f.without);
+    const vision::ImageView v = f.view;
     INFO("cell " << c.cell << " seed " << c.seed);
     CHECK(loose.detect(v).status == DetectionStatus::Ok);
     CHECK(all.detect(v).status == DetectionStatus::TooFew);
@@ -171,12 +185,7 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
           "[vision]") {
   // Scenario-grid tuning frames (docs/vision.md §3.6) in which one ball is a lit cap or cut
   // by the rotor guard: found with every decision on, missed with the one named off.
-  struct Case {
-    int cell;
-    uint64_t seed;
-    void (*off)(DetectorConfig*);
-  };
-  const Case cases[] = {
+  const GridCase cases[] = {
       // a cut ball's chords centre 3 px into the part seen: recentred on its partners' radius
       {11, 7311000001ull, [](DetectorConfig* c) { c->member_refit_ratio = 0; }},
       // a lit cap that fails every circle test: a cap, confirmed by its partners' circle
@@ -184,18 +193,14 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
       // a guarded ball whose edge points fail the aspect test: partial after all
       {18, 7318000019ull, [](DetectorConfig* c) { c->elongated_partial = false; }},
   };
-  const auto cells = render::scenario_grid_cells();
   render::Renderer r;
-  std::vector<uint8_t> frame(640 * 480);
+  GridFrame f;
   Detector all(640, 480, model_lut());
-  for (const Case& c : cases) {
-    const render::GridConditions g = render::draw_grid_conditions(cells[size_t(c.cell)], c.seed);
-    const render::Scene s = render::grid_scene(g, c.seed, true);
-    const render::GroundTruth t = r.render(s, frame.data(), frame.size());
-    const vision::ImageView v{frame.data(), 640, 480, 640, s.sensor.format};
-    DetectorConfig cfg;
-    c.off(&cfg);
-    Detector without(640, 480, model_lut(), cfg);
+  for (const GridCase& c : cases) {
+    render_case(c, true, &r, &f);
+    Detector without(640, 480, model_lut(), f.without);
+    const vision::ImageView v = f.view;
+    const render::GroundTruth& t = f.truth;
     INFO("cell " << c.cell << " seed " << c.seed);
     CHECK_FALSE(vision_scoring::score(without.detect(v), t, 0.5).detected);
     CHECK(vision_scoring::score(all.detect(v), t, 0.5).detected);

@@ -632,6 +632,9 @@ bool Detector::confirm_cap(const Region* t[3], Region* fixed) const {
   if (c < 0) return true;
   const int m = middle_member(t);
   const float r = expected_radius(t, c, m);
+  // A lit cap's longest chord crosses most of the ball (the whole of it along the
+  // terminator when half of it is lit); a clutter piece beside two balls rarely does.
+  if (t[c]->long_chord_px < float(cfg_.cap_min_chord) * r) return false;
   const KnownRadiusFit f = arc_fit(*t[c], r);
   const int n = t[c]->n_arc;
   if (!f.found || float(f.inliers) < float(cfg_.cap_min_fraction) * float(n) ||

@@ -81,7 +81,8 @@ struct DetectorConfig {
   // partial and ragged, in a triple only if at least cap_min_fraction of its edge points
   // lie on the circle of the radius its partners imply, at most partial_max_outside
   // outside it (docs/vision.md §1.7). 0: off.
-  double cap_min_fraction = 0.45;
+  double cap_min_fraction = 0.55;
+  double cap_min_chord = 0.8;  // its longest chord / 2 >= this times that radius
   // Bayer frames: the colour look-up sees R and B scaled by the frame's grey world
   // (white_balance.hpp); the LUT is in that balanced space.
   WhiteBalanceConfig white_balance;

@@ -8,7 +8,6 @@
 
 #include "cells.hpp"
 #include "line_edges.hpp"
-#include "tandem/vision/known_radius_circle.hpp"
 
 namespace tandem::vision {
 

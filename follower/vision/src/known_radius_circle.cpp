@@ -8,18 +8,36 @@ namespace tandem::vision {
 namespace {
 
 // Points on the circle (c, r) minus twice those outside it; *on counts the former, *out the
-// latter.
+// latter. Squared distances against the band's squared bounds: no square root in the loop
+// that scores each of ~100 candidate centres (it ran std::hypot, most of a triple's cost).
 int score_centre(const EdgePoint* pts, int n, float cx, float cy, float r, float band, int* on,
                  int* out = nullptr) {
+  const float lo = std::max(0.0f, r - band), hi = r + band;
+  const float lo2 = lo * lo, hi2 = hi * hi;
   int in_band = 0, outside = 0;
   for (int i = 0; i < n; ++i) {
-    const float d = std::hypot(pts[i].x - cx, pts[i].y - cy);
-    in_band += std::fabs(d - r) <= band ? 1 : 0;
-    outside += d > r + band ? 1 : 0;
+    const float dx = pts[i].x - cx, dy = pts[i].y - cy;
+    const float d2 = dx * dx + dy * dy;
+    in_band += d2 >= lo2 && d2 <= hi2 ? 1 : 0;
+    outside += d2 > hi2 ? 1 : 0;
   }
   *on = in_band;
   if (out != nullptr) *out = outside;
   return in_band - 2 * outside;
+}
+
+// score_centre's score if it beats `best`, else some value <= best: the scan of the
+// points stops once the rest, all on the circle, could not lift it above `best` (most
+// candidates lose within the first points; the winner is the same).
+int score_above(const EdgePoint* pts, int n, float cx, float cy, float lo2, float hi2, int best) {
+  int score = 0;
+  for (int i = 0; i < n; ++i) {
+    const float dx = pts[i].x - cx, dy = pts[i].y - cy;
+    const float d2 = dx * dx + dy * dy;
+    score += d2 > hi2 ? -2 : d2 >= lo2 ? 1 : 0;
+    if ((i & 7) == 7 && score + (n - 1 - i) <= best) return best;
+  }
+  return score;
 }
 
 // Gauss-Newton on the points within 2 bands of the circle, radius fixed.
@@ -53,6 +71,7 @@ KnownRadiusFit known_radius_centre(const EdgePoint* pts, int n, float r, float c
   const float band = std::max(1.0f, 0.08f * r);
   int on = 0;
   int best = score_centre(pts, n, cx0, cy0, r, band, &on);
+  const float lo = std::max(0.0f, r - band), hi = r + band, lo2 = lo * lo, hi2 = hi * hi;
   float bx = cx0, by = cy0;
   const int stride = std::max(1, n / 16);
   for (const int offset : {n / 2, n / 3, n / 5}) {
@@ -67,8 +86,7 @@ KnownRadiusFit known_radius_centre(const EdgePoint* pts, int n, float r, float c
       for (const float sign : {-1.0f, 1.0f}) {
         const float cx = mx - sign * t * hy, cy = my + sign * t * hx;
         if (std::hypot(cx - cx0, cy - cy0) > max_shift) continue;
-        int k = 0;
-        const int s = score_centre(pts, n, cx, cy, r, band, &k);
+        const int s = score_above(pts, n, cx, cy, lo2, hi2, best);
         if (s > best) {
           best = s;
           bx = cx;

@@ -24,12 +24,10 @@ class PoseJudge {
  public:
   PoseJudge() : pipeline_(config()) {}
 
-  // Independent frames: no tracking or pose history carries over.
+  // Each frame alone: config() turns tracking and the pose history off.
   PoseVerdict judge(const vision::Detection& d, const render::Scene& scene) {
     PoseVerdict v;
-    pipeline_.reset();
     v.ok_mount_up = pipeline_.solve(d, 0).status == follower::FrameStatus::Ok;
-    pipeline_.reset();
     // Scene frames: world NED (z down), so gravity is world +z, seen in the camera.
     const Eigen::Vector3d down_cam =
         scene.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();

@@ -439,7 +439,8 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
 bool Detector::round_enough(Region& g, int n) {
   auto& c = result_.counters;
   EdgePoint* pts = points_.data();
-  // The points before normalisation, for the partial test and the outer-arc fit only.
+  // The points before normalisation: the partial test, the outer-arc fit and the arc every
+  // kept region keeps for its triple's refit (keep_arc) read them.
   std::copy(pts, pts + n, raw_points_.data());
   float mx, my;
   const float axis_ratio = normalize_moments(pts, n, &mx, &my);
@@ -606,9 +607,7 @@ void Detector::finish() {
 // A member of the chosen triple clearly smaller than its partners imply is a ball seen
 // only in part: a lit cap (the shaded side is darker than the colour model) or one cut by
 // a rotor guard. Its chords' centre moves towards the part seen; the circle of the
-// expected radius through its outer arc does not (docs/vision.md §1.7). The outer balls
-// are at one depth; the middle one is 10 cm nearer (f = 600 px, 40 mm balls: d = 12 m /
-// r px, so its radius is r / (1 - r / 120 px)).
+// expected radius (expected_radius) through its outer arc does not (docs/vision.md §1.7).
 void Detector::refit_small_members(const int pick[3]) {
   if (cfg_.member_refit_ratio <= 0) return;
   Region* t[3] = {&regions_[size_t(order_[size_t(pick[0])])],

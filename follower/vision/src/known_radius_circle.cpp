@@ -2,39 +2,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tandem::vision {
 
 namespace {
 
-// Points on the circle (c, r) minus twice those outside it; *on counts the former, *out the
-// latter. Squared distances against the band's squared bounds: no square root in the loop
-// that scores each of ~100 candidate centres (it ran std::hypot, most of a triple's cost).
-int score_centre(const EdgePoint* pts, int n, float cx, float cy, float r, float band, int* on,
-                 int* out = nullptr) {
-  const float lo = std::max(0.0f, r - band), hi = r + band;
-  const float lo2 = lo * lo, hi2 = hi * hi;
-  int in_band = 0, outside = 0;
-  for (int i = 0; i < n; ++i) {
-    const float dx = pts[i].x - cx, dy = pts[i].y - cy;
-    const float d2 = dx * dx + dy * dy;
-    in_band += d2 >= lo2 && d2 <= hi2 ? 1 : 0;
-    outside += d2 > hi2 ? 1 : 0;
+// The band of the circle (r, width) in squared distances: no square root in the loops that
+// score each of ~100 candidate centres (std::hypot there was most of a triple's cost).
+struct Band {
+  float lo2, hi2;
+  Band(float r, float width) {
+    const float lo = std::max(0.0f, r - width), hi = r + width;
+    lo2 = lo * lo;
+    hi2 = hi * hi;
   }
-  *on = in_band;
-  if (out != nullptr) *out = outside;
-  return in_band - 2 * outside;
+};
+
+float distance2(const EdgePoint& p, float cx, float cy) {
+  const float dx = p.x - cx, dy = p.y - cy;
+  return dx * dx + dy * dy;
 }
 
-// score_centre's score if it beats `best`, else some value <= best: the scan of the
-// points stops once the rest, all on the circle, could not lift it above `best` (most
-// candidates lose within the first points; the winner is the same).
-int score_above(const EdgePoint* pts, int n, float cx, float cy, float lo2, float hi2, int best) {
+// A point's part of a centre's score: +1 on the circle, -2 outside it (the region lies
+// inside the ball's silhouette), 0 inside.
+int point_score(float d2, const Band& b) {
+  return d2 > b.hi2 ? -2 : d2 >= b.lo2 ? 1 : 0;
+}
+
+// The points on the circle about (cx, cy) and those outside it.
+void count_points(const EdgePoint* pts, int n, float cx, float cy, const Band& b, int* on,
+                  int* out) {
+  *on = *out = 0;
+  for (int i = 0; i < n; ++i) {
+    const int s = point_score(distance2(pts[i], cx, cy), b);
+    *on += s > 0 ? 1 : 0;
+    *out += s < 0 ? 1 : 0;
+  }
+}
+
+// The centre's score (points on the circle minus twice those outside) if it beats `best`,
+// else some value <= best: the scan stops once the rest, all on the circle, could not lift
+// it above `best` (most candidates lose within the first points; the winner is the same).
+int score_above(const EdgePoint* pts, int n, float cx, float cy, const Band& b, int best) {
   int score = 0;
   for (int i = 0; i < n; ++i) {
-    const float dx = pts[i].x - cx, dy = pts[i].y - cy;
-    const float d2 = dx * dx + dy * dy;
-    score += d2 > hi2 ? -2 : d2 >= lo2 ? 1 : 0;
+    score += point_score(distance2(pts[i], cx, cy), b);
     if ((i & 7) == 7 && score + (n - 1 - i) <= best) return best;
   }
   return score;
@@ -69,9 +82,8 @@ KnownRadiusFit known_radius_centre(const EdgePoint* pts, int n, float r, float c
   KnownRadiusFit out;
   if (n < 5 || !(r > 0)) return out;
   const float band = std::max(1.0f, 0.08f * r);
-  int on = 0;
-  int best = score_centre(pts, n, cx0, cy0, r, band, &on);
-  const float lo = std::max(0.0f, r - band), hi = r + band, lo2 = lo * lo, hi2 = hi * hi;
+  const Band b(r, band);
+  int best = score_above(pts, n, cx0, cy0, b, std::numeric_limits<int>::min());
   float bx = cx0, by = cy0;
   const int stride = std::max(1, n / 16);
   for (const int offset : {n / 2, n / 3, n / 5}) {
@@ -86,7 +98,7 @@ KnownRadiusFit known_radius_centre(const EdgePoint* pts, int n, float r, float c
       for (const float sign : {-1.0f, 1.0f}) {
         const float cx = mx - sign * t * hy, cy = my + sign * t * hx;
         if (std::hypot(cx - cx0, cy - cy0) > max_shift) continue;
-        const int s = score_above(pts, n, cx, cy, lo2, hi2, best);
+        const int s = score_above(pts, n, cx, cy, b, best);
         if (s > best) {
           best = s;
           bx = cx;
@@ -97,7 +109,7 @@ KnownRadiusFit known_radius_centre(const EdgePoint* pts, int n, float r, float c
   }
   refine_centre(pts, n, r, band, &bx, &by);
   if (std::hypot(bx - cx0, by - cy0) > max_shift) return out;
-  score_centre(pts, n, bx, by, r, band, &out.inliers, &out.outside);
+  count_points(pts, n, bx, by, b, &out.inliers, &out.outside);
   out.found = float(out.inliers) >= min_inlier_fraction * float(n);
   out.cx = bx;
   out.cy = by;

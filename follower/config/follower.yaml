@@ -10,7 +10,8 @@ pipeline:
   max_history_ms: 100
   centre: subpixel         # subpixel | bbox
   solver: inscribed-angle  # inscribed-angle | lambda-twist | ding
-  use_imu_gravity: false
+  use_imu_gravity: true    # "up" from NavState roll/pitch (else the camera mount's)
+  max_imu_age_ms: 100      # an older NavState is not used for it
 filter:
   kind: low-pass           # low-pass (paper) | alpha-beta
   position_cutoff_hz: 4.0

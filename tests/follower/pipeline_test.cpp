@@ -1,9 +1,11 @@
 // FramePipeline on rendered frames: one FrameStatus per frame, the pose against the
 // renderer's truth, history and tracking; Follower on frames: states, commands, CSV.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "tandem/follower/follower.hpp"
+#include "tandem/pose/relative_pose.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
 
@@ -205,4 +207,45 @@ TEST_CASE("follower on frames: take-off, acquire, follow with the right signs, h
   }
   CHECK(rows == 1 + 60 + 8);
   CHECK(csv.find(",Lost,") != std::string::npos);
+}
+
+TEST_CASE("follower: gravity from NavState is the scene's, decides upright, and goes stale",
+          "[follower][pipeline]") {
+  Frames f;
+  render::Scene scene = render::hover_scene(5, render::HoverOptions{});
+  render::RelativePose pose;
+  pose.follower_roll_rad = 0.15;  // a follower banking and pitching more than it flies
+  pose.follower_pitch_rad = -0.12;
+  const FollowerConfig cfg;
+  render::set_relative_pose(&scene, pose, cfg.pipeline.mount);
+  const vision::ImageView frame = f.render(scene);
+  const Eigen::Vector3d down_cam =
+      scene.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();  // NED
+  msg::NavState nav;
+  nav.roll_mrad = Milliradians16::from_double(150);
+  nav.pitch_mrad = Milliradians16::from_double(-120);
+
+  Follower follower(cfg);
+  CHECK_FALSE(follower.imu_gravity_camera(1000000).has_value());  // no NavState yet
+  follower.on_navstate(nav, 1000000);
+  const std::optional<Eigen::Vector3d> g = follower.imu_gravity_camera(1010000);
+  REQUIRE(g.has_value());
+  CHECK(std::acos(std::clamp(g->dot(down_cam), -1.0, 1.0)) < 0.002);  // rad: mrad rounding
+  CHECK(follower.on_frame(frame, 1010000, 1014000).status == FrameStatus::Ok);
+
+  // An IMU that claims a 60 deg bank: the real pattern is no longer upright.
+  Follower wrong(cfg);
+  nav.roll_mrad = Milliradians16::from_double(1047);
+  wrong.on_navstate(nav, 1000000);
+  CHECK(wrong.on_frame(frame, 1010000, 1014000).status != FrameStatus::Ok);
+  // The same NavState 150 ms before the capture is stale: the mount's up decides.
+  CHECK_FALSE(wrong.imu_gravity_camera(1150000).has_value());
+  CHECK(wrong.on_frame(frame, 1150000, 1154000).status == FrameStatus::Ok);
+
+  FollowerConfig off = cfg;
+  off.pipeline.use_imu_gravity = false;
+  Follower mount_up(off);
+  mount_up.on_navstate(nav, 1000000);
+  CHECK_FALSE(mount_up.imu_gravity_camera(1010000).has_value());
+  CHECK(mount_up.on_frame(frame, 1010000, 1014000).status == FrameStatus::Ok);
 }

@@ -1,6 +1,7 @@
 // Short closed-loop runs of every scenario (a few simulated seconds each, reference
 // environment): the loop stays stable, the follower follows and keeps the markers in
 // view; the same seed gives a byte-identical log, another seed a different one.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -30,6 +31,17 @@ void check_stable(const RunResult& r, double max_error_m) {
   // The markers stay in view: a pose in nearly every frame of the window.
   CHECK(r.frames_ok_in_window >= 0.95 * r.frames_in_window);
   CHECK(r.max_true_distance_error_m < max_error_m);
+  // Gravity from NavState (the default) reaches the pose step in nearly every frame, and
+  // it is the scene's: model -> navdata -> proxy -> NavState -> camera keep their signs
+  // (a sign slip doubles the tilt: degrees on average); the worst frames are the
+  // navdata's delay while the attitude turns fast.
+  const double mean_deg =
+      r.sum_imu_gravity_error_deg / double(std::max<size_t>(1, r.frames_imu_gravity));
+  INFO("IMU gravity in " << r.frames_imu_gravity << " frames, mean error " << mean_deg
+                         << " deg, worst " << r.max_imu_gravity_error_deg << " deg");
+  CHECK(r.frames_imu_gravity >= 0.95 * r.frames);
+  CHECK(mean_deg < 0.5);
+  CHECK(r.max_imu_gravity_error_deg < 4.0);
   for (const auto& row : r.rows)
     REQUIRE(std::isfinite(row.true_m.norm()));
 }

@@ -2,9 +2,9 @@
 // through the follower's own pose step (FramePipeline::solve: P3P, then the plausibility
 // test of docs/pose.md: in range, pattern upright, seen from behind). A detector false
 // positive only matters to the follower when it comes out as an ok pose, so the grid
-// reports both. Two variants of "up", as the follower can run: the camera mount's up
-// (follower.yaml's default, use_imu_gravity: false) and gravity from the follower's IMU
-// (here the scene's exact gravity: a perfect IMU).
+// reports both. Two variants of "up", as the follower can run: gravity from the
+// follower's IMU (follower.yaml's default, use_imu_gravity: true; here the scene's exact
+// gravity: a perfect IMU) and the camera mount's up (without it, or with a stale NavState).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,8 +16,8 @@
 namespace tandem::vision_scoring {
 
 struct PoseVerdict {
-  bool ok_mount_up = false;  // an ok pose with the mount's up (the shipped default)
-  bool ok_gravity = false;   // an ok pose with the IMU's gravity
+  bool ok_mount_up = false;  // an ok pose with the mount's up (no IMU gravity)
+  bool ok_gravity = false;   // an ok pose with the IMU's gravity (the default)
 };
 
 class PoseJudge {

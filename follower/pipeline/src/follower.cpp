@@ -35,7 +35,16 @@ PoseMeasurement measurement_of(const FramePipelineResult& r) {
 
 const FrameRecord& Follower::on_frame(const vision::ImageView& frame, uint64_t capture_us,
                                       uint64_t now_us) {
-  return on_measurement(measurement_of(pipeline_.process(frame, capture_us, gravity_cam_)), now_us);
+  return on_measurement(
+      measurement_of(pipeline_.process(frame, capture_us, imu_gravity_camera(capture_us))), now_us);
+}
+
+std::optional<Eigen::Vector3d> Follower::imu_gravity_camera(uint64_t capture_us) const {
+  if (!gravity_cam_) return std::nullopt;
+  const uint64_t age_us =
+      capture_us > gravity_us_ ? capture_us - gravity_us_ : gravity_us_ - capture_us;
+  if (double(age_us) > config_.pipeline.max_imu_age_ms * 1e3) return std::nullopt;
+  return gravity_cam_;
 }
 
 const FrameRecord& Follower::on_measurement(const PoseMeasurement& m, uint64_t now_us) {
@@ -97,6 +106,7 @@ void Follower::on_navstate(const msg::NavState& nav, uint64_t now_us) {
     gravity_cam_ =
         pose::gravity_in_camera(nav.roll_mrad.to_double() * 1e-3, nav.pitch_mrad.to_double() * 1e-3,
                                 config_.pipeline.mount);
+    gravity_us_ = now_us;
   }
   supervisor_.on_navstate(nav, now_us);
 }

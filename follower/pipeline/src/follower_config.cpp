@@ -76,6 +76,7 @@ Schema make_schema(FollowerConfig* c) {
   s.boolean("pipeline.use_history", &p.use_history);
   s.boolean("pipeline.use_imu_gravity", &p.use_imu_gravity);
   s.number("pipeline.max_history_ms", &p.max_history_ms, 1, 1000);
+  s.number("pipeline.max_imu_age_ms", &p.max_imu_age_ms, 1, 1000);
   s.choice<CentreKind>("pipeline.centre", &p.centre,
                        {{"subpixel", CentreKind::Subpixel}, {"bbox", CentreKind::BoundingBox}});
   s.choice<pose::P3PSolver>("pipeline.solver", &p.pose.solver,

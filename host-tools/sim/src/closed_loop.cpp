@@ -1,5 +1,6 @@
 #include "tandem/sim/closed_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -129,6 +130,7 @@ struct Simulation::Impl {
     const auto& k = o.follower.pipeline.camera.intrinsics();
     const vision::ImageView view{c.pixels.data(), k.width, k.height, k.width,
                                  vision::PixelFormat::BayerRggb};
+    const double imu_error_deg = imu_gravity_error_deg(c);
     auto t0 = Clock::now();
     if (c.region) saved = follower;
     const follower::FrameRecord* rec = &follower.on_frame(view, c.capture_us, now_us);
@@ -149,6 +151,23 @@ struct Simulation::Impl {
     if (cmd) plant->send(*cmd, now_us);
     follower::append_csv_row(*rec, &r.follower_csv);
     record(c, *rec, cmd);
+    r.rows.back().imu_gravity_error_deg = imu_error_deg;
+    if (imu_error_deg < 0) return;
+    ++r.frames_imu_gravity;
+    r.sum_imu_gravity_error_deg += imu_error_deg;
+    r.max_imu_gravity_error_deg = std::max(r.max_imu_gravity_error_deg, imu_error_deg);
+  }
+
+  // What the follower's NavState-derived gravity gets wrong for this capture (its delay,
+  // the fixed-point attitude, and any sign slip between model, navdata, proxy and pose).
+  double imu_gravity_error_deg(const Capture& c) const {
+    const std::optional<Eigen::Vector3d> g = follower.imu_gravity_camera(c.capture_us);
+    if (!g) return -1;
+    // Scene frames: world NED (z down).
+    const Eigen::Vector3d truth =
+        c.scene.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
+    const double cos_angle = std::clamp(g->normalized().dot(truth), -1.0, 1.0);
+    return std::acos(cos_angle) * 180.0 / M_PI;
   }
 
   void record(const Capture& c, const follower::FrameRecord& rec,

@@ -79,6 +79,9 @@ class Follower {
   const PoseFilter& filter() const { return filter_; }
   const FollowingController& controller() const { return controller_; }
   const FollowerConfig& config() const { return config_; }
+  // Gravity in the camera from the last NavState, when use_imu_gravity and that NavState
+  // arrived within max_imu_age_ms of capture_us (before or after it); else empty.
+  std::optional<Eigen::Vector3d> imu_gravity_camera(uint64_t capture_us) const;
 
  private:
   void control_step(uint64_t now_us);
@@ -92,9 +95,10 @@ class Follower {
   FollowingController controller_;
   Supervisor supervisor_;
   OwnMotion own_;
-  std::optional<Eigen::Vector3d> gravity_cam_;
-  bool trimmed_for_takeoff_ = false;  // FlatTrim sent for the take-off in progress
-  bool has_control_ = false;          // controller_.output() holds a command for control_pose_us_
+  std::optional<Eigen::Vector3d> gravity_cam_;  // down, camera frame, from NavState
+  uint64_t gravity_us_ = 0;                     // when that NavState arrived
+  bool trimmed_for_takeoff_ = false;            // FlatTrim sent for the take-off in progress
+  bool has_control_ = false;  // controller_.output() holds a command for control_pose_us_
   uint64_t control_pose_us_ = 0;
   FrameRecord record_;
 };

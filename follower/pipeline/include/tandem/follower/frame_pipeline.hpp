@@ -47,8 +47,11 @@ struct PipelineConfig {
   bool use_history = true;      // feed the previous good pose for continuity
   double max_history_ms = 100;  // an older previous pose is not used
   // Give the estimator gravity from the follower's attitude (NavState roll/pitch) for
-  // its plausibility test; otherwise the camera's mount defines "up".
-  bool use_imu_gravity = false;
+  // its plausibility test (the pattern within 45 deg of upright); without it, or with no
+  // NavState within max_imu_age_ms of the capture, the camera's mount defines "up" (65 deg,
+  // which must allow for the follower's own tilt).
+  bool use_imu_gravity = true;
+  double max_imu_age_ms = 100;
 };
 
 struct FramePipelineResult {

@@ -53,6 +53,9 @@ struct LogRow {
   double follower_x_m = 0, follower_y_m = 0, follower_alt_m = 0, follower_yaw_rad = 0;
   double follower_est_x_m = 0, follower_est_y_m = 0;  // leader odometry + vision estimate
   bool region = false;                                // rendered around the markers only
+  // Angle between the gravity the follower took from NavState for this frame and the
+  // scene's true gravity in the camera; -1 when it used none (use_imu_gravity off, stale).
+  double imu_gravity_error_deg = -1;
 };
 
 std::string log_csv_header();
@@ -73,6 +76,9 @@ struct RunResult {
   size_t region_frames = 0, region_redone = 0;  // rendered partially; re-rendered in full
   double region_pixels = 0;                     // summed over region frames
   double max_true_distance_error_m = 0;         // |truth - setpoint| in the window
+  size_t frames_imu_gravity = 0;                // frames given gravity from NavState
+  double max_imu_gravity_error_deg = 0;         // worst LogRow::imu_gravity_error_deg
+  double sum_imu_gravity_error_deg = 0;         // over those frames (mean = sum / frames)
   bool follower_followed = false;               // reached Follow
   bool leader_done = false;
   std::vector<LogRow> rows;

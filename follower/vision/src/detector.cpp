@@ -38,6 +38,9 @@ constexpr uint16_t kMaxTag = 16383;  // tags 1..16383 in the top 14 bits of a ma
 // takes ~0.2 us, less than a line's trip from memory (bench_vision: 2 and 3 rows ahead cost
 // 4-7 us less on a cold frame than 1).
 constexpr int kAhead = 3;
+// The triple is chosen among the kTop largest round regions: kMaxTriples triples.
+constexpr int kTop = 8;
+constexpr int kMaxTriples = kTop * (kTop - 1) * (kTop - 2) / 6;
 
 uint32_t region_seed(int x0, int y0, int x1, int y1, int area) {
   uint32_t h = 2166136261u;
@@ -586,7 +589,6 @@ bool Detector::passes_shape(Region& g) {
 
 void Detector::finish() {
   const int n = n_regions_;
-  constexpr int kTop = 8;
   const int top = std::min(n, kTop);
   rank_regions(n, top);
   int pick[3] = {0, 1, 2};
@@ -783,33 +785,48 @@ bool Detector::plausible_scale(const Region* a, const Region* b, const Region* m
   return rmean <= k * s && s <= k * rmean;
 }
 
-// The best consistent triple among the `top` largest; false if none.
+// What pick_triple ranks a triple by: fewest ragged members first (they fill in for a ball
+// only where no clean region does), then the closest radii (one ball size at nearly one
+// depth: a round clutter disc beside two near balls is larger), then the largest area.
+int64_t Detector::triple_score(int i, int j, int k) const {
+  const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
+  const int clean = 3 - int(t[0]->ragged) - int(t[1]->ragged) - int(t[2]->ragged);
+  float rmin, rmax;
+  radius_range(t, &rmin, &rmax);
+  const int64_t spread = int64_t(1000.0f * rmax / std::max(rmin, 0.5f));
+  return (int64_t(clean) << 32) - spread * 65536 + (t[0]->solid + t[1]->solid + t[2]->solid);
+}
+
+// The best consistent triple among the `top` largest: the highest score >= 0, the first in
+// (i, j, k) order among equals; false if none. Tried best first, as consistent() is what
+// costs (a cap's known-radius fit, ~2 us): most frames stop at the first triple tried.
 bool Detector::pick_triple(int top, int pick[3]) const {
-  bool found = false;
-  int64_t best = -1;
+  int64_t score[kMaxTriples];
+  int8_t id[kMaxTriples][3];
+  int n = 0;
   for (int i = 0; i < top; ++i) {
     for (int j = i + 1; j < top; ++j) {
-      for (int k = j + 1; k < top; ++k) {
-        // Fewest ragged members first (they fill in for a ball only where no clean
-        // region does), then the closest radii (one ball size at nearly one depth: a
-        // round clutter disc beside two near balls is larger), then the largest area.
-        const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
-        const int clean = 3 - int(t[0]->ragged) - int(t[1]->ragged) - int(t[2]->ragged);
-        float rmin, rmax;
-        radius_range(t, &rmin, &rmax);
-        const int64_t spread = int64_t(1000.0f * rmax / std::max(rmin, 0.5f));
-        const int64_t score =
-            (int64_t(clean) << 32) - spread * 65536 + (t[0]->solid + t[1]->solid + t[2]->solid);
-        if (score <= best || !consistent(i, j, k)) continue;
-        best = score;
-        pick[0] = i;
-        pick[1] = j;
-        pick[2] = k;
-        found = true;
+      for (int k = j + 1; k < top; ++k, ++n) {
+        score[n] = triple_score(i, j, k);
+        id[n][0] = int8_t(i), id[n][1] = int8_t(j), id[n][2] = int8_t(k);
       }
     }
   }
-  return found;
+  for (;;) {
+    int b = -1;
+    int64_t best = -1;
+    for (int t = 0; t < n; ++t) {  // the first highest untried score (no branch on it)
+      const bool higher = score[t] > best;
+      best = higher ? score[t] : best;
+      b = higher ? t : b;
+    }
+    if (b < 0) return false;
+    if (consistent(id[b][0], id[b][1], id[b][2])) {
+      std::copy(id[b], id[b] + 3, pick);
+      return true;
+    }
+    score[b] = -1;  // tried
+  }
 }
 
 // The picked regions as markers, top to bottom; returns the smallest one's area (cells).

@@ -247,6 +247,7 @@ class Detector {
   bool plausible_triangle(const Region* const t[3], float rmean) const;
   bool plausible_scale(const Region* a, const Region* b, const Region* m, float rmean) const;
   bool similar_colour(const Region* const t[3]) const;
+  int64_t triple_score(int i, int j, int k) const;
   bool pick_triple(int top, int pick[3]) const;
   int32_t report_markers(const int pick[3], int count);
   bool is_ambiguous(int top, const int pick[3], int32_t smallest) const;

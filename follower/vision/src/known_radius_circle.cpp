@@ -27,7 +27,7 @@ float distance2(const EdgePoint& p, float cx, float cy) {
 // A point's part of a centre's score: +1 on the circle, -2 outside it (the region lies
 // inside the ball's silhouette), 0 inside.
 int point_score(float d2, const Band& b) {
-  return d2 > b.hi2 ? -2 : d2 >= b.lo2 ? 1 : 0;
+  return int(d2 >= b.lo2) - 3 * int(d2 > b.hi2);  // no branch: hi2 >= lo2
 }
 
 // The points on the circle about (cx, cy) and those outside it.

@@ -44,7 +44,7 @@ void draw_triples(const EdgePoint* p, int n, int k, float spread2, Rng& rng, int
     int j = rng.below(n - 1);
     j += j >= i ? 1 : 0;
     int l = rng.below(n - 2);
-    const int lo = std::min(i, j), hi = std::max(i, j);
+    const int lo = i < j ? i : j, hi = i + j - lo;
     l += l >= lo ? 1 : 0;
     l += l >= hi ? 1 : 0;
     const bool last = ++draws >= 4 * k;

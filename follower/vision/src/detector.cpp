@@ -32,7 +32,9 @@ using detail::BayerCells;
 using detail::line_edges;
 using detail::YuyvCells;
 
-constexpr uint16_t kBg = 1, kFg = 2;
+// A cell's state in its mark: background, a member of the region grown, or a member found
+// whose row span is not grown yet (only while a fill runs).
+constexpr uint16_t kBg = 1, kFg = 2, kSeen = 3;
 constexpr uint16_t kMaxTag = 16383;  // tags 1..16383 in the top 14 bits of a mark
 // The scan prefetches this many probe rows ahead: with the vector pre-filter a probe row
 // takes ~0.2 us, less than a line's trip from memory (bench_vision: 2 and 3 rows ahead cost
@@ -308,26 +310,16 @@ void Detector::fill(const Cells& cells, const uint8_t* lut, int sx, int sy) {
           0,
           tag_,
           static_cast<uint16_t>(tag_ | kFg),
-          static_cast<uint16_t>(tag_ | kBg)};
+          static_cast<uint16_t>(tag_ | kBg),
+          static_cast<uint16_t>(tag_ | kSeen)};
   Growth g{sx, sy, sx, sy};
-  f.marks[size_t(sy) * size_t(cw_) + size_t(sx)] = f.fg;
+  f.marks[size_t(sy) * size_t(cw_) + size_t(sx)] = f.seen;
   f.stack[f.sp++] = (uint32_t(sy) << 16) | uint32_t(sx);
   while (f.sp > 0) {
     const uint32_t v = f.stack[--f.sp];
     const int x = int(v & 0xFFFF), y = int(v >> 16);
-    ++g.cells;
-    g.x0 = std::min(g.x0, x);
-    g.x1 = std::max(g.x1, x);
-    g.y0 = std::min(g.y0, y);
-    g.y1 = std::max(g.y1, y);
-    note_extremes(x, y, serial);
-    const uint8_t* c = cells.cell(x, y);
-    int col[3];
-    cells.colour(c, col);
-    g.sum[0] += uint32_t(col[0]);
-    g.sum[1] += uint32_t(col[1]);
-    g.sum[2] += uint32_t(col[2]);
-    g.border |= visit_neighbours(cells, lut, f, c, x, y);
+    if (f.marks[size_t(y) * size_t(cw_) + size_t(x)] == f.fg) continue;  // in a span grown since
+    grow_span(cells, lut, f, g, x, y, serial);
   }
   result_.counters.cells_classified += f.classified;
   ++result_.counters.regions;
@@ -351,16 +343,22 @@ uint32_t Detector::next_serial() {
   return serial_;
 }
 
-// Extreme cells of row y and column x of the region being grown (stamped `serial`).
-inline void Detector::note_extremes(int x, int y, uint32_t serial) {
-  const auto sx = static_cast<int16_t>(x), sy = static_cast<int16_t>(y);
+// Extreme cells of row y (a span xl..xr) and column x (cell y) of the region being grown
+// (stamped `serial`).
+inline void Detector::note_row(int y, int xl, int xr, uint32_t serial) {
+  const auto lo = static_cast<int16_t>(xl), hi = static_cast<int16_t>(xr);
   if (row_seen_[size_t(y)] != serial) {
     row_seen_[size_t(y)] = serial;
-    row_lo_[size_t(y)] = row_hi_[size_t(y)] = sx;
+    row_lo_[size_t(y)] = lo;
+    row_hi_[size_t(y)] = hi;
   } else {
-    row_lo_[size_t(y)] = std::min(row_lo_[size_t(y)], sx);
-    row_hi_[size_t(y)] = std::max(row_hi_[size_t(y)], sx);
+    row_lo_[size_t(y)] = std::min(row_lo_[size_t(y)], lo);
+    row_hi_[size_t(y)] = std::max(row_hi_[size_t(y)], hi);
   }
+}
+
+inline void Detector::note_column(int x, int y, uint32_t serial) {
+  const auto sy = static_cast<int16_t>(y);
   if (col_seen_[size_t(x)] != serial) {
     col_seen_[size_t(x)] = serial;
     col_lo_[size_t(x)] = col_hi_[size_t(x)] = sy;
@@ -370,46 +368,78 @@ inline void Detector::note_extremes(int x, int y, uint32_t serial) {
   }
 }
 
-// The 4-neighbours of cell (x, y) at `c`: each is classified on first touch and the
-// verdict kept for this frame; members are pushed. True if (x, y) is on the image border.
 template <class Cells>
-inline bool Detector::visit_neighbours(const Cells& cells, const uint8_t* lut, Flood& f,
-                                       const uint8_t* c, int x, int y) {
-  const int cw = cw_, ch = ch_;  // locals: the stack stores below may alias members
-  const size_t idx = size_t(y) * size_t(cw) + size_t(x);
-  auto visit = [&](size_t n_idx, const uint8_t* nc, int nx, int ny) {
-    uint16_t& m = f.marks[n_idx];
-    if ((m & ~uint16_t{3}) == f.tag) return;  // known: background, or already in this region
+inline bool Detector::joins(const Cells& cells, const uint8_t* lut, Flood& f, uint16_t* mrow, int x,
+                            int y) {
+  uint16_t& m = mrow[x];
+  if ((m & ~uint16_t{3}) == f.tag) {  // known
+    const bool seen = m == f.seen;
+    if (seen) m = f.fg;
+    return seen;
+  }
+  ++f.classified;
+  const bool member = lut[cells.key(cells.cell(x, y))] != 0;
+  m = member ? f.fg : f.bg;
+  return member;
+}
+
+// The span of row y through the member (x, y): its run of members to the left and right
+// (classified on first touch), each taken into the region; then the cells above and below
+// the span, each classified on first touch and its members pushed. A scanline fill touches
+// the same cells as a 4-neighbour one (the members and their 4-neighbours) with far fewer
+// unpredictable branches: a row's verdicts come in runs.
+template <class Cells>
+void Detector::grow_span(const Cells& cells, const uint8_t* lut, Flood& f, Growth& g, int x, int y,
+                         uint32_t serial) {
+  uint16_t* mrow = f.marks + size_t(y) * size_t(cw_);
+  mrow[x] = f.fg;
+  int xl = x, xr = x;
+  while (xl > 0 && joins(cells, lut, f, mrow, xl - 1, y))
+    --xl;
+  while (xr < cw_ - 1 && joins(cells, lut, f, mrow, xr + 1, y))
+    ++xr;
+  g.border |= xl == 0 || xr == cw_ - 1 || y == 0 || y == ch_ - 1;
+  g.x0 = std::min(g.x0, xl);
+  g.x1 = std::max(g.x1, xr);
+  g.y0 = std::min(g.y0, y);
+  g.y1 = std::max(g.y1, y);
+  g.cells += xr - xl + 1;
+  note_row(y, xl, xr, serial);
+  const uint8_t* c = cells.cell(xl, y);
+  for (int cx = xl; cx <= xr; ++cx, c += Cells::kCellBytes) {
+    note_column(cx, y, serial);
+    int col[3];
+    cells.colour(c, col);
+    g.sum[0] += uint32_t(col[0]);
+    g.sum[1] += uint32_t(col[1]);
+    g.sum[2] += uint32_t(col[2]);
+  }
+  // A cold frame: the fill grows down past the scan's prefetch, and the measurement window
+  // reaches 3 cells below the region; fetch those rows while the fill works.
+  const uint8_t* below = cells.cell(xl, std::min(y + 3, ch_ - 1));
+  __builtin_prefetch(below);
+  __builtin_prefetch(below + cells.row_step() / 2);
+  if (y > 0) seed_row(cells, lut, f, xl, xr, y - 1);
+  if (y < ch_ - 1) seed_row(cells, lut, f, xl, xr, y + 1);
+}
+
+// Cells xl..xr of row y beside a span: each classified on first touch, members pushed.
+template <class Cells>
+inline void Detector::seed_row(const Cells& cells, const uint8_t* lut, Flood& f, int xl, int xr,
+                               int y) {
+  uint16_t* mrow = f.marks + size_t(y) * size_t(cw_);
+  const uint8_t* c = cells.cell(xl, y);
+  for (int x = xl; x <= xr; ++x, c += Cells::kCellBytes) {
+    uint16_t& m = mrow[x];
+    if ((m & ~uint16_t{3}) == f.tag) continue;  // known: background, or in this region
     ++f.classified;
-    if (lut[cells.key(nc)]) {
-      m = f.fg;
-      f.stack[f.sp++] = (uint32_t(ny) << 16) | uint32_t(nx);
+    if (lut[cells.key(c)]) {
+      m = f.seen;
+      f.stack[f.sp++] = (uint32_t(y) << 16) | uint32_t(x);
     } else {
       m = f.bg;
     }
-  };
-  bool border = false;
-  if (x > 0) {
-    visit(idx - 1, c - Cells::kCellBytes, x - 1, y);
-  } else {
-    border = true;
   }
-  if (x < cw - 1) {
-    visit(idx + 1, c + Cells::kCellBytes, x + 1, y);
-  } else {
-    border = true;
-  }
-  if (y > 0) {
-    visit(idx - size_t(cw), c - cells.row_step(), x, y - 1);
-  } else {
-    border = true;
-  }
-  if (y < ch - 1) {
-    visit(idx + size_t(cw), c + cells.row_step(), x, y + 1);
-  } else {
-    border = true;
-  }
-  return border;
 }
 
 template <class Cells>

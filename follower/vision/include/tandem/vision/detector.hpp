@@ -174,12 +174,12 @@ class Detector {
   };
   static constexpr int kArcPoints = 64;
 
-  struct Flood {  // the flood fill's working state (fill, visit_neighbours)
+  struct Flood {  // the flood fill's working state (fill, grow_span)
     uint16_t* marks;
     uint32_t* stack;
     int sp;
     uint32_t classified;
-    uint16_t tag, fg, bg;  // this frame's tag, and the tag with the member/background state
+    uint16_t tag, fg, bg, seen;  // this frame's tag, and the tag with each state
   };
   struct Growth {  // a region while it is grown: bbox (cells), members, colour sums
     int x0, y0, x1, y1;
@@ -209,10 +209,15 @@ class Detector {
   template <class Cells>
   void fill(const Cells& cells, const uint8_t* lut, int sx, int sy);
   uint32_t next_serial();
-  void note_extremes(int x, int y, uint32_t serial);
+  void note_row(int y, int xl, int xr, uint32_t serial);
+  void note_column(int x, int y, uint32_t serial);
   template <class Cells>
-  bool visit_neighbours(const Cells& cells, const uint8_t* lut, Flood& f, const uint8_t* c, int x,
-                        int y);
+  bool joins(const Cells& cells, const uint8_t* lut, Flood& f, uint16_t* mrow, int x, int y);
+  template <class Cells>
+  void grow_span(const Cells& cells, const uint8_t* lut, Flood& f, Growth& g, int x, int y,
+                 uint32_t serial);
+  template <class Cells>
+  void seed_row(const Cells& cells, const uint8_t* lut, Flood& f, int xl, int xr, int y);
   // Filtering and measuring it.
   template <class Cells>
   void evaluate(const Cells& cells, const uint8_t* lut, Region& r);

@@ -368,6 +368,9 @@ inline void Detector::note_column(int x, int y, uint32_t serial) {
   }
 }
 
+// Whether cell x of row `mrow` (cell row y) joins the span grown beside it: a member found
+// before (kSeen) or, classified now on first touch, in the LUT; it is then marked a member
+// (kFg), else background.
 template <class Cells>
 inline bool Detector::joins(const Cells& cells, const uint8_t* lut, Flood& f, uint16_t* mrow, int x,
                             int y) {

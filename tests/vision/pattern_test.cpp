@@ -95,6 +95,32 @@ std::vector<uint8_t> disc_frame(double cx, double cy, double r, Lit lit, Hidden 
   return f;
 }
 
+// Three orange discs (as disc_frame's) on its grey background, disc i lit where x >
+// lit_from_x (its shaded side below the colour model).
+struct Disc {
+  double cx, cy, r, lit_from_x;
+};
+std::vector<uint8_t> discs_frame(const Disc (&discs)[3]) {
+  std::vector<uint8_t> f(640 * 480);
+  const double bg[3] = {85, 110, 69}, ball[3] = {200, 125, 40}, shade[3] = {6, 4, 2};
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      const int ch = (y & 1) + (x & 1);  // RGGB: 0 R, 1 G, 2 B
+      double sum = 0;
+      for (int s = 0; s < 16; ++s) {
+        const double px = x + (s % 4 + 0.5) / 4, py = y + (s / 4 + 0.5) / 4;
+        const double* c = bg;
+        for (const Disc& d : discs) {
+          if (std::hypot(px - d.cx, py - d.cy) < d.r) c = px > d.lit_from_x ? ball : shade;
+        }
+        sum += c[ch];
+      }
+      f[size_t(y) * 640 + size_t(x)] = uint8_t(std::lround(sum / 16));
+    }
+  }
+  return f;
+}
+
 double centre_error(const vision::Detection& d, double cx, double cy) {
   if (d.count < 1) return 1e9;
   return std::hypot(d.markers[0].x_px - cx, d.markers[0].y_px - cy);
@@ -205,4 +231,28 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
     CHECK_FALSE(vision_scoring::score(without.detect(v), t, 0.5).detected);
     CHECK(vision_scoring::score(all.detect(v), t, 0.5).detected);
   }
+}
+
+TEST_CASE("the middle ball's expected radius comes from the camera's focal length", "[vision]") {
+  // A wide-angle camera (f = 240 px): outer balls of 8 px are 30 radii away, so the middle
+  // ball, 5 radii nearer, is 9.6 px (the reference camera's 600 px would make it 8.57 px).
+  // It is a lit cap, recentred on the circle of the radius its partners imply.
+  const double f_px = 240, r = 8, r_mid = r / (1 - r / (f_px / 5));
+  const double mx = 315.3, my = 244.6;
+  const Disc discs[3] = {
+      {300.4, 200.2, r, 0}, {300.4, 288.2, r, 0}, {mx, my, r_mid, mx - 0.3 * r_mid}};
+  const auto frame = discs_frame(discs);
+  const vision::ImageView v{frame.data(), 640, 480, 640, vision::PixelFormat::BayerRggb};
+  DetectorConfig wide;
+  wide.focal_length_px = f_px;
+  Detector camera(640, 480, model_lut(), wide), reference(640, 480, model_lut());
+  const vision::Detection d = camera.detect(v);
+  const vision::Detection d600 = reference.detect(v);
+  REQUIRE(d.count == 3);
+  REQUIRE(d600.count == 3);
+  const double e = std::hypot(d.markers[1].x_px - mx, d.markers[1].y_px - my);
+  const double e600 = std::hypot(d600.markers[1].x_px - mx, d600.markers[1].y_px - my);
+  INFO("middle ball's centre error: f = 240 px " << e << " px, 600 px " << e600 << " px");
+  CHECK(e < 0.5);
+  CHECK(e600 > 0.8);
 }

@@ -630,12 +630,14 @@ void Detector::refit_small_members(const int pick[3]) {
 }
 
 // The radius member i of a triple should have, from its partners (m: the middle one). The
-// outer balls are at one depth; the middle one is 10 cm nearer (f = 600 px, 40 mm balls:
-// d = 12 m / r px, so its radius is r / (1 - r / 120 px)).
-float Detector::expected_radius(const Region* const t[3], int i, int m) {
+// outer balls are at one depth; the middle one is offset_radii ball radii nearer (outer
+// balls of r px are f / r radii away, so its radius is r / (1 - r / (f / offset_radii)): with
+// the reference camera's f = 600 px and the paper's 10 cm, r / (1 - r / 120 px)).
+float Detector::expected_radius(const Region* const t[3], int i, int m) const {
   if (i != m) return t[3 - i - m]->radius_px;  // the other outer ball
   const float r = std::max(t[(m + 1) % 3]->radius_px, t[(m + 2) % 3]->radius_px);
-  return r / std::max(0.5f, 1.0f - r / 120.0f);
+  const float scale_px = float(cfg_.focal_length_px / cfg_.pattern.offset_radii);  // 120 px
+  return r / std::max(0.5f, 1.0f - r / scale_px);
 }
 
 // The centre of the circle of radius r_px through region g's outer arc (its kept points).

@@ -117,6 +117,10 @@ struct DetectorConfig {
   // differ by at most this factor (true triples on the scenario grid: 0.79-1.27; 0: off).
   double max_scale_ratio = 1.5;
   PatternShape pattern;
+  // The camera's focal length (px; the pipeline sets it from its camera model): the
+  // middle ball, pattern.offset_radii radii nearer, looks larger by 1 / (1 - r /
+  // (f / offset_radii)) than outer balls of r px (expected_radius).
+  double focal_length_px = 600.0;
   // Two members' centres at least this times the sum of their radii apart: two balls
   // whose discs overlapped would be one region (true triples on the grid: >= 2.06).
   double min_pair_gap = 1.0;
@@ -235,7 +239,7 @@ class Detector {
   void keep_arc(Region& r, int n_points);
   void refit_small_members(const int pick[3]);
   static int middle_member(const Region* const t[3]);
-  static float expected_radius(const Region* const t[3], int i, int m);
+  float expected_radius(const Region* const t[3], int i, int m) const;
   KnownRadiusFit arc_fit(const Region& g, float r_px) const;
   bool confirm_cap(const Region* t[3], Region* fixed) const;
   void centroid_centre(Region& r, const Window& win);

@@ -714,6 +714,7 @@ void Detector::radius_range(const Region* const t[3], float* rmin, float* rmax) 
 bool Detector::consistent(int i, int j, int k) const {
   const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
   if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
+  if (!stands_out(t)) return false;
   Region fixed;
   if (!confirm_cap(t, &fixed)) return false;
   float rmin, rmax;
@@ -731,6 +732,13 @@ bool Detector::consistent(int i, int j, int k) const {
     if (dx * dx + dy * dy < gap * gap) return false;
   }
   return plausible_triangle(t, rmean);
+}
+
+// Whether a member stands out of its background ring by min_best_contrast_to_noise
+// (ring_spread is the noise over the contrast).
+bool Detector::stands_out(const Region* const t[3]) const {
+  const float best = std::min({t[0]->ring_spread, t[1]->ring_spread, t[2]->ring_spread});
+  return float(cfg_.min_best_contrast_to_noise) * best <= 1.0f;
 }
 
 // The three balls are one material under one light: their mean colours, as shares of

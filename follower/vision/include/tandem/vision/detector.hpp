@@ -59,6 +59,11 @@ struct DetectorConfig {
   // noise at the frame's gain, and texture): a speck of noise in a large dim object of a
   // similar colour stands 0.8-1.2 of it out, a ball 1.6 and more (scenario grid). 0: off.
   double min_contrast_to_noise = 1.4;
+  // At least one member of a triple stands out this far (contrast to noise, as above):
+  // under one light at least one ball is well lit, while three specks at the noise
+  // level are fragments of one dim red-brown or pink object (a clutter disc or rod the
+  // grow box broke into pieces; their best member 1.9-3.3 on the scenario grid). 0: off.
+  double min_best_contrast_to_noise = 3.5;
   // 0.55 of the edge points on the circle and 0.1 of the votes (RhtConfig's 0.75 / 0.3
   // are for clean contours): a dim, noisy or blurred ball's shaded side gives ragged
   // edges (0.60-0.75 inliers, 0.15-0.40 votes on the scenario grid). The pattern tests
@@ -251,6 +256,7 @@ class Detector {
   bool plausible_triangle(const Region* const t[3], float rmean) const;
   bool plausible_scale(const Region* a, const Region* b, const Region* m, float rmean) const;
   bool similar_colour(const Region* const t[3]) const;
+  bool stands_out(const Region* const t[3]) const;
   bool pick_triple(int top, int pick[3]) const;
   int32_t report_markers(const int pick[3], int count);
   bool is_ambiguous(int top, const int pick[3], int32_t smallest) const;

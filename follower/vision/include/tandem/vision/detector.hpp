@@ -59,6 +59,11 @@ struct DetectorConfig {
   // noise at the frame's gain, and texture): a speck of noise in a large dim object of a
   // similar colour stands 0.8-1.2 of it out, a ball 1.6 and more (scenario grid). 0: off.
   double min_contrast_to_noise = 1.4;
+  // At least one member of a triple stands out this far (contrast to noise, as above):
+  // under one light at least one ball is well lit, while three specks at the noise
+  // level are fragments of one dim red-brown or pink object (a clutter disc or rod the
+  // grow box broke into pieces; their best member 1.9-3.3 on the scenario grid). 0: off.
+  double min_best_contrast_to_noise = 3.5;
   // 0.55 of the edge points on the circle and 0.1 of the votes (RhtConfig's 0.75 / 0.3
   // are for clean contours): a dim, noisy or blurred ball's shaded side gives ragged
   // edges (0.60-0.75 inliers, 0.15-0.40 votes on the scenario grid). The pattern tests
@@ -117,6 +122,10 @@ struct DetectorConfig {
   // differ by at most this factor (true triples on the scenario grid: 0.79-1.27; 0: off).
   double max_scale_ratio = 1.5;
   PatternShape pattern;
+  // The camera's focal length (px; the pipeline sets it from its camera model): the
+  // middle ball, pattern.offset_radii radii nearer, looks larger by 1 / (1 - r /
+  // (f / offset_radii)) than outer balls of r px (expected_radius).
+  double focal_length_px = 600.0;
   // Two members' centres at least this times the sum of their radii apart: two balls
   // whose discs overlapped would be one region (true triples on the grid: >= 2.06).
   double min_pair_gap = 1.0;
@@ -240,7 +249,7 @@ class Detector {
   void keep_arc(Region& r, int n_points);
   void refit_small_members(const int pick[3]);
   static int middle_member(const Region* const t[3]);
-  static float expected_radius(const Region* const t[3], int i, int m);
+  float expected_radius(const Region* const t[3], int i, int m) const;
   KnownRadiusFit arc_fit(const Region& g, float r_px) const;
   bool confirm_cap(const Region* t[3], Region* fixed) const;
   void centroid_centre(Region& r, const Window& win);
@@ -253,6 +262,7 @@ class Detector {
   bool plausible_scale(const Region* a, const Region* b, const Region* m, float rmean) const;
   bool similar_colour(const Region* const t[3]) const;
   int64_t triple_score(int i, int j, int k) const;
+  bool stands_out(const Region* const t[3]) const;
   bool pick_triple(int top, int pick[3]) const;
   int32_t report_markers(const int pick[3], int count);
   bool is_ambiguous(int top, const int pick[3], int32_t smallest) const;

@@ -49,7 +49,8 @@ void draw_triples(const EdgePoint* p, int n, int k, float spread2, Rng& rng, int
     l += l >= hi ? 1 : 0;
     const bool last = ++draws >= 4 * k;
     t[m][0] = i, t[m][1] = j, t[m][2] = l;
-    m += int(last | ((d2(i, j) >= spread2) & (d2(i, l) >= spread2) & (d2(j, l) >= spread2)));
+    m += int(last) |
+         (int(d2(i, j) >= spread2) & int(d2(i, l) >= spread2) & int(d2(j, l) >= spread2));
   }
 }
 
@@ -76,8 +77,8 @@ int vote(const Circle& q, float tau, Cell* cells, int n_cells) {
   int m = 0;
   for (; m < n_cells; ++m) {  // one branch per cell, mostly "no"
     const Cell& e = cells[m];
-    if ((std::fabs(e.a - q.a) <= tau) & (std::fabs(e.b - q.b) <= tau) &
-        (std::fabs(e.r - q.r) <= tau)) {
+    if (int(std::fabs(e.a - q.a) <= tau) & int(std::fabs(e.b - q.b) <= tau) &
+        int(std::fabs(e.r - q.r) <= tau)) {
       break;
     }
   }

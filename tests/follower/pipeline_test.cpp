@@ -219,8 +219,7 @@ TEST_CASE("follower: gravity from NavState is the scene's, decides upright, and 
   const FollowerConfig cfg;
   render::set_relative_pose(&scene, pose, cfg.pipeline.mount);
   const vision::ImageView frame = f.render(scene);
-  const Eigen::Vector3d down_cam =
-      scene.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();  // NED
+  const Eigen::Vector3d down_cam = render::down_in_camera(scene);
   msg::NavState nav;
   nav.roll_mrad = Milliradians16::from_double(150);
   nav.pitch_mrad = Milliradians16::from_double(-120);

@@ -28,10 +28,8 @@ class PoseJudge {
   PoseVerdict judge(const vision::Detection& d, const render::Scene& scene) {
     PoseVerdict v;
     v.ok_mount_up = pipeline_.solve(d, 0).status == follower::FrameStatus::Ok;
-    // Scene frames: world NED (z down), so gravity is world +z, seen in the camera.
-    const Eigen::Vector3d down_cam =
-        scene.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
-    v.ok_gravity = pipeline_.solve(d, 0, down_cam).status == follower::FrameStatus::Ok;
+    v.ok_gravity =
+        pipeline_.solve(d, 0, render::down_in_camera(scene)).status == follower::FrameStatus::Ok;
     return v;
   }
 

@@ -163,9 +163,7 @@ struct Simulation::Impl {
   double imu_gravity_error_deg(const Capture& c) const {
     const std::optional<Eigen::Vector3d> g = follower.imu_gravity_camera(c.capture_us);
     if (!g) return -1;
-    // Scene frames: world NED (z down).
-    const Eigen::Vector3d truth =
-        c.scene.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d truth = render::down_in_camera(c.scene);
     const double cos_angle = std::clamp(g->normalized().dot(truth), -1.0, 1.0);
     return std::acos(cos_angle) * 180.0 / M_PI;
   }

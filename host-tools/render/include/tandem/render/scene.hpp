@@ -115,6 +115,12 @@ struct Scene {
   bool ball_ground_truth = true;
 };
 
+// Gravity (world NED +z: down) in the scene's camera frame: what the follower's IMU
+// estimates, and what its pose step is given as "down".
+inline Eigen::Vector3d down_in_camera(const Scene& s) {
+  return s.world_from_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
+}
+
 // The follower relative to the leader, as the pose module reports it.
 struct RelativePose {
   Eigen::Vector3d follower_in_pattern_m{1.6, 0.0, 0.0};  // follower body origin

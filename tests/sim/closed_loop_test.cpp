@@ -35,15 +35,21 @@ void check_stable(const RunResult& r, double max_error_m) {
   // it is the scene's: model -> navdata -> proxy -> NavState -> camera keep their signs
   // (a sign slip doubles the tilt: degrees on average); the worst frames are the
   // navdata's delay while the attitude turns fast.
-  const double mean_deg =
-      r.sum_imu_gravity_error_deg / double(std::max<size_t>(1, r.frames_imu_gravity));
-  INFO("IMU gravity in " << r.frames_imu_gravity << " frames, mean error " << mean_deg
-                         << " deg, worst " << r.max_imu_gravity_error_deg << " deg");
-  CHECK(r.frames_imu_gravity >= 0.95 * r.frames);
-  CHECK(mean_deg < 0.5);
-  CHECK(r.max_imu_gravity_error_deg < 4.0);
-  for (const auto& row : r.rows)
+  size_t imu_frames = 0;
+  double sum_deg = 0, worst_deg = 0;
+  for (const auto& row : r.rows) {
     REQUIRE(std::isfinite(row.true_m.norm()));
+    if (row.imu_gravity_error_deg < 0) continue;  // no NavState gravity for this frame
+    ++imu_frames;
+    sum_deg += row.imu_gravity_error_deg;
+    worst_deg = std::max(worst_deg, row.imu_gravity_error_deg);
+  }
+  const double mean_deg = sum_deg / double(std::max<size_t>(1, imu_frames));
+  INFO("IMU gravity in " << imu_frames << " frames, mean error " << mean_deg << " deg, worst "
+                         << worst_deg << " deg");
+  CHECK(imu_frames >= 0.95 * r.frames);
+  CHECK(mean_deg < 0.5);
+  CHECK(worst_deg < 4.0);
 }
 
 }  // namespace

@@ -152,10 +152,6 @@ struct Simulation::Impl {
     follower::append_csv_row(*rec, &r.follower_csv);
     record(c, *rec, cmd);
     r.rows.back().imu_gravity_error_deg = imu_error_deg;
-    if (imu_error_deg < 0) return;
-    ++r.frames_imu_gravity;
-    r.sum_imu_gravity_error_deg += imu_error_deg;
-    r.max_imu_gravity_error_deg = std::max(r.max_imu_gravity_error_deg, imu_error_deg);
   }
 
   // What the follower's NavState-derived gravity gets wrong for this capture (its delay,

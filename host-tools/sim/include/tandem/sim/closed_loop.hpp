@@ -76,9 +76,6 @@ struct RunResult {
   size_t region_frames = 0, region_redone = 0;  // rendered partially; re-rendered in full
   double region_pixels = 0;                     // summed over region frames
   double max_true_distance_error_m = 0;         // |truth - setpoint| in the window
-  size_t frames_imu_gravity = 0;                // frames given gravity from NavState
-  double max_imu_gravity_error_deg = 0;         // worst LogRow::imu_gravity_error_deg
-  double sum_imu_gravity_error_deg = 0;         // over those frames (mean = sum / frames)
   bool follower_followed = false;               // reached Follow
   bool leader_done = false;
   std::vector<LogRow> rows;

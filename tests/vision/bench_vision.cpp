@@ -302,12 +302,12 @@ int main(int argc, char** argv) {
   std::vector<double> c_fetch_all, c_fetch_probe, t_fetch;       // the memory bound, same frames
   std::vector<double> c_plain, t_plain, c_grey, t_grey, f_full;  // the phases' shares
   int n_tracked = 0, our_found = 0, n_rebalanced = 0;
-  [[maybe_unused]] int cv_found = 0;  // frames OpenCV found three in (when built with it)
   const int per_seq = std::max(2, n_timing / 5);
   std::vector<std::vector<uint8_t>> callgrind_frames;
 #ifdef TANDEM_HAVE_OPENCV
   cv::setNumThreads(1);
   OpenCvPipeline ocv;
+  int cv_found = 0;  // frames OpenCV found three in
 #endif
   // Each method runs through a whole sequence on its own, as in a running loop: its
   // tables, code and branch history are warm from the previous frame, while each frame is

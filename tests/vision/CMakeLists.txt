@@ -1,6 +1,6 @@
 add_executable(vision_tests color_lut_test.cpp rht_test.cpp detector_test.cpp accuracy_test.cpp
                             white_balance_test.cpp pattern_test.cpp probe_filter_test.cpp
-                            known_radius_test.cpp)
+                            known_radius_test.cpp member_gap_test.cpp)
 target_link_libraries(vision_tests PRIVATE tandem_vision tandem_render Catch2::Catch2WithMain)
 tandem_hosted(vision_tests)
 tandem_catch_tests(vision_tests "host:vision:")

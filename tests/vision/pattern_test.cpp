@@ -150,23 +150,33 @@ TEST_CASE("implied ball radius: the triangle's weak-perspective image gives the 
 TEST_CASE("noise-speck triples: each pattern test rejects one the others let through", "[vision]") {
   // Pattern-free scenario-grid frames in which three small regions fitted the triangle's
   // layout (docs/vision.md §3.6): each claims the marker with one test off, none with all.
-  // The one-member-stands-out test, added later, rejects the first and third too: it is
-  // off with theirs.
+  // The one-member-stands-out test, added later, rejects the first and third too, and the
+  // gap test (member_gap_test.cpp), later still, all but the fifth: they are off with theirs.
   const GridCase cases[] = {
       {4, 7304500000ull,
        [](DetectorConfig* c) {
          c->min_pair_gap = 0;  // discs overlap
          c->min_best_contrast_to_noise = 0;
+         c->max_gap_fill = 0;
        }},
-      {24, 13024500005ull, [](DetectorConfig* c) { c->max_scale_ratio = 0; }},
+      {24, 13024500005ull,
+       [](DetectorConfig* c) {
+         c->max_scale_ratio = 0;
+         c->max_gap_fill = 0;
+       }},
       {9, 13009500013ull,
        [](DetectorConfig* c) {
          c->min_contrast_to_noise = 0;
          c->min_best_contrast_to_noise = 0;
+         c->max_gap_fill = 0;
        }},
       // specks along a dim red clutter rod, and on the rim of a pink clutter disc that the
       // grow box broke into pieces: no member stands well out of its surround
-      {9, 15009500374ull, [](DetectorConfig* c) { c->min_best_contrast_to_noise = 0; }},
+      {9, 15009500374ull,
+       [](DetectorConfig* c) {
+         c->min_best_contrast_to_noise = 0;
+         c->max_gap_fill = 0;
+       }},
       {18, 15018500429ull, [](DetectorConfig* c) { c->min_best_contrast_to_noise = 0; }},
   };
   render::Renderer r;

@@ -8,6 +8,7 @@
 
 #include "cells.hpp"
 #include "line_edges.hpp"
+#include "member_gap.hpp"
 
 namespace tandem::vision {
 
@@ -103,6 +104,7 @@ bool Detector::begin_frame(const ImageView& f) {
     return false;
   }
   next_tag();
+  frame_ = f;
   return true;
 }
 
@@ -766,7 +768,7 @@ bool Detector::consistent(int i, int j, int k) const {
     if (cfg_.max_spread_radii > 0 && dx * dx + dy * dy > lim * lim) return false;
     if (dx * dx + dy * dy < gap * gap) return false;
   }
-  return plausible_triangle(t, rmean);
+  return plausible_triangle(t, rmean) && apart(t);
 }
 
 // Whether a member stands out of its background ring by min_best_contrast_to_noise
@@ -774,6 +776,35 @@ bool Detector::consistent(int i, int j, int k) const {
 bool Detector::stands_out(const Region* const t[3]) const {
   const float best = std::min({t[0]->ring_spread, t[1]->ring_spread, t[2]->ring_spread});
   return float(cfg_.min_best_contrast_to_noise) * best <= 1.0f;
+}
+
+// The colour of the cells between two members' rims (member_gap.hpp) against the line from
+// their background rings' mean (0) to their mean colour (1).
+detail::GapColour Detector::gap_colour(const Region& a, const Region& b) const {
+  float fg[3], bg[3];
+  for (int k = 0; k < 3; ++k) {
+    fg[k] = 0.5f * (float(a.sum[k]) / float(a.cells) + float(b.sum[k]) / float(b.cells));
+    bg[k] = 0.5f * (a.bg[k] + b.bg[k]);
+  }
+  const detail::Disc da{a.cx_px, a.cy_px, a.radius_px}, db{b.cx_px, b.cy_px, b.radius_px};
+  const float m = float(cfg_.gap_margin_px);
+  if (is_bayer(frame_.format))
+    return detail::gap_colour(bayer_cells(frame_, &bins_), cw_, ch_, da, db, fg, bg, m, 16);
+  return detail::gap_colour(YuyvCells{frame_.data, frame_.stride}, cw_, ch_, da, db, fg, bg, m, 16);
+}
+
+// Whether background separates the middle member from each outer one: not if the cells
+// between them have the members' colour (max_gap_fill, max_gap_off). The outer pair is not
+// asked: its segment passes the middle ball itself when the pattern is seen from level.
+bool Detector::apart(const Region* const t[3]) const {
+  if (!(cfg_.max_gap_fill > 0)) return true;
+  const float lim = float(cfg_.max_gap_fill);
+  const int m = middle_member(t);
+  for (int i = 1; i < 3; ++i) {
+    const detail::GapColour g = gap_colour(*t[m], *t[(m + i) % 3]);
+    if (g.along > lim && g.off <= float(cfg_.max_gap_off)) return false;  // NaN: no colour
+  }
+  return true;
 }
 
 // The three balls are one material under one light: their mean colours, as shares of
@@ -972,6 +1003,7 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, Region& g, const 
   const float min_dd = std::max(16.0f, float(cfg_.min_contrast * cfg_.min_contrast));
   if (dd < min_dd) return false;
   g.ring_spread = ring_spread(bg, bg2, n_bg, d, dd);
+  std::copy(mg, mg + 3, g.bg);
   if (float(cfg_.min_contrast_to_noise) * g.ring_spread > 1.0f) return false;
   const float k0 = d[0] / dd, k1 = d[1] / dd, k2 = d[2] / dd;
   const float off = k0 * mg[0] + k1 * mg[1] + k2 * mg[2];

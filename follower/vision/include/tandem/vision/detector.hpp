@@ -26,6 +26,12 @@
 namespace tandem::vision {
 
 namespace detail {
+// The mean colour of the cells between two members of a triple against the line from
+// their background (0) to their colour (1): how far along it, and how far off it (units of
+// the line's length; member_gap.hpp).
+struct GapColour {
+  float along, off;
+};
 // The probe loop's first, cheap test on raw R and B, a superset of the exact (R, B) pre-test
 // at the frame's gains (cells.hpp probe_filter): R >= r_min and B * k <= 32 R, in 16-bit
 // lanes (k <= 128: no product overflows).
@@ -129,6 +135,17 @@ struct DetectorConfig {
   // Two members' centres at least this times the sum of their radii apart: two balls
   // whose discs overlapped would be one region (true triples on the grid: >= 2.06).
   double min_pair_gap = 1.0;
+  // Between the middle member and each outer one there is background: two pieces of one
+  // clutter rod have the rod there. The mean colour of the cells on the segment between
+  // their rims (gap_margin_px inside each: the blurred rim; one per cell, at most 16),
+  // against the line from the members' background rings (0) to their colour (1): a pair
+  // is one object if it lies more than max_gap_fill along that line and at most
+  // max_gap_off off it (rod pieces among the scenario grid's false positives: 1.03-1.67
+  // along, <= 0.25 off; true pairs <= 0.30 along; a red or pink strip behind a true pair
+  // lies off it). max_gap_fill 0: off.
+  double max_gap_fill = 0.6;
+  double max_gap_off = 0.5;
+  double gap_margin_px = 1.0;
   // Largest difference between the members' mean colours, each channel as a share of
   // the three channels' sum (0: off).
   double max_colour_difference = 0.0;
@@ -179,6 +196,7 @@ class Detector {
     bool cap;                       // no circle test passed: a lit cap if a triple confirms it
     float long_chord_px;            // the longest row or column chord / 2 (a radius)
     float ring_spread;              // background ring's spread along the contrast (1 = contrast)
+    float bg[3];                    // background ring's mean colour (native space, as sum)
     int16_t n_arc;                  // raw edge points kept in arc_points_ (its slot)
   };
   static constexpr int kArcPoints = 64;
@@ -263,6 +281,8 @@ class Detector {
   bool similar_colour(const Region* const t[3]) const;
   int64_t triple_score(int i, int j, int k) const;
   bool stands_out(const Region* const t[3]) const;
+  detail::GapColour gap_colour(const Region& a, const Region& b) const;
+  bool apart(const Region* const t[3]) const;
   bool pick_triple(int top, int pick[3]) const;
   int32_t report_markers(const int pick[3], int count);
   bool is_ambiguous(int top, const int pick[3], int32_t smallest) const;
@@ -292,6 +312,7 @@ class Detector {
   std::vector<int> order_;
   std::vector<EdgePoint> arc_points_;  // per region slot: kArcPoints raw edge points
   Detection result_;
+  ImageView frame_{};              // this frame, for the triple tests' cell reads (apart)
   volatile uint32_t touched_ = 0;  // sink of fetch_rows()' loads
 };
 

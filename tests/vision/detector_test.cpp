@@ -92,6 +92,75 @@ TEST_CASE("all four Bayer phases and YUYV: the same three balls", "[vision]") {
   }
 }
 
+// A blurred orange disc (Gaussian PSF sigma_px) at (cx, cy) on a grey-green background,
+// sampled in Bayer phase `fmt` (each pixel its own channel at its own position).
+std::vector<uint8_t> blurred_disc(PixelFormat fmt, double cx, double cy, double r,
+                                  double sigma_px) {
+  const double bg[3] = {85, 110, 69}, ball[3] = {200, 125, 40};
+  std::vector<double> cover(640 * 480, 0.0), tmp(640 * 480, 0.0);
+  const int x0 = int(cx - r) - 2, x1 = int(cx + r) + 2, y0 = int(cy - r) - 2, y1 = int(cy + r) + 2;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      for (int s = 0; s < 64; ++s)  // 8 x 8 samples; pixel centres at integers
+        cover[size_t(y * 640 + x)] +=
+            std::hypot(x + (s % 8 + 0.5) / 8 - 0.5 - cx, y + (s / 8 + 0.5) / 8 - 0.5 - cy) < r
+                ? 1.0 / 64
+                : 0.0;
+  const int k = int(std::ceil(3 * sigma_px));
+  auto blur = [&](const std::vector<double>& in, std::vector<double>& out, int step) {
+    for (int y = y0 - k; y <= y1 + k; ++y) {
+      for (int x = x0 - k; x <= x1 + k; ++x) {
+        double acc = 0, wsum = 0;
+        for (int i = -k; i <= k; ++i) {
+          const double w = std::exp(-0.5 * i * i / (sigma_px * sigma_px));
+          acc += w * in[size_t(y * 640 + x + i * step)];
+          wsum += w;
+        }
+        out[size_t(y * 640 + x)] = acc / wsum;
+      }
+    }
+  };
+  blur(cover, tmp, 1);
+  blur(tmp, cover, 640);
+  std::vector<uint8_t> f(640 * 480);
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      const int ch = vision::bayer_channel(fmt, x, y);
+      const double c = cover[size_t(y * 640 + x)];
+      f[size_t(y * 640 + x)] = uint8_t(std::lround(bg[ch] * (1 - c) + ball[ch] * c));
+    }
+  }
+  return f;
+}
+
+// An orange ball is seen mostly in R, which sits at another corner of the quad in each
+// Bayer phase: taken at the quad's centre, the phases' centres differ by ~0.35 px in x and
+// y (R in an odd column or row against an even one). Measured where R and B sample it, a
+// phase moves the mean centre of blurred discs by less than 0.1 px.
+TEST_CASE("Bayer phases: a ball is measured where R and B sample it", "[vision]") {
+  Detector det(640, 480, model_lut());
+  const PixelFormat phases[4] = {PixelFormat::BayerRggb, PixelFormat::BayerGrbg,
+                                 PixelFormat::BayerGbrg, PixelFormat::BayerBggr};
+  for (int p = 0; p < 4; ++p) {
+    double sx = 0, sy = 0;
+    int n = 0;
+    for (int i = 0; i < 16; ++i) {
+      const double cx = 300 + 0.53 * i, cy = 240 + 0.37 * ((5 * i) % 16), r = 4 + 0.5 * i;
+      const auto f = blurred_disc(phases[p], cx, cy, r, 1.5);
+      const vision::Detection& d = det.detect(view(f, phases[p]));
+      if (d.count != 1) continue;
+      sx += d.markers[0].x_px - cx;
+      sy += d.markers[0].y_px - cy;
+      ++n;
+    }
+    INFO(vision::to_string(phases[p])
+         << ": mean offset " << sx / n << ", " << sy / n << " px over " << n << " discs");
+    REQUIRE(n == 16);
+    CHECK(std::fabs(sx / n) < 0.1);
+    CHECK(std::fabs(sy / n) < 0.1);
+  }
+}
+
 TEST_CASE("shapes: orange discs pass, squares and triangles do not, ellipses by aspect",
           "[vision]") {
   // Flat orange cards 2 m in front of the camera, no pattern, no other clutter.

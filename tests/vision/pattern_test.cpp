@@ -79,7 +79,7 @@ std::vector<uint8_t> disc_frame(double cx, double cy, double r, Lit lit, Hidden 
       double sum = 0;
       for (int sy = 0; sy < 4; ++sy) {
         for (int sx = 0; sx < 4; ++sx) {
-          const double px = x + (sx + 0.5) / 4, py = y + (sy + 0.5) / 4;
+          const double px = x + (sx + 0.5) / 4 - 0.5, py = y + (sy + 0.5) / 4 - 0.5;
           const double* c = bg;
           if (hidden(px, py)) {
             c = guard;
@@ -108,7 +108,7 @@ std::vector<uint8_t> discs_frame(const Disc (&discs)[3]) {
       const int ch = (y & 1) + (x & 1);  // RGGB: 0 R, 1 G, 2 B
       double sum = 0;
       for (int s = 0; s < 16; ++s) {
-        const double px = x + (s % 4 + 0.5) / 4, py = y + (s / 4 + 0.5) / 4;
+        const double px = x + (s % 4 + 0.5) / 4 - 0.5, py = y + (s / 4 + 0.5) / 4 - 0.5;
         const double* c = bg;
         for (const Disc& d : discs) {
           if (std::hypot(px - d.cx, py - d.cy) < d.r) c = px > d.lit_from_x ? ball : shade;
@@ -232,6 +232,9 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
       {15, 7315000004ull, [](DetectorConfig* c) { c->cap_min_fraction = 0; }},
       // a guarded ball whose edge points fail the aspect test: partial after all
       {18, 7318000019ull, [](DetectorConfig* c) { c->elongated_partial = false; }},
+      // light from straight above: three far balls' lit caps, each centre 2-3 px towards the
+      // light, moved back off it onto the circle the triangle implies
+      {12, 9312000001ull, [](DetectorConfig* c) { c->shade_max_radius_px = 0; }},
   };
   render::Renderer r;
   GridFrame f;

@@ -38,6 +38,16 @@ struct BayerCells {
     out[1] = c[o_g1] + c[o_g2];
     out[2] = 2 * c[o_b];
   }
+  // Where in the quad a colour projection w (each channel's share of the region's contrast,
+  // summing to 1) samples the image, from the quad's centre (px): R and B sit on opposite
+  // corners (G1 and G2 on the other two, centred), so an orange ball, seen mostly by its R,
+  // is measured at R's pixel, 0.35 px off in x and y.
+  void sample_offset(const float w[3], float* dx_px, float* dy_px) const {
+    const float rx = r_shift ? 0.5f : -0.5f, ry = r_row ? 0.5f : -0.5f;
+    const float bx = b_shift ? 0.5f : -0.5f, by = b_row ? 0.5f : -0.5f;
+    *dx_px = w[0] * rx + w[2] * bx;
+    *dy_px = w[0] * ry + w[2] * by;
+  }
   // Index into the (R, B) pre-test table: if that says no, no green makes the quad the
   // marker's colour (most backgrounds: the marker needs B well below R).
   int pre_key(const uint8_t* c) const { return bins->r_pre[c[o_r]] | bins->b_bin[c[o_b]]; }
@@ -80,6 +90,8 @@ struct YuyvCells {
     const int v = (c[3] + d[3] + 1) >> 1;
     return ColorLut::yuv_index(y, u, v);
   }
+  // Y, U and V are all centred on the block.
+  void sample_offset(const float*, float* dx_px, float* dy_px) const { *dx_px = *dy_px = 0; }
   void colour(const uint8_t* c, int out[3]) const {
     const uint8_t* d = c + stride;
     out[0] = c[0] + c[2] + d[0] + d[2];

@@ -639,10 +639,13 @@ void Detector::finish() {
   if (is_ambiguous(top, pick, smallest)) result_.status = DetectionStatus::Ambiguous;
 }
 
-// A member of the chosen triple clearly smaller than its partners imply is a ball seen
-// only in part: a lit cap (the shaded side is darker than the colour model) or one cut by
-// a rotor guard. Its chords' centre moves towards the part seen; the circle of the
-// expected radius (expected_radius) through its outer arc does not (docs/vision.md §1.7).
+// Members of the chosen triple that look smaller than the pattern implies: a lit cap (the
+// shaded side is darker than the colour model) or one cut by a rotor guard. Their chords'
+// centre moves towards the part seen. The radius each should have is the larger of what
+// its partners and the triangle's layout imply (a shading that makes all three small
+// leaves the layout alone). A small whole ball is moved away from the light until its lit
+// arc lies on that circle (shade_shift); a cut one or a cap is refitted to the circle
+// through its outer arc (docs/vision.md §1.5, §1.7).
 void Detector::refit_small_members(const int pick[3]) {
   if (cfg_.member_refit_ratio <= 0) return;
   Region* t[3] = {&regions_[size_t(order_[size_t(pick[0])])],
@@ -650,18 +653,51 @@ void Detector::refit_small_members(const int pick[3]) {
                   &regions_[size_t(order_[size_t(pick[2])])]};
   const Region* ct[3] = {t[0], t[1], t[2]};
   const int m = middle_member(ct);
-  float expect[3];
-  for (int i = 0; i < 3; ++i)
-    expect[i] = expected_radius(ct, i, m);
+  const float s = triangle_radius(ct, m);
+  // One light for the three: their brighter sides together give its direction.
+  const float lx = t[0]->lit_dx + t[1]->lit_dx + t[2]->lit_dx;
+  const float ly = t[0]->lit_dy + t[1]->lit_dy + t[2]->lit_dy;
+  const float ln = std::hypot(lx, ly);
   for (int i = 0; i < 3; ++i) {
     Region& g = *t[i];
-    if (!g.cap && g.radius_px >= float(cfg_.member_refit_ratio) * expect[i]) continue;
-    const KnownRadiusFit f = arc_fit(g, expect[i]);
+    const float expect = std::max(expected_radius(ct, i, m), i == m ? nearer_radius(s) : s);
+    if (!g.partial && cfg_.shade_max_radius_px > 0 && ln > 0 &&
+        g.long_chord_px <= float(cfg_.shade_max_radius_px)) {
+      shade_shift(g, expect, lx / ln, ly / ln);
+      continue;
+    }
+    if (!g.cap && g.radius_px >= float(cfg_.member_refit_ratio) * expect) continue;
+    const KnownRadiusFit f = arc_fit(g, expect);
     if (!f.found) continue;
     g.cx_px = f.cx;
     g.cy_px = f.cy;
-    if (g.cap) g.radius_px = expect[i];
+    if (g.cap) g.radius_px = expect;
   }
+}
+
+// A lit cap ends at the terminator, but its lit side is the ball's edge: the centre is
+// moved by t against the light (ux, uy) so that the arc's points facing the light (within
+// 60 deg of it) lie on the circle of radius r_px (least squares in t). Not moved towards
+// the light, nor by more than half a radius.
+void Detector::shade_shift(Region& g, float r_px, float ux, float uy) const {
+  const EdgePoint* p = arc_points_.data() + size_t(&g - regions_.data()) * size_t(kArcPoints);
+  float t = 0;
+  for (int it = 0; it < 3; ++it) {
+    float num = 0, den = 0;
+    for (int i = 0; i < g.n_arc; ++i) {
+      const float dx = p[i].x - g.cx_px + t * ux, dy = p[i].y - g.cy_px + t * uy;
+      const float d = std::hypot(dx, dy), along = dx * ux + dy * uy;
+      if (d <= 0 || along < 0.5f * d) continue;
+      const float j = along / d;  // d(distance) / dt
+      num += j * (d - r_px);
+      den += j * j;
+    }
+    if (den <= 0) return;
+    t -= num / den;
+  }
+  if (!(t > 0) || t > 0.5f * r_px) return;
+  g.cx_px -= t * ux;
+  g.cy_px -= t * uy;
 }
 
 // The radius member i of a triple should have, from its partners (m: the middle one). The
@@ -670,9 +706,24 @@ void Detector::refit_small_members(const int pick[3]) {
 // the reference camera's f = 600 px and the paper's 10 cm, r / (1 - r / 120 px)).
 float Detector::expected_radius(const Region* const t[3], int i, int m) const {
   if (i != m) return t[3 - i - m]->radius_px;  // the other outer ball
-  const float r = std::max(t[(m + 1) % 3]->radius_px, t[(m + 2) % 3]->radius_px);
+  return nearer_radius(std::max(t[(m + 1) % 3]->radius_px, t[(m + 2) % 3]->radius_px));
+}
+
+// The middle ball's radius when the outer ones have r px (expected_radius).
+float Detector::nearer_radius(float r) const {
   const float scale_px = float(cfg_.focal_length_px / cfg_.pattern.offset_radii);  // 120 px
   return r / std::max(0.5f, 1.0f - r / scale_px);
+}
+
+// The outer balls' radius that the triangle's image implies (pattern_scale.hpp; m: the
+// middle member): it comes from the centres' layout, so a shading or a guard that makes
+// every member look smaller leaves it alone (true centres on the grid: within 1 % for
+// balls under 7 px).
+float Detector::triangle_radius(const Region* const t[3], int m) const {
+  const Region* a = t[(m + 1) % 3];
+  const Region* b = t[(m + 2) % 3];
+  return implied_ball_radius_px({a->cx_px, a->cy_px}, {b->cx_px, b->cy_px},
+                                {t[m]->cx_px, t[m]->cy_px}, cfg_.pattern);
 }
 
 // The centre of the circle of radius r_px through region g's outer arc (its kept points).
@@ -974,6 +1025,8 @@ bool Detector::project(const Cells& cells, const uint8_t* lut, Region& g, const 
   g.ring_spread = ring_spread(bg, bg2, n_bg, d, dd);
   if (float(cfg_.min_contrast_to_noise) * g.ring_spread > 1.0f) return false;
   const float k0 = d[0] / dd, k1 = d[1] / dd, k2 = d[2] / dd;
+  const float share[3] = {k0 * d[0], k1 * d[1], k2 * d[2]};
+  cells.sample_offset(share, &g.sample_dx, &g.sample_dy);
   const float off = k0 * mg[0] + k1 * mg[1] + k2 * mg[2];
   float* s = scratch_.data();
   for (int y = win.y0; y <= win.y1; ++y) {
@@ -1004,16 +1057,19 @@ float Detector::ring_spread(const int64_t sum[3], const int64_t sum2[6], int n, 
 // Edges of every row (lo_/hi_[0..h)) and column (lo_/hi_[h..h+w)) of the region in
 // scratch_, anchored on its extreme cells from the fill; NaN where there is none. The
 // longest row and column chords (cells) go to *max_row, *max_col.
-void Detector::line_edges_of(const Region& g, const Window& win, float* max_row, float* max_col) {
+void Detector::line_edges_of(Region& g, const Window& win, float* max_row, float* max_col) {
   constexpr float kMinStep = 0.25f;
   const int W = win.w, H = win.h, X0 = win.x0, Y0 = win.y0;
   const float* s = scratch_.data();
+  float lit_x = 0, lit_y = 0;
   for (int y = 0; y < H; ++y) {
     const int ay = Y0 + y;
     float l = NAN, r = NAN;
     if (ay >= g.y0 && ay <= g.y1) {
-      line_edges(s + y * W, W, row_lo_[size_t(ay)] - X0, row_hi_[size_t(ay)] - X0, kMinStep, &l,
-                 &r);
+      float brighter;
+      line_edges(s + y * W, W, row_lo_[size_t(ay)] - X0, row_hi_[size_t(ay)] - X0, kMinStep, &l, &r,
+                 &brighter);
+      lit_x += brighter;
     }
     lo_[size_t(y)] = l;
     hi_[size_t(y)] = r;
@@ -1026,12 +1082,17 @@ void Detector::line_edges_of(const Region& g, const Window& win, float* max_row,
     if (ax >= g.x0 && ax <= g.x1) {
       for (int y = 0; y < H; ++y)
         col[y] = s[y * W + x];
-      line_edges(col, H, col_lo_[size_t(ax)] - Y0, col_hi_[size_t(ax)] - Y0, kMinStep, &t, &b);
+      float brighter;
+      line_edges(col, H, col_lo_[size_t(ax)] - Y0, col_hi_[size_t(ax)] - Y0, kMinStep, &t, &b,
+                 &brighter);
+      lit_y += brighter;
     }
     lo_[size_t(H + x)] = t;
     hi_[size_t(H + x)] = b;
     if (b - t > *max_col) *max_col = b - t;
   }
+  g.lit_dx = lit_x;
+  g.lit_dy = lit_y;
 }
 
 // Chord midpoints: each row's lies on the vertical line through the centre (for a circle
@@ -1048,8 +1109,10 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
   for (int i = 0; i < H + W; ++i) {
     const bool row = i < H;
     const float l = lo_[size_t(i)], r = hi_[size_t(i)];
-    const float across = 2.0f * float(row ? Y0 + i : X0 + i - H) + 0.5f;  // px
+    const float across =
+        2.0f * float(row ? Y0 + i : X0 + i - H) + 0.5f + (row ? g.sample_dy : g.sample_dx);  // px
     const float base = float(row ? X0 : Y0);
+    const float at = 0.5f + (row ? g.sample_dx : g.sample_dy);  // px, a cell's sample
     const float max_len = row ? max_row : max_col;
     // A line's extent from the fill tells whether it is a short one even with one edge.
     const int ext = row ? (Y0 + i >= g.y0 && Y0 + i <= g.y1
@@ -1061,13 +1124,13 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
     if (float(ext) < 0.5f * max_len - 1.0f) continue;
     for (const float e : {l, r}) {
       if (!std::isfinite(e)) continue;
-      const float along = 2.0f * (base + e) + 0.5f;
+      const float along = 2.0f * (base + e) + at;
       pts[n++] = row ? EdgePoint{along, across} : EdgePoint{across, along};
     }
     const float len = r - l;
     if (!(len >= 0.6f * max_len)) continue;  // also skips lines without both edges
     (row ? sw_x : sw_y) += len;
-    (row ? sm_x : sm_y) += double(len) * (2.0 * (base + 0.5 * (l + r)) + 0.5);
+    (row ? sm_x : sm_y) += double(len) * (2.0 * (base + 0.5 * (l + r)) + at);
   }
   if (n < std::max(6, (g.x1 - g.x0 + 1) + (g.y1 - g.y0 + 1))) return -1;
   if (sw_x <= 0 || sw_y <= 0) return -1;
@@ -1137,8 +1200,8 @@ void Detector::centroid_centre(Region& g, const Window& win) {
       sy += w * y;
     }
   }
-  g.cx_px = float(2.0 * (win.x0 + sx / sw) + 0.5);
-  g.cy_px = float(2.0 * (win.y0 + sy / sw) + 0.5);
+  g.cx_px = float(2.0 * (win.x0 + sx / sw) + 0.5 + g.sample_dx);
+  g.cy_px = float(2.0 * (win.y0 + sy / sw) + 0.5 + g.sample_dy);
 }
 
 }  // namespace tandem::vision

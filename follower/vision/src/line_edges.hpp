@@ -24,16 +24,20 @@ inline float crossing(const float* s, int in, int stop, int dir, float h) {
 // (its first and last LUT member on this line). Each edge is where s crosses the half
 // level between the inside peak next to it and the background two to three cells out,
 // so neither shading nor a different neighbour on each side moves it. NaN where the
-// step is lower than `min_step`.
+// step is lower than `min_step`. *brighter: the right step's height minus the left one's
+// when both were measured, else 0 (a ball's lit limb is a higher step than its terminator).
 inline void line_edges(const float* s, int n, int a, int b, float min_step, float* left,
-                       float* right) {
+                       float* right, float* brighter) {
   *left = *right = NAN;
+  *brighter = 0;
+  float step_l = 0;
   if (a - 2 >= 0) {
     const float in = std::max(s[a], s[std::min(a + 1, b)]);
     const float out = a - 3 >= 0 ? std::min(s[a - 2], s[a - 3]) : s[a - 2];
     const float h = 0.5f * (in + out);
     const int start = s[a] >= h ? a : a + 1;
     if (in - out >= min_step && start <= b) *left = crossing(s, start, -1, -1, h);
+    step_l = in - out;
   }
   if (b + 2 < n) {
     const float in = std::max(s[b], s[std::max(b - 1, a)]);
@@ -41,6 +45,7 @@ inline void line_edges(const float* s, int n, int a, int b, float min_step, floa
     const float h = 0.5f * (in + out);
     const int start = s[b] >= h ? b : b - 1;
     if (in - out >= min_step && start >= a) *right = crossing(s, start, n, +1, h);
+    if (std::isfinite(*left) && std::isfinite(*right)) *brighter = (in - out) - step_l;
   }
 }
 

@@ -143,6 +143,10 @@ struct DetectorConfig {
   // A member of the chosen triple whose radius is below this times the one its partners
   // imply is refitted to its outer arc with that radius (a lit cap, a guarded ball). 0: off.
   double member_refit_ratio = 0.95;
+  // A whole member whose longest chord is at most this (px, a radius) is moved away from
+  // the light until its lit arc lies on the circle that radius implies (a shaded ball's
+  // region ends at the terminator; shade_shift). 0: off.
+  double shade_max_radius_px = 8.0;
   // Tracking: search a window of +-(track_radius_scale * radius + track_margin_px)
   // around each previous marker, then fall back to the full scan.
   double track_radius_scale = 2.0;
@@ -180,6 +184,8 @@ class Detector {
     float long_chord_px;            // the longest row or column chord / 2 (a radius)
     float ring_spread;              // background ring's spread along the contrast (1 = contrast)
     int16_t n_arc;                  // raw edge points kept in arc_points_ (its slot)
+    float lit_dx, lit_dy;           // towards its higher edge steps (its lit side)
+    float sample_dx, sample_dy;     // where its projection samples a cell, from its centre (px)
   };
   static constexpr int kArcPoints = 64;
 
@@ -243,13 +249,16 @@ class Detector {
   bool project(const Cells& cells, const uint8_t* lut, Region& r, const Window& win);
   static float ring_spread(const int64_t sum[3], const int64_t sum2[6], int n, const float d[3],
                            float dd);
-  void line_edges_of(const Region& r, const Window& win, float* max_row, float* max_col);
+  void line_edges_of(Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);
   void outer_arc_centre(Region& r, const EdgePoint* pts, int n_points, float r_px);
   void keep_arc(Region& r, int n_points);
   void refit_small_members(const int pick[3]);
   static int middle_member(const Region* const t[3]);
   float expected_radius(const Region* const t[3], int i, int m) const;
+  float nearer_radius(float r_px) const;
+  float triangle_radius(const Region* const t[3], int m) const;
+  void shade_shift(Region& g, float r_px, float ux, float uy) const;
   KnownRadiusFit arc_fit(const Region& g, float r_px) const;
   bool confirm_cap(const Region* t[3], Region* fixed) const;
   void centroid_centre(Region& r, const Window& win);

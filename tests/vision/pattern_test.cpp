@@ -247,6 +247,25 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
   }
 }
 
+TEST_CASE("three ragged balls: their triple is tried, though no member is clean", "[vision]") {
+  // A scenario-grid tuning frame (docs/vision.md §3.6, light at 10 deg elevation) whose
+  // three balls all pass only the loose circle test: found, every marker ragged.
+  const GridCase c{8, 9308000034ull, [](DetectorConfig*) {}};
+  render::Renderer r;
+  GridFrame f;
+  render_case(c, true, &r, &f);
+  Detector d(640, 480, model_lut());
+  const vision::Detection& got = d.detect(f.view);
+  CHECK(vision_scoring::score(got, f.truth, 0.5).detected);
+  REQUIRE(got.count == 3);
+  for (int i = 0; i < 3; ++i) {
+    const vision::Marker& m = got.markers[size_t(i)];
+    INFO("marker " << i << " inliers " << m.roundness << " votes " << m.votes);
+    const DetectorConfig dflt;
+    CHECK((m.roundness < dflt.whole_inlier_fraction || m.votes < dflt.whole_vote_fraction));
+  }
+}
+
 TEST_CASE("the middle ball's expected radius comes from the camera's focal length", "[vision]") {
   // A wide-angle camera (f = 240 px): outer balls of 8 px are 30 radii away, so the middle
   // ball, 5 radii nearer, is 9.6 px (the reference camera's 600 px would make it 8.57 px).

@@ -831,13 +831,15 @@ bool Detector::plausible_scale(const Region* a, const Region* b, const Region* m
 // What pick_triple ranks a triple by: fewest ragged members first (they fill in for a ball
 // only where no clean region does), then the closest radii (one ball size at nearly one
 // depth: a round clutter disc beside two near balls is larger), then the largest area.
+// Always >= 0 (the spread term stays below one clean member's step), so a triple of three
+// ragged members is tried too: three dim or blurred balls.
 int64_t Detector::triple_score(int i, int j, int k) const {
   const Region* t[3] = {&ranked(i), &ranked(j), &ranked(k)};
   const int clean = 3 - int(t[0]->ragged) - int(t[1]->ragged) - int(t[2]->ragged);
   float rmin, rmax;
   radius_range(t, &rmin, &rmax);
-  const int64_t spread = int64_t(1000.0f * rmax / std::max(rmin, 0.5f));
-  return (int64_t(clean) << 32) - spread * 65536 + (t[0]->solid + t[1]->solid + t[2]->solid);
+  const int64_t spread = int64_t(1000.0f * std::min(rmax / std::max(rmin, 0.5f), 60.0f));
+  return (int64_t(clean + 1) << 32) - spread * 65536 + (t[0]->solid + t[1]->solid + t[2]->solid);
 }
 
 // The best consistent triple among the `top` largest: the highest score >= 0, the first in

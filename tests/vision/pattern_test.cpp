@@ -266,6 +266,18 @@ TEST_CASE("three ragged balls: their triple is tried, though no member is clean"
   }
 }
 
+TEST_CASE("a ball cut along a line with no step there: the partial circle centres it", "[vision]") {
+  // A scenario-grid tuning frame (docs/vision.md §3.6, 5000 K) in which the rotor guard
+  // cuts a near ball against its shaded side: no row has both edges, so the chords give
+  // no centre; the circle through the rest of its contour does.
+  const GridCase c{20, 9320000006ull, [](DetectorConfig*) {}};
+  render::Renderer r;
+  GridFrame f;
+  render_case(c, true, &r, &f);
+  Detector d(640, 480, model_lut());
+  CHECK(vision_scoring::score(d.detect(f.view), f.truth, 0.5).detected);
+}
+
 TEST_CASE("the middle ball's expected radius comes from the camera's focal length", "[vision]") {
   // A wide-angle camera (f = 240 px): outer balls of 8 px are 30 radii away, so the middle
   // ball, 5 radii nearer, is 9.6 px (the reference camera's 600 px would make it 8.57 px).

@@ -484,7 +484,9 @@ bool Detector::round_enough(Region& g, int n) {
   // in the blurred rim, which makes a long ellipse look squarer than it is. A ball that a
   // rotor guard cuts along a chord is long too: it may still pass as a partial one.
   const float short_px = 2.0f * float(std::min(g.x1 - g.x0, g.y1 - g.y0) + 1);
-  const bool elongated = axis_ratio > float(cfg_.max_aspect) * (1.0f + 1.0f / short_px);
+  // A one-sided region (one_sided_centre) takes the same way: only a circle can centre it.
+  const bool elongated =
+      g.one_sided || axis_ratio > float(cfg_.max_aspect) * (1.0f + 1.0f / short_px);
   const uint32_t seed = region_seed(g.x0, g.y0, g.x1, g.y1, g.cells);
   if (elongated && !cfg_.elongated_partial) {
     ++c.rejected_aspect;
@@ -1072,10 +1074,29 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
     (row ? sm_x : sm_y) += double(len) * (2.0 * (base + 0.5 * (l + r)) + 0.5);
   }
   if (n < std::max(6, (g.x1 - g.x0 + 1) + (g.y1 - g.y0 + 1))) return -1;
-  if (sw_x <= 0 || sw_y <= 0) return -1;
+  g.one_sided = sw_x <= 0 || sw_y <= 0;
+  if (g.one_sided) return one_sided_centre(g, n, max_row, max_col);
   g.cx_px = float(sm_x / sw_x);
   g.cy_px = float(sm_y / sw_y);
   g.radius_px = 0.5f * (max_row + max_col);  // chord lengths in cells = diameters / 2 px
+  return n;
+}
+
+// No row (or no column) has both edges: something in front of the ball cuts it along a
+// line, with no step to measure there (a rotor guard against its shaded side, 12-30 px
+// balls near the camera). The other lines' chords still cross the ball: a provisional
+// centre (the edge points' mean) and their longest chord as the radius, for the partial
+// test, which alone can centre it (round_enough). -1 if neither way has a chord.
+int Detector::one_sided_centre(Region& g, int n, float max_row, float max_col) {
+  if (!(max_row > 0) && !(max_col > 0)) return -1;
+  float mx = 0, my = 0;
+  for (int i = 0; i < n; ++i) {
+    mx += points_[size_t(i)].x;
+    my += points_[size_t(i)].y;
+  }
+  g.cx_px = mx / float(n);
+  g.cy_px = my / float(n);
+  g.radius_px = std::max(max_row, max_col);
   return n;
 }
 

@@ -177,6 +177,7 @@ class Detector {
     bool partial;                   // round only as a partly hidden circle
     bool ragged;                    // round only by `rht`'s loose thresholds, or a cap
     bool cap;                       // no circle test passed: a lit cap if a triple confirms it
+    bool one_sided;                 // the rows or the columns have no chord (cut along a line)
     float long_chord_px;            // the longest row or column chord / 2 (a radius)
     float ring_spread;              // background ring's spread along the contrast (1 = contrast)
     int16_t n_arc;                  // raw edge points kept in arc_points_ (its slot)
@@ -245,6 +246,7 @@ class Detector {
                            float dd);
   void line_edges_of(const Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);
+  int one_sided_centre(Region& r, int n_points, float max_row, float max_col);
   void outer_arc_centre(Region& r, const EdgePoint* pts, int n_points, float r_px);
   void keep_arc(Region& r, int n_points);
   void refit_small_members(const int pick[3]);

@@ -64,13 +64,14 @@ struct DetectorConfig {
   // level are fragments of one dim red-brown or pink object (a clutter disc or rod the
   // grow box broke into pieces; their best member 1.9-3.3 on the scenario grid). 0: off.
   double min_best_contrast_to_noise = 3.5;
-  // 0.55 of the edge points on the circle and 0.1 of the votes (RhtConfig's 0.75 / 0.3
-  // are for clean contours): a dim, noisy or blurred ball's shaded side gives ragged
-  // edges (0.60-0.75 inliers, 0.15-0.40 votes on the scenario grid). The pattern tests
-  // below (triangle, scale, pair gap) and the contrast tests keep the clutter out instead.
+  // Half the edge points on the circle and 0.1 of the votes (RhtConfig's 0.75 / 0.3 are
+  // for clean contours): a dim, noisy or blurred ball's shaded side gives ragged edges
+  // (0.50-0.75 inliers, 0.12-0.40 votes on the scenario grid: a 4-8 px ball's 15-30 edge
+  // points against a 1 px band, under up to 6 px of blur). The pattern tests below
+  // (triangle, scale, pair gap) and the contrast tests keep the clutter out instead.
   RhtConfig rht = [] {
     RhtConfig c;
-    c.min_inlier_fraction = 0.55;
+    c.min_inlier_fraction = 0.50;
     c.min_vote_fraction = 0.1;
     return c;
   }();

@@ -260,6 +260,37 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
   }
 }
 
+TEST_CASE("three ragged balls: their triple is tried, though no member is clean", "[vision]") {
+  // A scenario-grid tuning frame (docs/vision.md §3.6, light at 10 deg elevation) whose
+  // three balls all pass only the loose circle test: found, every marker ragged.
+  const GridCase c{8, 9308000034ull, [](DetectorConfig*) {}};
+  render::Renderer r;
+  GridFrame f;
+  render_case(c, true, &r, &f);
+  Detector d(640, 480, model_lut());
+  const vision::Detection& got = d.detect(f.view);
+  CHECK(vision_scoring::score(got, f.truth, 0.5).detected);
+  REQUIRE(got.count == 3);
+  for (int i = 0; i < 3; ++i) {
+    const vision::Marker& m = got.markers[size_t(i)];
+    INFO("marker " << i << " inliers " << m.roundness << " votes " << m.votes);
+    const DetectorConfig dflt;
+    CHECK((m.roundness < dflt.whole_inlier_fraction || m.votes < dflt.whole_vote_fraction));
+  }
+}
+
+TEST_CASE("a ball cut along a line with no step there: the partial circle centres it", "[vision]") {
+  // A scenario-grid tuning frame (docs/vision.md §3.6, 5000 K) in which the rotor guard
+  // cuts a near ball against its shaded side: no row has both edges, so the chords give
+  // no centre; the circle through the rest of its contour does.
+  const GridCase c{20, 9320000006ull, [](DetectorConfig*) {}};
+  render::Renderer r;
+  GridFrame f;
+  render_case(c, true, &r, &f);
+  Detector d(640, 480, model_lut());
+  CHECK(vision_scoring::score(d.detect(f.view), f.truth, 0.5).detected);
+}
+
 TEST_CASE("the middle ball's expected radius comes from the camera's focal length", "[vision]") {
   // A wide-angle camera (f = 240 px): outer balls of 8 px are 30 radii away, so the middle
   // ball, 5 radii nearer, is 9.6 px (the reference camera's 600 px would make it 8.57 px).

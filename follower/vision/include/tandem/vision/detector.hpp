@@ -70,13 +70,14 @@ struct DetectorConfig {
   // level are fragments of one dim red-brown or pink object (a clutter disc or rod the
   // grow box broke into pieces; their best member 1.9-3.3 on the scenario grid). 0: off.
   double min_best_contrast_to_noise = 3.5;
-  // 0.55 of the edge points on the circle and 0.1 of the votes (RhtConfig's 0.75 / 0.3
-  // are for clean contours): a dim, noisy or blurred ball's shaded side gives ragged
-  // edges (0.60-0.75 inliers, 0.15-0.40 votes on the scenario grid). The pattern tests
-  // below (triangle, scale, pair gap) and the contrast tests keep the clutter out instead.
+  // Half the edge points on the circle and 0.1 of the votes (RhtConfig's 0.75 / 0.3 are
+  // for clean contours): a dim, noisy or blurred ball's shaded side gives ragged edges
+  // (0.50-0.75 inliers, 0.12-0.40 votes on the scenario grid: a 4-8 px ball's 15-30 edge
+  // points against a 1 px band, under up to 6 px of blur). The pattern tests below
+  // (triangle, scale, pair gap) and the contrast tests keep the clutter out instead.
   RhtConfig rht = [] {
     RhtConfig c;
-    c.min_inlier_fraction = 0.55;
+    c.min_inlier_fraction = 0.50;
     c.min_vote_fraction = 0.1;
     return c;
   }();
@@ -198,6 +199,7 @@ class Detector {
     bool partial;                   // round only as a partly hidden circle
     bool ragged;                    // round only by `rht`'s loose thresholds, or a cap
     bool cap;                       // no circle test passed: a lit cap if a triple confirms it
+    bool one_sided;                 // the rows or the columns have no chord (cut along a line)
     float long_chord_px;            // the longest row or column chord / 2 (a radius)
     float ring_spread;              // background ring's spread along the contrast (1 = contrast)
     float bg[3];                    // background ring's mean colour (native space, as sum)
@@ -269,6 +271,7 @@ class Detector {
                            float dd);
   void line_edges_of(Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);
+  int one_sided_centre(Region& r, int n_points, float max_row, float max_col);
   void outer_arc_centre(Region& r, const EdgePoint* pts, int n_points, float r_px);
   void keep_arc(Region& r, int n_points);
   void refit_small_members(const int pick[3]);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "grid_frame.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
 #include "tandem/vision/detector.hpp"
@@ -11,12 +12,9 @@ using namespace tandem;
 using vision::DetectionStatus;
 using vision::Detector;
 using vision::PixelFormat;
+using vision_testing::model_lut;
 
 namespace {
-
-vision::ColorLut model_lut() {
-  return vision::ColorLut::from_model(vision::ColorModel{});
-}
 
 vision::ImageView view(const std::vector<uint8_t>& f, PixelFormat fmt) {
   return {f.data(), 640, 480, 640 * vision::bytes_per_pixel(fmt), fmt};

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "grid_frame.hpp"
 #include "scoring.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenario_grid.hpp"
@@ -14,28 +15,12 @@ using namespace tandem;
 using vision::DetectionStatus;
 using vision::Detector;
 using vision::DetectorConfig;
+using vision_testing::Frame;
+using vision_testing::grid_case;
+using vision_testing::model_lut;
+using vision_testing::render_frame;
 
 namespace {
-
-vision::ColorLut model_lut() {
-  return vision::ColorLut::from_model(vision::ColorModel{});
-}
-
-render::Scene grid_case(int cell, uint64_t seed, bool pattern) {
-  const auto cells = render::scenario_grid_cells();
-  return render::grid_scene(render::draw_grid_conditions(cells[size_t(cell)], seed), seed, pattern);
-}
-
-struct Frame {
-  std::vector<uint8_t> pixels = std::vector<uint8_t>(640 * 480);
-  render::GroundTruth truth;
-  vision::ImageView view;
-};
-
-void render_frame(const render::Scene& s, render::Renderer* r, Frame* f) {
-  f->truth = r->render(s, f->pixels.data(), f->pixels.size());
-  f->view = {f->pixels.data(), 640, 480, 640, s.sensor.format};
-}
 
 // A flat rectangle behind the pattern, facing the camera: centred `behind_m` beyond the
 // point `at_world` on the camera's ray through it, long along `along_world` (made

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "grid_frame.hpp"
 #include "scoring.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenario_grid.hpp"
@@ -15,12 +16,9 @@ using namespace tandem;
 using vision::DetectionStatus;
 using vision::Detector;
 using vision::DetectorConfig;
+using vision_testing::model_lut;
 
 namespace {
-
-vision::ColorLut model_lut() {
-  return vision::ColorLut::from_model(vision::ColorModel{});
-}
 
 // A scenario-grid frame, and the detector's config with one decision turned off.
 struct GridCase {
@@ -29,19 +27,12 @@ struct GridCase {
   void (*off)(DetectorConfig*);
 };
 
-struct GridFrame {
-  std::vector<uint8_t> pixels = std::vector<uint8_t>(640 * 480);
-  render::GroundTruth truth;
-  vision::ImageView view;
+struct GridFrame : vision_testing::Frame {
   DetectorConfig without;  // the case's decision off
 };
 
 void render_case(const GridCase& c, bool pattern, render::Renderer* r, GridFrame* f) {
-  const auto cells = render::scenario_grid_cells();
-  const render::GridConditions g = render::draw_grid_conditions(cells[size_t(c.cell)], c.seed);
-  const render::Scene s = render::grid_scene(g, c.seed, pattern);
-  f->truth = r->render(s, f->pixels.data(), f->pixels.size());
-  f->view = {f->pixels.data(), 640, 480, 640, s.sensor.format};
+  vision_testing::render_frame(vision_testing::grid_case(c.cell, c.seed, pattern), r, f);
   f->without = DetectorConfig{};
   c.off(&f->without);
 }

@@ -33,8 +33,10 @@ endif()
 tandem_add_bench(bench_vision)
 
 # bench_vision_grid (make bench): the built-in colour model across the scenario grid.
+# --jobs N runs cells on N threads.
+find_package(Threads REQUIRED)
 add_executable(bench_vision_grid bench_vision_grid.cpp)
-target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render tandem_follower_pipeline nlohmann_json::nlohmann_json)
+target_link_libraries(bench_vision_grid PRIVATE tandem_vision tandem_render tandem_follower_pipeline nlohmann_json::nlohmann_json Threads::Threads)
 tandem_add_bench(bench_vision_grid)
 
 # A fixed-seed sample of the scenario grid (bench_vision_grid: more frames per cell).

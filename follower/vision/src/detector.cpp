@@ -582,8 +582,8 @@ bool Detector::outliers_inside(const EdgePoint* pts, int n, const RhtResult& c) 
                               float(cfg_.partial_rht.inlier_tolerance) * c.r);
   int outside = 0;
   for (int i = 0; i < n; ++i) {
-    const float d = std::hypot(pts[i].x - c.cx, pts[i].y - c.cy);
-    outside += d > c.r + band ? 1 : 0;
+    const float dx = pts[i].x - c.cx, dy = pts[i].y - c.cy, lim = c.r + band;
+    outside += dx * dx + dy * dy > lim * lim ? 1 : 0;  // squared: no root per point
   }
   return float(outside) <= float(cfg_.partial_max_outside) * float(n);
 }
@@ -690,7 +690,8 @@ void Detector::shade_shift(Region& g, float r_px, float ux, float uy) const {
     float num = 0, den = 0;
     for (int i = 0; i < g.n_arc; ++i) {
       const float dx = p[i].x - g.cx_px + t * ux, dy = p[i].y - g.cy_px + t * uy;
-      const float d = std::hypot(dx, dy), along = dx * ux + dy * uy;
+      // sqrt, not hypot: pixel offsets cannot overflow, and hypotf is a libm call.
+      const float d = std::sqrt(dx * dx + dy * dy), along = dx * ux + dy * uy;
       if (d <= 0 || along < 0.5f * d) continue;
       const float j = along / d;  // d(distance) / dt
       num += j * (d - r_px);

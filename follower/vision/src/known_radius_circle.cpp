@@ -59,7 +59,7 @@ void refine_centre(const EdgePoint* pts, int n, float r, float band, float* cx, 
     float a = 0, b = 0, c = 0, ex = 0, ey = 0;
     for (int i = 0; i < n; ++i) {
       const float dx = pts[i].x - *cx, dy = pts[i].y - *cy;
-      const float d = std::hypot(dx, dy);
+      const float d = std::sqrt(dx * dx + dy * dy);  // pixel offsets: no overflow to guard
       if (d <= 0.0f || std::fabs(d - r) > 2.0f * band) continue;
       const float ux = dx / d, uy = dy / d, e = d - r;
       a += ux * ux;

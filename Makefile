@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help bootstrap demo test asan fuzz firmware firmware-644p flash arm bench format format-check clean
+.PHONY: help bootstrap demo test asan fuzz firmware firmware-644p flash arm bench bench-grid format format-check clean
 
 help:
 	@echo "make demo           simulate leader and follower: the paper's Tables I-IV, figures (demo-results/)"
@@ -15,6 +15,8 @@ help:
 	@echo "                    the avrdude command instead (docs/hardware.md: wiring, fuses)"
 	@echo "make arm            build the static armel AR.Drone programs (build/arm)"
 	@echo "make bench          run the benchmarks and print their figures"
+	@echo "make bench-grid     the scenario grid at full size: 10 000 + 10 000 frames per cell, every"
+	@echo "                    core (about 2 h on 2 cores; GRID_FRAMES=N for fewer)"
 	@echo "make asan           host build and tests under ASan + UBSan (build/asan)"
 	@echo "make fuzz           run every libFuzzer target FUZZ_SECONDS (default 60) on its corpus"
 	@echo "make format         clang-format every source file in place"
@@ -83,6 +85,16 @@ bench:
 	cmake --preset host
 	cmake --build --preset host --target bench
 	scripts/run-benchmarks build/host
+
+# The detection goal's own sample size (docs/vision.md, "Scenario grid"): 680 000 renders.
+GRID_FRAMES ?= 10000
+bench-grid:
+	@scripts/bootstrap
+	cmake --preset host
+	cmake --build --preset host --target bench_vision_grid
+	mkdir -p build/host/bench-results
+	set -o pipefail; build/host/bin/bench_vision_grid --frames $(GRID_FRAMES) \
+	  --seed-base 30000000000 --seeds | tee build/host/bench-results/vision_grid_full.txt
 
 format:
 	scripts/format

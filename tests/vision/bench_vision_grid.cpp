@@ -5,7 +5,8 @@
 // follower would act on (pose_judge.hpp): detected frames that also give an ok pose, and
 // pattern-free frames that give one, with the mount's up and with the IMU's gravity.
 //   bench_vision_grid [--frames N] [--fp-frames N] [--seed-base S] [--cell TEXT] [--seeds]
-//                     [--jobs N]     (cells on N threads; the figures do not depend on N)
+//                     [--jobs N]     (cells on N threads, default every core; the figures
+//                                     do not depend on N)
 //                     [--save DIR]   (every frame as SEED.pgm + SEED.json)
 //                     [--load DIR]   (score the frames --save wrote instead of rendering)
 // Each cell runs on a detector, renderer and pose judge of its own, so a cell's counts do
@@ -31,7 +32,8 @@ using namespace tandem;
 namespace {
 
 struct Options {
-  int frames = 300, fp_frames = -1, jobs = 1;
+  int frames = 300, fp_frames = -1;
+  int jobs = int(std::max(1u, std::thread::hardware_concurrency()));  // every core
   uint64_t seed_base = 7000000000ull;
   std::string only, save, load;
   bool seeds = false;

@@ -251,6 +251,27 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
   }
 }
 
+TEST_CASE("a far ball cut by a rotor guard: the light is read from its partners, not its cut",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §3.6) in which the guard cuts a 7-8 px ball
+  // from below, lit from above: the cut is its highest step, and the light read from all
+  // three members pointed at the cut, so the shade shift moved the ball 1-1.5 px the
+  // wrong way (missed before; found with the light read from each member's partners).
+  const GridCase cases[] = {
+      {33, 16033000013ull, [](DetectorConfig*) {}},  // occlusion one ball
+      {4, 9304000029ull, [](DetectorConfig*) {}},    // azimuth 180 deg
+      {26, 7326000026ull, [](DetectorConfig*) {}},   // Bayer GRBG
+  };
+  render::Renderer r;
+  GridFrame f;
+  Detector d(640, 480, model_lut());
+  for (const GridCase& c : cases) {
+    render_case(c, true, &r, &f);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK(vision_scoring::score(d.detect(f.view), f.truth, 0.5).detected);
+  }
+}
+
 TEST_CASE("three ragged balls: their triple is tried, though no member is clean", "[vision]") {
   // A scenario-grid tuning frame (docs/vision.md §3.6, light at 10 deg elevation) whose
   // three balls all pass only the loose circle test: found, every marker ragged.

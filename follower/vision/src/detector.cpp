@@ -658,16 +658,18 @@ void Detector::refit_small_members(const int pick[3]) {
   const Region* ct[3] = {t[0], t[1], t[2]};
   const int m = middle_member(ct);
   const float s = triangle_radius(ct, m);
-  // One light for the three: their brighter sides together give its direction.
+  // One light for the three, its direction for each member read from its two partners'
+  // brighter sides: a member's own higher step may be the rim of a rotor guard in front of
+  // it (the cut is sharp and against the guard), not its lit limb.
   const float lx = t[0]->lit_dx + t[1]->lit_dx + t[2]->lit_dx;
   const float ly = t[0]->lit_dy + t[1]->lit_dy + t[2]->lit_dy;
-  const float ln = std::hypot(lx, ly);
   for (int i = 0; i < 3; ++i) {
     Region& g = *t[i];
     const float expect = std::max(expected_radius(ct, i, m), i == m ? nearer_radius(s) : s);
-    if (!g.partial && cfg_.shade_max_radius_px > 0 && ln > 0 &&
+    const float ux = lx - g.lit_dx, uy = ly - g.lit_dy, un = std::hypot(ux, uy);
+    if (!g.partial && cfg_.shade_max_radius_px > 0 && un > 0 &&
         g.long_chord_px <= float(cfg_.shade_max_radius_px)) {
-      shade_shift(g, expect, lx / ln, ly / ln);
+      shade_shift(g, expect, ux / un, uy / un);
       continue;
     }
     if (!g.cap && g.radius_px >= float(cfg_.member_refit_ratio) * expect) continue;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "grid_frame.hpp"
+#include "scoring.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
 #include "tandem/vision/detector.hpp"
@@ -304,5 +305,27 @@ TEST_CASE("counters account for every region", "[vision]") {
                            c.rejected_contrast + c.rejected_roundness + c.round_regions +
                            c.ragged_regions);
     CHECK(c.cells_classified >= c.probes);
+  }
+}
+
+TEST_CASE("a far dim ball seeded between the probes: its grow-box probe's block seeds it",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.3, §3.6) in which one whole 4.3-4.5 px
+  // ball's seed-coloured cells all lie between the probes, which see only its grow-box
+  // colour: found with the block seed, missed without it.
+  const struct {
+    int cell;
+    uint64_t seed;
+  } cases[] = {{32, 7332000003ull}, {26, 9326000024ull}, {1, 16001000023ull}};
+  render::Renderer r;
+  vision_testing::Frame f;
+  vision::DetectorConfig off;
+  off.seed_in_grow_block = false;
+  Detector with(640, 480, model_lut()), without(640, 480, model_lut(), off);
+  for (const auto& c : cases) {
+    vision_testing::render_frame(vision_testing::grid_case(c.cell, c.seed, true), &r, &f);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK_FALSE(vision_scoring::score(without.detect(f.view), f.truth, 0.5).detected);
+    CHECK(vision_scoring::score(with.detect(f.view), f.truth, 0.5).detected);
   }
 }

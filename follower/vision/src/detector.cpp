@@ -229,6 +229,7 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   if (cold) fetch_rows(local, qx0, qx1, qy0, std::min(qy1, qy0 + kAhead * step - 1), false);
   if constexpr (Cells::kHasPre) update_probe_filter();
   const detail::ProbeFilter pf = probe_filter_;
+  const bool seed_grow = cfg_.seed_in_grow_block;
   for (int qy = qy0; qy <= qy1; qy += step) {
     const uint8_t* row = local.cell(0, qy);
     const uint16_t* mrow = marks + size_t(qy) * cw;
@@ -241,8 +242,10 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
       if constexpr (Cells::kHasPre) {
         if (!pre_rb_[size_t(local.pre_key(c))]) return;
       }
-      if (lut[local.key(c)] != ColorLut::kMarker) return;  // kGrow bins seed nothing
-      if (mrow[qx] == fg) return;                          // already in a region
+      const uint8_t v = lut[local.key(c)];
+      if (v == ColorLut::kGrow && seed_grow) seed_block(cells, lut, qx, qy);
+      if (v != ColorLut::kMarker) return;  // kGrow bins seed nothing themselves
+      if (mrow[qx] == fg) return;          // already in a region
       fill(cells, lut, qx, qy);
     };
     int qx = qx0;
@@ -265,6 +268,40 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
   }
   result_.counters.probes += probes;
   result_.counters.cells_classified += probes;
+}
+
+// A probe in the grow box: the first cell of its block (the step x step cells from it, right
+// and down) in the seed box and in no region yet seeds one. A far dim ball's seed-coloured
+// core can be 2 x 2 cells between the probes, its grow-coloured disc not (docs/vision.md §1.3).
+template <class Cells>
+void Detector::seed_block(const Cells& cells, const uint8_t* lut, int qx, int qy) {
+  const uint16_t fg = static_cast<uint16_t>(tag_ | kFg);
+  const int x1 = std::min(cw_ - 1, qx + step_ - 1), y1 = std::min(ch_ - 1, qy + step_ - 1);
+  for (int y = qy; y <= y1; ++y) {
+    for (int x = y == qy ? qx + 1 : qx; x <= x1; ++x) {
+      ++result_.counters.cells_classified;
+      if (lut[cells.key(cells.cell(x, y))] != ColorLut::kMarker) continue;
+      if (marks_[size_t(y) * size_t(cw_) + size_t(x)] == fg) continue;
+      block_seed_ = true;
+      fill(cells, lut, x, y);
+      block_seed_ = false;
+    }
+  }
+}
+
+// Whether a probe of the grid in the seed box lies in the region just grown (its members
+// are this frame's foreground; row_lo_/row_hi_ its rows' extremes).
+template <class Cells>
+bool Detector::probe_seeds(const Cells& cells, const uint8_t* lut, const Region& r) const {
+  const uint16_t fg = static_cast<uint16_t>(tag_ | kFg);
+  for (int y = (r.y0 + step_ - 1) / step_ * step_; y <= r.y1; y += step_) {
+    const int lo = row_lo_[size_t(y)], hi = row_hi_[size_t(y)];
+    for (int x = (lo + step_ - 1) / step_ * step_; x <= hi; x += step_) {
+      if (marks_[size_t(y) * size_t(cw_) + size_t(x)] != fg) continue;
+      if (lut[cells.key(cells.cell(x, y))] == ColorLut::kMarker) return true;
+    }
+  }
+  return false;
 }
 
 // The vector pre-filter for the frame's gains (cells.hpp), rebuilt when they change.
@@ -333,6 +370,8 @@ void Detector::fill(const Cells& cells, const uint8_t* lut, int sx, int sy) {
   r.cells = g.cells;
   std::copy(g.sum, g.sum + 3, r.sum);
   r.border = g.border;
+  // A probe of the seed box further on may lie in a region seed_block grew.
+  r.from_block = block_seed_ && !probe_seeds(cells, lut, r);
   evaluate(cells, lut, r);
 }
 
@@ -461,6 +500,10 @@ void Detector::evaluate(const Cells& cells, const uint8_t* lut, Region& g) {
     return;
   }
   if (!round_enough(g, n)) return;
+  if (g.from_block && g.ragged) {  // a grow-box region: only a clean circle makes it a ball
+    ++c.rejected_roundness;
+    return;
+  }
   if (!g.partial && arc_centre(g)) outer_arc_centre(g, raw_points_.data(), n, g.long_chord_px);
   keep_arc(g, n);
   ++(g.ragged ? c.ragged_regions : c.round_regions);
@@ -597,7 +640,9 @@ bool Detector::passes_shape(Region& g) {
     ++c.rejected_border;
     return false;
   }
-  if (std::max(w, h) > cfg_.max_bbox_px || std::min(w, h) < cfg_.min_bbox_px) {
+  const int max_px =
+      g.from_block ? std::min(cfg_.max_bbox_px, cfg_.grow_block_max_px) : cfg_.max_bbox_px;
+  if (std::max(w, h) > max_px || std::min(w, h) < cfg_.min_bbox_px) {
     ++c.rejected_size;
     return false;
   }

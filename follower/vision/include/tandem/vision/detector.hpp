@@ -57,6 +57,14 @@ struct DetectorConfig {
   double max_fill = 0.95;      // only checked when both sides >= fill_check_min_px
   int fill_check_min_px = 16;  // smaller blobs are too coarse on the cell lattice
   bool reject_border = true;   // a ball cut by the image edge has a biased centre
+  // A probe in the grow box (not the seed box) looks at the other cells of its block (the
+  // grid_step_px square it stands for) for a seed: a far dim ball's seed-coloured core can
+  // be 2 x 2 cells and fall between the probes, while its grow-coloured disc cannot. Such a
+  // region (no probe of the seed box in it) must be a clean circle (not ragged, §1.6) and
+  // at most grow_block_max_px: a ball larger than that whose seed-coloured part misses
+  // every probe is mostly outside the seed box (16 px: r 8 px, nearer than 1.5 m).
+  bool seed_in_grow_block = true;
+  int grow_block_max_px = 16;
   // Smallest distance between a region's mean colour and its background ring's (the
   // colour projection's scale: 2R, G1 + G2, 2B, so 0..510 per channel); below it there is
   // nothing to measure edges with, or it is noise in a dim patch of a similar colour.
@@ -194,6 +202,7 @@ class Detector {
     int32_t solid;           // cells between each row's extremes (holes filled)
     uint32_t sum[3];         // colour sums over the member cells (native space of the format)
     bool border;
+    bool from_block;                // no probe in the seed box: seeded by seed_block
     float cx_px, cy_px, radius_px;  // sub-pixel measurement
     float roundness, votes;         // RHT
     bool partial;                   // round only as a partly hidden circle
@@ -243,6 +252,10 @@ class Detector {
   // Growing one region.
   template <class Cells>
   void fill(const Cells& cells, const uint8_t* lut, int sx, int sy);
+  template <class Cells>
+  void seed_block(const Cells& cells, const uint8_t* lut, int qx, int qy);
+  template <class Cells>
+  bool probe_seeds(const Cells& cells, const uint8_t* lut, const Region& r) const;
   uint32_t next_serial();
   void note_row(int y, int xl, int xr, uint32_t serial);
   void note_column(int x, int y, uint32_t serial);
@@ -302,6 +315,7 @@ class Detector {
   DetectorConfig cfg_;
   int width_, height_, cw_, ch_, step_;
   ColorLut lut_rgb_, lut_yuv_;
+  bool block_seed_ = false;                    // the fill under way is seed_block's
   std::vector<uint8_t> pre_rb_;                // (R bin, B bin) -> some G bin is in the LUT
   BalancedBins bins_{};                        // this frame's white balance as bin tables
   detail::ProbeFilter probe_filter_;           // the probe loop's vector pre-filter for bins_

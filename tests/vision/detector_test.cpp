@@ -329,3 +329,25 @@ TEST_CASE("a far dim ball seeded between the probes: its grow-box probe's block 
     CHECK(vision_scoring::score(with.detect(f.view), f.truth, 0.5).detected);
   }
 }
+
+TEST_CASE("a far ball whose bbox a ragged rim grew: the small-region fill bound keeps it",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which one whole 4.1-5.2 px
+  // ball's region fills 0.45-0.47 of its bbox (under 16 px): found with min_fill_small,
+  // missed with min_fill (0.5) for it too.
+  const struct {
+    int cell;
+    uint64_t seed;
+  } cases[] = {{9, 16009000000ull}, {23, 16023000087ull}, {9, 9309000040ull}};
+  render::Renderer r;
+  vision_testing::Frame f;
+  vision::DetectorConfig off;
+  off.min_fill_small = off.min_fill;
+  Detector with(640, 480, model_lut()), without(640, 480, model_lut(), off);
+  for (const auto& c : cases) {
+    vision_testing::render_frame(vision_testing::grid_case(c.cell, c.seed, true), &r, &f);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK_FALSE(vision_scoring::score(without.detect(f.view), f.truth, 0.5).detected);
+    CHECK(vision_scoring::score(with.detect(f.view), f.truth, 0.5).detected);
+  }
+}

@@ -662,7 +662,7 @@ bool Detector::passes_shape(Region& g) {
   }
   const double fill = double(solid) / (double(wc) * double(hc));
   const bool big = std::min(w, h) >= cfg_.fill_check_min_px;
-  if (fill < cfg_.min_fill || (big && fill > cfg_.max_fill)) {
+  if (fill < (big ? cfg_.min_fill : cfg_.min_fill_small) || (big && fill > cfg_.max_fill)) {
     ++c.rejected_fill;
     return false;
   }

@@ -57,6 +57,9 @@ struct DetectorConfig {
   double max_fill = 0.95;      // only checked when both sides >= fill_check_min_px
   int fill_check_min_px = 16;  // smaller blobs are too coarse on the cell lattice
   bool reject_border = true;   // a ball cut by the image edge has a biased centre
+  // min_fill below fill_check_min_px: a disc 4 cells across whose bbox a ragged rim grew by
+  // one cell fills (pi/4) 16/25 = 0.50 of it; such far balls filled 0.44-0.48 on the grid.
+  double min_fill_small = 0.4;
   // A probe in the grow box (not the seed box) looks at the other cells of its block (the
   // grid_step_px square it stands for) for a seed: a far dim ball's seed-coloured core can
   // be 2 x 2 cells and fall between the probes, while its grow-coloured disc cannot. Such a

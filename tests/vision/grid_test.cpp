@@ -14,12 +14,13 @@ TEST_CASE("scenario grid sample: the built-in colour model holds its measured le
   vision::Detector det(640, 480, vision::ColorLut::from_model(vision::ColorModel{}));
   render::Renderer r;
   constexpr int kFrames = 6;
-  // Measured on these seeds: 201 / 204 detected (98.5 %), 0 / 204 false positive, with the
-  // balls seen only in part (caps, elongated partial balls, members recentred on their
-  // partners' radius; docs/vision.md §3.6); 196 / 204 before them, 180 / 204 before the
-  // pattern-level tests, 130 / 204 and 3 / 204 before the white balance, grow box,
-  // partial-ball and triangle tests. 200 required: one frame of margin.
-  constexpr double kMinRate = 0.98, kMaxFalsePositive = 0.005;
+  // Measured on these seeds: 204 / 204 detected, 0 / 204 false positive (docs/vision.md
+  // §3.6); 201 / 204 before the seeding from a probe's 2x2 block, the small regions' fill
+  // bound and the light read from a member's partners; 196 / 204 before the partly seen
+  // balls (caps, elongated partial balls, members recentred on their partners' radius),
+  // 180 / 204 before the pattern-level tests, 130 / 204 and 3 / 204 before the white
+  // balance, grow box, partial-ball and triangle tests. 203 required: one frame of margin.
+  constexpr double kMinRate = 0.995, kMaxFalsePositive = 0.005;
   const auto cells = render::scenario_grid_cells();
   int detected = 0, frames = 0, fp = 0, fp_frames = 0;
   for (size_t c = 0; c < cells.size(); ++c) {

@@ -246,7 +246,7 @@ void Detector::scan(const Cells& cells, const uint8_t* lut, int qx0, int qx1, in
       if (v == ColorLut::kGrow && seed_grow) seed_block(cells, lut, qx, qy);
       if (v != ColorLut::kMarker) return;  // kGrow bins seed nothing themselves
       if (mrow[qx] == fg) return;          // already in a region
-      fill(cells, lut, qx, qy);
+      fill(cells, lut, qx, qy, false);
     };
     int qx = qx0;
     if constexpr (Cells::kHasPre) {
@@ -282,9 +282,7 @@ void Detector::seed_block(const Cells& cells, const uint8_t* lut, int qx, int qy
       ++result_.counters.cells_classified;
       if (lut[cells.key(cells.cell(x, y))] != ColorLut::kMarker) continue;
       if (marks_[size_t(y) * size_t(cw_) + size_t(x)] == fg) continue;
-      block_seed_ = true;
-      fill(cells, lut, x, y);
-      block_seed_ = false;
+      fill(cells, lut, x, y, true);
     }
   }
 }
@@ -341,7 +339,7 @@ void Detector::fetch_rows(const Cells& cells, int qx0, int qx1, int qy0, int qy1
 }
 
 template <class Cells>
-void Detector::fill(const Cells& cells, const uint8_t* lut, int sx, int sy) {
+void Detector::fill(const Cells& cells, const uint8_t* lut, int sx, int sy, bool block_seed) {
   const uint32_t serial = next_serial();
   Flood f{marks_.data(),
           stack_.data(),
@@ -371,7 +369,7 @@ void Detector::fill(const Cells& cells, const uint8_t* lut, int sx, int sy) {
   std::copy(g.sum, g.sum + 3, r.sum);
   r.border = g.border;
   // A probe of the seed box further on may lie in a region seed_block grew.
-  r.from_block = block_seed_ && !probe_seeds(cells, lut, r);
+  r.from_block = block_seed && !probe_seeds(cells, lut, r);
   evaluate(cells, lut, r);
 }
 

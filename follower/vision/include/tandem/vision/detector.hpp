@@ -253,8 +253,9 @@ class Detector {
   template <class Cells>
   void fetch_rows(const Cells& cells, int qx0, int qx1, int qy0, int qy1, bool prefetch);
   // Growing one region.
+  // block_seed: seeded by seed_block from a grow-box probe's block, not by a probe.
   template <class Cells>
-  void fill(const Cells& cells, const uint8_t* lut, int sx, int sy);
+  void fill(const Cells& cells, const uint8_t* lut, int sx, int sy, bool block_seed);
   template <class Cells>
   void seed_block(const Cells& cells, const uint8_t* lut, int qx, int qy);
   template <class Cells>
@@ -318,7 +319,6 @@ class Detector {
   DetectorConfig cfg_;
   int width_, height_, cw_, ch_, step_;
   ColorLut lut_rgb_, lut_yuv_;
-  bool block_seed_ = false;                    // the fill under way is seed_block's
   std::vector<uint8_t> pre_rb_;                // (R bin, B bin) -> some G bin is in the LUT
   BalancedBins bins_{};                        // this frame's white balance as bin tables
   detail::ProbeFilter probe_filter_;           // the probe loop's vector pre-filter for bins_

@@ -2,10 +2,8 @@
 // not balls, tracking against the full scan, invalid frames, counters.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <initializer_list>
 
 #include "grid_frame.hpp"
-#include "scoring.hpp"
 #include "tandem/render/renderer.hpp"
 #include "tandem/render/scenarios.hpp"
 #include "tandem/vision/detector.hpp"
@@ -59,26 +57,6 @@ bool close_markers(const vision::Detection& a, const vision::Detection& b, doubl
 
 bool same(const vision::Detection& a, const vision::Detection& b) {
   return a.status == b.status && same_markers(a, b);
-}
-
-struct GridSeed {
-  int cell;
-  uint64_t seed;
-};
-
-// Each grid frame (with the pattern) is missed with `off` and found with the defaults: the
-// setting `off` turns off is what finds it.
-void check_found_only_by_default(const vision::DetectorConfig& off,
-                                 std::initializer_list<GridSeed> cases) {
-  render::Renderer r;
-  vision_testing::Frame f;
-  Detector with(640, 480, model_lut()), without(640, 480, model_lut(), off);
-  for (const auto& c : cases) {
-    vision_testing::render_frame(vision_testing::grid_case(c.cell, c.seed, true), &r, &f);
-    INFO("cell " << c.cell << " seed " << c.seed);
-    CHECK_FALSE(vision_scoring::score(without.detect(f.view), f.truth, 0.5).detected);
-    CHECK(vision_scoring::score(with.detect(f.view), f.truth, 0.5).detected);
-  }
 }
 
 }  // namespace
@@ -327,24 +305,4 @@ TEST_CASE("counters account for every region", "[vision]") {
                            c.ragged_regions);
     CHECK(c.cells_classified >= c.probes);
   }
-}
-
-TEST_CASE("a far dim ball seeded between the probes: its grow-box probe's block seeds it",
-          "[vision]") {
-  // Scenario-grid tuning frames (docs/vision.md §1.3, §3.6) in which one whole 4.3-4.5 px
-  // ball's seed-coloured cells all lie between the probes, which see only its grow-box
-  // colour: found with the block seed, missed without it.
-  vision::DetectorConfig off;
-  off.seed_in_grow_block = false;
-  check_found_only_by_default(off, {{32, 7332000003ull}, {26, 9326000024ull}, {1, 16001000023ull}});
-}
-
-TEST_CASE("a far ball whose bbox a ragged rim grew: the small-region fill bound keeps it",
-          "[vision]") {
-  // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which one whole 4.1-5.2 px
-  // ball's region fills 0.45-0.47 of its bbox (under 16 px): found with min_fill_small,
-  // missed with min_fill (0.5) for it too.
-  vision::DetectorConfig off;
-  off.min_fill_small = off.min_fill;
-  check_found_only_by_default(off, {{9, 16009000000ull}, {23, 16023000087ull}, {9, 9309000040ull}});
 }

@@ -3,6 +3,7 @@
 // of a lit cap (crescent) and of a ball cut by a rotor guard on synthetic frames.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "grid_frame.hpp"
@@ -35,6 +36,21 @@ void render_case(const GridCase& c, bool pattern, render::Renderer* r, GridFrame
   vision_testing::render_frame(vision_testing::grid_case(c.cell, c.seed, pattern), r, f);
   f->without = DetectorConfig{};
   c.off(&f->without);
+}
+
+// Each case's frame (with the pattern) is found with every decision on and missed with the
+// case's one off: that decision is what finds it.
+void check_each_decision(std::initializer_list<GridCase> cases) {
+  render::Renderer r;
+  GridFrame f;
+  Detector all(640, 480, model_lut());
+  for (const GridCase& c : cases) {
+    render_case(c, true, &r, &f);
+    Detector without(640, 480, model_lut(), f.without);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK_FALSE(vision_scoring::score(without.detect(f.view), f.truth, 0.5).detected);
+    CHECK(vision_scoring::score(all.detect(f.view), f.truth, 0.5).detected);
+  }
 }
 
 // The pattern (outer balls 11 radii apart along y, the middle 5 radii along x) seen
@@ -226,7 +242,7 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
           "[vision]") {
   // Scenario-grid tuning frames (docs/vision.md §3.6) in which one ball is a lit cap or cut
   // by the rotor guard: found with every decision on, missed with the one named off.
-  const GridCase cases[] = {
+  check_each_decision({
       // a cut ball's chords centre 3 px into the part seen: recentred on its partners' radius
       {11, 7311000001ull, [](DetectorConfig* c) { c->member_refit_ratio = 0; }},
       // a lit cap that fails every circle test: a cap, confirmed by its partners' circle
@@ -236,19 +252,29 @@ TEST_CASE("balls seen only in part: each decision finds a triple the detector mi
       // light from straight above: three far balls' lit caps, each centre 2-3 px towards the
       // light, moved back off it onto the circle the triangle implies
       {12, 9312000001ull, [](DetectorConfig* c) { c->shade_max_radius_px = 0; }},
-  };
-  render::Renderer r;
-  GridFrame f;
-  Detector all(640, 480, model_lut());
-  for (const GridCase& c : cases) {
-    render_case(c, true, &r, &f);
-    Detector without(640, 480, model_lut(), f.without);
-    const vision::ImageView v = f.view;
-    const render::GroundTruth& t = f.truth;
-    INFO("cell " << c.cell << " seed " << c.seed);
-    CHECK_FALSE(vision_scoring::score(without.detect(v), t, 0.5).detected);
-    CHECK(vision_scoring::score(all.detect(v), t, 0.5).detected);
-  }
+  });
+}
+
+TEST_CASE("a far dim ball seeded between the probes: its grow-box probe's block seeds it",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.3, §3.6) in which one whole 4.3-4.5 px
+  // ball's seed-coloured cells all lie between the probes, which see only its grow-box
+  // colour: found with the block seed, missed without it.
+  auto no_block_seed = [](DetectorConfig* c) { c->seed_in_grow_block = false; };
+  check_each_decision({{32, 7332000003ull, no_block_seed},
+                       {26, 9326000024ull, no_block_seed},
+                       {1, 16001000023ull, no_block_seed}});
+}
+
+TEST_CASE("a far ball whose bbox a ragged rim grew: the small-region fill bound keeps it",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which one whole 4.1-5.2 px
+  // ball's region fills 0.45-0.47 of its bbox (under 16 px): found with min_fill_small,
+  // missed with min_fill (0.5) for it too.
+  auto one_fill_bound = [](DetectorConfig* c) { c->min_fill_small = c->min_fill; };
+  check_each_decision({{9, 16009000000ull, one_fill_bound},
+                       {23, 16023000087ull, one_fill_bound},
+                       {9, 9309000040ull, one_fill_bound}});
 }
 
 TEST_CASE("a far ball cut by a rotor guard: the light is read from its partners, not its cut",

@@ -127,9 +127,16 @@ struct Totals {
   int worst_pose_fp = -1;
 };
 
+// The cell's detection rate and false-positive rate (0 for a half with no frames).
+double detection_rate(const vision_scoring::CellResult& res) {
+  return res.frames ? double(res.detected) / res.frames : 0;
+}
+double false_positive_rate(const vision_scoring::CellResult& res) {
+  return res.fp_frames ? double(res.false_positive) / res.fp_frames : 0;
+}
+
 void print_cell(const std::string& name, const vision_scoring::CellResult& res, bool seeds) {
-  const double rate = res.frames ? double(res.detected) / res.frames : 0;
-  const double fp = res.fp_frames ? double(res.false_positive) / res.fp_frames : 0;
+  const double rate = detection_rate(res), fp = false_positive_rate(res);
   std::printf("%-22s %4d/%-4d %7.2f%% %5d %4d/%-4d %6.2f%% %5d %5d %5d %5d%s\n", name.c_str(),
               res.detected, res.frames, 100 * rate, res.ambiguous, res.false_positive,
               res.fp_frames, 100 * fp, res.pose_ok_mount, res.pose_ok_gravity, res.pose_fp_mount,
@@ -144,8 +151,7 @@ void print_cell(const std::string& name, const vision_scoring::CellResult& res, 
 }
 
 void add(const std::string& name, const vision_scoring::CellResult& res, Totals* t) {
-  const double rate = res.frames ? double(res.detected) / res.frames : 0;
-  const double fp = res.fp_frames ? double(res.false_positive) / res.fp_frames : 0;
+  const double rate = detection_rate(res), fp = false_positive_rate(res);
   t->rates.push_back(rate);
   if (rate < t->worst_rate) t->worst_rate = rate, t->worst_cell = name;
   if (fp > t->worst_fp) t->worst_fp = fp, t->worst_fp_cell = name;

@@ -277,6 +277,18 @@ TEST_CASE("a far ball whose bbox a ragged rim grew: the small-region fill bound 
                        {9, 9309000040ull, one_fill_bound}});
 }
 
+TEST_CASE("a clutter sphere beside two balls: the members' colour test keeps the true triple",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.7, §3.6) in which a red or brown clutter
+  // sphere of the balls' size forms a consistent triple with two of them and, its radius
+  // nearer theirs, was chosen over the third ball: found with the colour test, missed
+  // without it.
+  auto no_colour_test = [](DetectorConfig* c) { c->max_colour_difference = 0; };
+  check_each_decision({{10, 25010000994ull, no_colour_test},
+                       {14, 19014000059ull, no_colour_test},
+                       {12, 16012000025ull, no_colour_test}});
+}
+
 TEST_CASE("a far ball cut by a rotor guard: the light is read from its partners, not its cut",
           "[vision]") {
   // Scenario-grid tuning frames (docs/vision.md §3.6) in which the guard cuts a 7-8 px ball

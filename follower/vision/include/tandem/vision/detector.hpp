@@ -159,8 +159,10 @@ struct DetectorConfig {
   double max_gap_off = 0.5;
   double gap_margin_px = 1.0;
   // Largest difference between the members' mean colours, each channel as a share of
-  // the three channels' sum (0: off).
-  double max_colour_difference = 0.0;
+  // the three channels' sum (0: off). Three identical balls under one light share a
+  // chromaticity (true triples on the grid: p99.9 0.043, max 0.062 in 33 712); a clutter
+  // sphere of another red or brown beside two balls often differs more (0.07-0.18).
+  double max_colour_difference = 0.08;
   double ambiguity_area_ratio = 0.5;  // another round region >= ratio * the smallest chosen
                                       // one that could stand in for one of them -> ambiguous
   SubpixelMethod subpixel = SubpixelMethod::Chords;

@@ -170,6 +170,7 @@ TEST_CASE("noise-speck triples: each pattern test rejects one the others let thr
        [](DetectorConfig* c) {
          c->max_scale_ratio = 0;
          c->max_gap_fill = 0;
+         c->min_contrast = 16;  // the floor it was found at (at 12 even this loose one misses)
        }},
       {9, 13009500013ull,
        [](DetectorConfig* c) {
@@ -275,6 +276,17 @@ TEST_CASE("a far ball whose bbox a ragged rim grew: the small-region fill bound 
   check_each_decision({{9, 16009000000ull, one_fill_bound},
                        {23, 16023000087ull, one_fill_bound},
                        {9, 9309000040ull, one_fill_bound}});
+}
+
+TEST_CASE("far balls at a dim exposure: the contrast floor leaves their noise to the CNR test",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which 4.2-5.3 px balls stand
+  // 12-16 out of their background ring, at 3-10 times its noise: found with min_contrast
+  // 12, missed with 16 (the floor before).
+  auto floor_16 = [](DetectorConfig* c) { c->min_contrast = 16; };
+  check_each_decision({{15, 25015000090ull, floor_16},    // exposure -1 EV
+                       {13, 25013000492ull, floor_16},    // fill light off
+                       {20, 25020000374ull, floor_16}});  // 5000 K
 }
 
 TEST_CASE("a far ball cut by a rotor guard: the light is read from its partners, not its cut",

@@ -70,8 +70,10 @@ struct DetectorConfig {
   int grow_block_max_px = 16;
   // Smallest distance between a region's mean colour and its background ring's (the
   // colour projection's scale: 2R, G1 + G2, 2B, so 0..510 per channel); below it there is
-  // nothing to measure edges with, or it is noise in a dim patch of a similar colour.
-  double min_contrast = 16.0;
+  // nothing to measure edges with, or it is noise in a dim patch of a similar colour. The
+  // noise itself is min_contrast_to_noise's: far balls at -1 EV had 12-16 here at 3-10
+  // times their ring's noise (16 until then; at 8, noise-speck triples come back).
+  double min_contrast = 12.0;
   // The same contrast over the background ring's standard deviation along it (sensor
   // noise at the frame's gain, and texture): a speck of noise in a large dim object of a
   // similar colour stands 0.8-1.2 of it out, a ball 1.6 and more (scenario grid). 0: off.

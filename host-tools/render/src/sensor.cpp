@@ -1,57 +1,159 @@
 // Optics and sensor: far-field motion blur, Gaussian PSF, Bayer sampling, noise, ADC.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "render_internal.hpp"
 #include "tandem/vision/yuv.hpp"
 
 namespace tandem::render::detail {
 
+namespace {
+// Four floats in one SSE/NEON register (GCC/Clang vector extension): element-wise IEEE
+// arithmetic, so a sum over taps rounds exactly as the scalar one.
+typedef float Float4 __attribute__((vector_size(16)));
+
+inline Float4 load4(const float* p) {
+  Float4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store4(float* p, Float4 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+inline Float4 splat(float v) {
+  return Float4{0, 0, 0, 0} + v;
+}
+
+// out[x] = (1 - f) * a[x] + f * b[x], x in 0..n-1 (`out` may be `a`'s or `b`'s row shifted).
+void blend(const float* a, const float* b, float f, int n, float* out) {
+  const float g = 1 - f;
+  const Float4 g4 = splat(g), f4 = splat(f);
+  int x = 0;
+  for (; x + 4 <= n; x += 4)
+    store4(out + x, g4 * load4(a + x) + f4 * load4(b + x));
+  for (; x < n; ++x)
+    out[x] = g * a[x] + f * b[x];
+}
+
+// acc[x] += (1 - f) * a[x] + f * a[x + 1], x in 0..n-1.
+void add_blend(const float* a, float f, int n, float* acc) {
+  const float g = 1 - f;
+  const Float4 g4 = splat(g), f4 = splat(f);
+  int x = 0;
+  for (; x + 4 <= n; x += 4)
+    store4(acc + x, load4(acc + x) + (g4 * load4(a + x) + f4 * load4(a + x + 1)));
+  for (; x < n; ++x)
+    acc[x] += g * a[x] + f * a[x + 1];
+}
+
+}  // namespace
+
+namespace {
+// One tap of the line blur: the far field shifted by (ix + fx, iy + fy) px, bilinear.
+struct BlurTap {
+  int ix, iy;
+  float fx, fy;
+};
+
+// Adds tap `t` of source rows y + iy, y + iy + 1 to `o` over x0..x1 (rows clamped at the
+// frame's edges, columns too); `r0` holds the vertically blended row, x0..x1 + 1.
+void add_tap(const std::vector<float>& src, int w, int h, int y, int x0, int x1, const BlurTap& t,
+             float* r0, float* o) {
+  const float* s0 = &src[size_t(std::clamp(y + t.iy, 0, h - 1)) * size_t(w)];
+  const float* s1 = &src[size_t(std::clamp(y + t.iy + 1, 0, h - 1)) * size_t(w)];
+  const float fy = t.fy, fx = t.fx;
+  // Columns whose source x + ix needs no clamp: contiguous, so the loop vectorises.
+  const int in0 = std::clamp(-t.ix, x0, x1 + 2), in1 = std::clamp(w - 1 - t.ix, in0 - 1, x1 + 1);
+  for (int x = x0; x < in0; ++x) {
+    const int xs = std::clamp(x + t.ix, 0, w - 1);
+    r0[x] = (1 - fy) * s0[xs] + fy * s1[xs];
+  }
+  if (in1 >= in0) blend(s0 + in0 + t.ix, s1 + in0 + t.ix, fy, in1 - in0 + 1, r0 + in0);
+  for (int x = in1 + 1; x <= x1 + 1; ++x) {
+    const int xs = std::clamp(x + t.ix, 0, w - 1);
+    r0[x] = (1 - fy) * s0[xs] + fy * s1[xs];
+  }
+  add_blend(r0 + x0, fx, x1 - x0 + 1, o + x0);
+}
+}  // namespace
+
 void line_blur(const Eigen::Vector2d& shift, Buffers* b) {
   const double len = shift.norm();
   if (len < 0.5) return;
   const int taps = int(std::ceil(len)) + 1;
   const int w = b->w, h = b->h;
-  // Output only where the PSF will read (b->psf); sources lie in b->far.
+  std::vector<BlurTap> tap(static_cast<size_t>(taps));
+  for (int k = 0; k < taps; ++k) {
+    const double f = double(k) / double(taps - 1) - 0.5;
+    const double dx = shift.x() * f, dy = shift.y() * f;
+    const int ix = int(std::floor(dx)), iy = int(std::floor(dy));
+    tap[size_t(k)] = {ix, iy, float(dx - ix), float(dy - iy)};
+  }
+  // Output only where the PSF will read (b->psf); sources lie in b->far. Row by row, the
+  // taps summed in order into the row while it is in cache.
   const int x0 = b->psf[0], x1 = b->psf[2], y0 = b->psf[1], y1 = b->psf[3];
   std::vector<float> r0(size_t(w) + 2);
+  const float inv = 1.0f / float(taps);
   for (int c = 0; c < 3; ++c) {
     const std::vector<float>& src = b->plane[size_t(c)];
     std::vector<float>& dst = b->tmp[size_t(c)];
     dst.resize(src.size());
-    for (int y = y0; y <= y1; ++y)
-      std::fill(&dst[size_t(y) * size_t(w) + size_t(x0)],
-                &dst[size_t(y) * size_t(w) + size_t(x1)] + 1, 0.0f);
-    for (int k = 0; k < taps; ++k) {
-      const double f = double(k) / double(taps - 1) - 0.5;
-      const double dx = shift.x() * f, dy = shift.y() * f;
-      const int ix = int(std::floor(dx)), iy = int(std::floor(dy));
-      const float fx = float(dx - ix), fy = float(dy - iy);
-      for (int y = y0; y <= y1; ++y) {
-        // The two source rows, shifted by ix and clamped at the edges.
-        const float* s0 = &src[size_t(std::clamp(y + iy, 0, h - 1)) * size_t(w)];
-        const float* s1 = &src[size_t(std::clamp(y + iy + 1, 0, h - 1)) * size_t(w)];
-        for (int x = x0; x <= x1 + 1; ++x) {
-          const int xs = std::clamp(x + ix, 0, w - 1);
-          r0[size_t(x)] = (1 - fy) * s0[xs] + fy * s1[xs];
-        }
-        float* o = &dst[size_t(y) * size_t(w)];
-        for (int x = x0; x <= x1; ++x)
-          o[x] += (1 - fx) * r0[size_t(x)] + fx * r0[size_t(x + 1)];
-      }
-    }
-    const float inv = 1.0f / float(taps);
-    for (int y = y0; y <= y1; ++y)
+    for (int y = y0; y <= y1; ++y) {
+      float* o = &dst[size_t(y) * size_t(w)];
+      std::fill(o + x0, o + x1 + 1, 0.0f);
+      for (const BlurTap& t : tap)
+        add_tap(src, w, h, y, x0, x1, t, r0.data(), o);
       for (int x = x0; x <= x1; ++x)
-        dst[size_t(y) * size_t(w) + size_t(x)] *= inv;
+        o[x] *= inv;
+    }
     std::swap(b->plane[size_t(c)], b->tmp[size_t(c)]);
   }
 }
 
+namespace {
+// dst[x] = sum over taps i (in order, from 0) of k[i] * src[i][x], x in 0..n-1 (`k4`: k
+// in every lane): eight pixels at a time summed in registers, the same sums in the same
+// order as tap by tap.
+void taps_sum(const float* const* src, const float* k, const Float4* k4, int taps, int n,
+              float* dst) {
+  int x = 0;
+  for (; x + 8 <= n; x += 8) {
+    Float4 a = {0, 0, 0, 0}, b = {0, 0, 0, 0};
+    for (int i = 0; i < taps; ++i) {
+      const float* si = src[i] + x;
+      a += k4[i] * load4(si);
+      b += k4[i] * load4(si + 4);
+    }
+    store4(dst + x, a);
+    store4(dst + x + 4, b);
+  }
+  for (; x < n; ++x) {
+    float acc = 0;
+    for (int i = 0; i < taps; ++i)
+      acc += k[i] * src[i][x];
+    dst[x] = acc;
+  }
+}
+
+// line[i] = row[clamp(x0 + i, 0, w - 1)], i in 0..n-1: the row with its edges repeated.
+void clamped_row(const float* row, int w, int x0, int n, float* line) {
+  const int in0 = std::clamp(-x0, 0, n), in1 = std::clamp(w - x0, in0, n);
+  for (int i = 0; i < in0; ++i)
+    line[i] = row[0];
+  std::memcpy(line + in0, row + x0 + in0, sizeof(float) * size_t(in1 - in0));
+  for (int i = in1; i < n; ++i)
+    line[i] = row[w - 1];
+}
+}  // namespace
+
 void gaussian_blur(double sigma, Buffers* b) {
   if (sigma < 0.05) return;
   const int rad = int(std::ceil(3.0 * sigma));
-  std::vector<float> k(size_t(2 * rad + 1));
+  const int taps = 2 * rad + 1;
+  std::vector<float> k(static_cast<size_t>(taps));
   double sum = 0;
   for (int i = -rad; i <= rad; ++i)
     sum += (k[size_t(i + rad)] = float(std::exp(-0.5 * i * i / (sigma * sigma))));
@@ -63,46 +165,39 @@ void gaussian_blur(double sigma, Buffers* b) {
   const int hy0 = std::max(0, y0 - rad), hy1 = std::min(h - 1, y1 + rad);
   const int n = x1 - x0 + 1;
   std::vector<float> line(size_t(n + 2 * rad));
+  std::vector<const float*> src(static_cast<size_t>(taps));
+  std::vector<Float4> k4(static_cast<size_t>(taps));
+  for (int i = 0; i < taps; ++i)
+    k4[size_t(i)] = splat(k[size_t(i)]);
   for (int c = 0; c < 3; ++c) {
     std::vector<float>& p = b->plane[size_t(c)];
     std::vector<float>& t = b->tmp[size_t(c)];
     t.resize(p.size());
-    // Horizontal pass into t (edges clamped); taps outer, pixels inner so it vectorises.
+    // Horizontal pass into t (edges clamped).
     for (int y = hy0; y <= hy1; ++y) {
-      const float* src = &p[size_t(y) * size_t(w)];
-      for (int x = x0 - rad; x <= x1 + rad; ++x)
-        line[size_t(x - x0 + rad)] = src[std::clamp(x, 0, w - 1)];
-      float* dst = &t[size_t(y) * size_t(w) + size_t(x0)];
-      std::fill(dst, dst + n, 0.0f);
-      for (int i = 0; i <= 2 * rad; ++i) {
-        const float kv = k[size_t(i)];
-        const float* l = &line[size_t(i)];
-        for (int x = 0; x < n; ++x)
-          dst[x] += kv * l[x];
-      }
+      const float* row = &p[size_t(y) * size_t(w)];
+      clamped_row(row, w, x0 - rad, n + 2 * rad, line.data());
+      for (int i = 0; i < taps; ++i)
+        src[size_t(i)] = &line[size_t(i)];
+      taps_sum(src.data(), k.data(), k4.data(), taps, n, &t[size_t(y) * size_t(w) + size_t(x0)]);
     }
     // Vertical pass back into p.
     for (int y = y0; y <= y1; ++y) {
-      float* dst = &p[size_t(y) * size_t(w) + size_t(x0)];
-      std::fill(dst, dst + n, 0.0f);
-      for (int i = -rad; i <= rad; ++i) {
-        const float kv = k[size_t(i + rad)];
-        const float* src = &t[size_t(std::clamp(y + i, 0, h - 1)) * size_t(w) + size_t(x0)];
-        for (int x = 0; x < n; ++x)
-          dst[x] += kv * src[x];
-      }
+      for (int i = -rad; i <= rad; ++i)
+        src[size_t(i + rad)] = &t[size_t(std::clamp(y + i, 0, h - 1)) * size_t(w) + size_t(x0)];
+      taps_sum(src.data(), k.data(), k4.data(), taps, n, &p[size_t(y) * size_t(w) + size_t(x0)]);
     }
   }
 }
 
 namespace {
-// Three standard normal deviates for one pixel: a hash of the frame's key and the pixel
-// index, so a pixel's noise does not depend on which other pixels are drawn.
-void pixel_deviates(uint64_t key, size_t index, float* z) {
+// The random bits of one pixel's three standard normal deviates: a hash of the frame's key
+// and the pixel index, so a pixel's noise does not depend on which other pixels are drawn.
+uint64_t pixel_bits(uint64_t key, size_t index) {
   uint64_t v = key + 0x9E3779B97F4A7C15ull * (uint64_t(index) + 1);
   v = (v ^ (v >> 30)) * 0xBF58476D1CE4E5B9ull;
   v = (v ^ (v >> 27)) * 0x94D049BB133111EBull;
-  FastNormal::instance().three(v ^ (v >> 31), z);
+  return v ^ (v >> 31);
 }
 }  // namespace
 
@@ -127,18 +222,18 @@ void expose(const Scene& s, const std::vector<float>& fpn, Rng* rng, const Buffe
   const size_t bpp = size_t(vision::bytes_per_pixel(sn.format));
   if (x0 != 0 || y0 != 0 || x1 != w - 1 || y1 != h - 1)
     std::fill(out, out + size_t(w) * size_t(h) * bpp, uint8_t(0));
-  float z[3];
-  if (vision::is_bayer(sn.format)) {
+  const FastNormal& normal = FastNormal::instance();
+  if (vision::is_bayer(sn.format)) {  // one channel a pixel: only the first deviate
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const size_t i = size_t(y) * size_t(w) + size_t(x);
         const int c = vision::bayer_channel(sn.format, x, y);
-        pixel_deviates(key, i, z);
-        out[i] = uint8_t(dn8(b.plane[size_t(c)][i], x, z[0]));
+        out[i] = uint8_t(dn8(b.plane[size_t(c)][i], x, normal.nth(pixel_bits(key, i), 0)));
       }
     }
     return;
   }
+  float z[3];
   // YUYV: a webcam-style output of the same sensor, every channel at every pixel (no
   // demosaic), converted to BT.601 limited range and subsampled 4:2:2.
   // YUYV pairs: the region widened to even x.
@@ -147,7 +242,7 @@ void expose(const Scene& s, const std::vector<float>& fpn, Rng* rng, const Buffe
       vision::Yuv yuv[2];
       for (int k = 0; k < 2; ++k) {
         const size_t i = size_t(y) * size_t(w) + size_t(x + k);
-        pixel_deviates(key, i, z);
+        normal.three(pixel_bits(key, i), z);
         const double r = dn8(b.plane[0][i], x + k, z[0]), g = dn8(b.plane[1][i], x + k, z[1]),
                      bl = dn8(b.plane[2][i], x + k, z[2]);
         yuv[k] = vision::rgb_to_yuv({r, g, bl});

@@ -51,12 +51,15 @@ class FastNormal {
   static const FastNormal& instance();
   // Three deviates per 64-bit draw.
   void three(uint64_t bits, float* z) const {
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t v = uint32_t(bits >> (21 * k)) & 0x1FFFFFu;
-      const uint32_t i = v >> 9;
-      const float f = float(v & 511u) * (1.0f / 512.0f);
-      z[k] = table_[i] + f * (table_[i + 1] - table_[i]);
-    }
+    for (int k = 0; k < 3; ++k)
+      z[k] = nth(bits, k);
+  }
+  // The k-th of the three (k = 0..2), alone.
+  float nth(uint64_t bits, int k) const {
+    const uint32_t v = uint32_t(bits >> (21 * k)) & 0x1FFFFFu;
+    const uint32_t i = v >> 9;
+    const float f = float(v & 511u) * (1.0f / 512.0f);
+    return table_[i] + f * (table_[i + 1] - table_[i]);
   }
 
  private:

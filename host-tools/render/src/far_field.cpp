@@ -20,12 +20,24 @@ float hash01(int a, int b, int c) {
   return float(h & 0xFFFFFF) / float(0x1000000);
 }
 
-// Albedo and inward normal of the room surface hit at p on face `face`
-// (0/1: x walls, 2/3: y walls, 4: ceiling, 5: floor).
-void room_surface(int face, const Vec3f& p, Vec3f* albedo, Vec3f* normal) {
+// Inward normal of room face `face` (0/1: x walls, 2/3: y walls, 4: ceiling, 5: floor).
+Vec3f room_normal(int face) {
+  switch (face) {
+    case 5:
+      return Vec3f(0, 0, -1);
+    case 4:
+      return Vec3f(0, 0, 1);
+    default: {
+      const bool xwall = face < 2;
+      return xwall ? Vec3f(face == 0 ? 1.0f : -1.0f, 0, 0) : Vec3f(0, face == 2 ? 1.0f : -1.0f, 0);
+    }
+  }
+}
+
+// Albedo of the room surface hit at p on face `face` (as room_normal()).
+void room_surface(int face, const Vec3f& p, Vec3f* albedo) {
   switch (face) {
     case 5: {  // floor: 0.5 m tiles with grout
-      *normal = Vec3f(0, 0, -1);
       const float u = p.x() / 0.5f, v = p.y() / 0.5f;
       const int iu = int(std::floor(u)), iv = int(std::floor(v));
       const float fu = u - float(iu), fv = v - float(iv);
@@ -38,13 +50,10 @@ void room_surface(int face, const Vec3f& p, Vec3f* albedo, Vec3f* normal) {
       return;
     }
     case 4:
-      *normal = Vec3f(0, 0, 1);
       *albedo = Vec3f(0.75f, 0.75f, 0.74f);
       return;
     default: {  // walls: painted 1 m panels, a dark skirting board
       const bool xwall = face < 2;
-      *normal =
-          xwall ? Vec3f(face == 0 ? 1.0f : -1.0f, 0, 0) : Vec3f(0, face == 2 ? 1.0f : -1.0f, 0);
       if (p.z() > -0.12f) {
         *albedo = Vec3f(0.22f, 0.22f, 0.23f);
         return;
@@ -98,6 +107,11 @@ void render_room(const Scene& s, const Eigen::Isometry3d& wc, Buffers* b) {
   const Vec3f k = radiance_scale(s);
   const float amb = float(s.lighting.ambient), dif = float(s.lighting.diffuse);
   const float fill = float(s.lighting.fill);
+  float face_shade[6];  // each face is flat: one shading level
+  for (int f = 0; f < 6; ++f) {
+    const Vec3f n = room_normal(f);
+    face_shade[f] = amb + dif * std::max(0.0f, n.dot(l)) + fill * std::max(0.0f, n.dot(lf));
+  }
   (void)h;
   for (int y = b->far[1]; y <= b->far[3]; ++y) {
     for (int x = b->far[0]; x <= b->far[2]; ++x) {
@@ -118,9 +132,9 @@ void render_room(const Scene& s, const Eigen::Isometry3d& wc, Buffers* b) {
         t = tz;
         face = d.z() > 0 ? 5 : 4;
       }
-      Vec3f albedo, n;
-      room_surface(face, o + t * d, &albedo, &n);
-      const float shade = amb + dif * std::max(0.0f, n.dot(l)) + fill * std::max(0.0f, n.dot(lf));
+      Vec3f albedo;
+      room_surface(face, o + t * d, &albedo);
+      const float shade = face_shade[face];
       const size_t i = size_t(y) * size_t(w) + size_t(x);
       for (int c = 0; c < 3; ++c)
         b->plane[size_t(c)][i] = k[c] * albedo[c] * shade;
@@ -173,13 +187,48 @@ struct FarLight {
   float amb, dif, fill;
 };
 
+// A cone around an object's bounding sphere, widened by two ray steps: a pixel whose
+// centre's bearing lies outside it has no sample that can hit the object (the margin, a
+// pixel's angle or more, dwarfs float error). `on` false: no such cone (camera inside).
+struct MissCone {
+  Vec3f axis = Vec3f::Zero();
+  float cos_max = -2;
+  bool on = false;
+};
+
+MissCone miss_cone(const ClutterObject& obj, const Eigen::Vector3d& centre_cam, double bound,
+                   double ray_step_rad) {
+  MissCone m;
+  // Flat shapes: the in-plane axes are orthonormal only if u lies in the plane; the
+  // shape's extent grows as 1 / |n x u| otherwise.
+  const double in_plane =
+      obj.shape == ClutterShape::Sphere
+          ? 1.0
+          : obj.normal_world.normalized().cross(obj.u_world.normalized()).norm();
+  const double d = centre_cam.norm();
+  if (!(in_plane >= 0.5) || !(d > 0)) return m;
+  const double r = 1.001 * bound / in_plane;
+  if (r >= 0.999 * d) return m;
+  const double half_angle = std::asin(r / d) + 2.0 * ray_step_rad;
+  if (half_angle >= M_PI) return m;
+  m.axis = (centre_cam / d).cast<float>();
+  m.cos_max = float(std::cos(half_angle));
+  m.on = true;
+  return m;
+}
+
 // Draws one object over what is already there: 2x2 samples a pixel, the ones that miss
 // keep the pixel's radiance.
 void draw_clutter_object(const ClutterView& o, const Vec3f& col, const FarLight& lt,
-                         const Eigen::Vector4i& r, Buffers* b) {
+                         const MissCone& cone, const Eigen::Vector4i& r, Buffers* b) {
   const int w = b->w;
   for (int y = r[1]; y <= r[3]; ++y) {
     for (int x = r[0]; x <= r[2]; ++x) {
+      if (cone.on) {
+        const float* bp = b->bearing_px(x, y);
+        if (bp[0] * cone.axis[0] + bp[1] * cone.axis[1] + bp[2] * cone.axis[2] < cone.cos_max)
+          continue;
+      }
       Vec3f acc = Vec3f::Zero();
       int hits = 0;
       for (int q = 0; q < 4; ++q) {
@@ -237,7 +286,8 @@ void render_clutter(const Scene& s, const Eigen::Isometry3d& wc,
     if (!sphere_rect(s.camera, cd, bound, &x0, &y0, &x1, &y1)) continue;
     const Eigen::Vector4i r(std::max(x0, b->far[0]), std::max(y0, b->far[1]),
                             std::min(x1, b->far[2]), std::min(y1, b->far[3]));
-    draw_clutter_object(o, lt.k.cwiseProduct(obj->albedo.cast<float>()), lt, r, b);
+    draw_clutter_object(o, lt.k.cwiseProduct(obj->albedo.cast<float>()), lt,
+                        miss_cone(*obj, cd, bound, b->ray_step_rad), r, b);
   }
 }
 

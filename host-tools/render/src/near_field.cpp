@@ -93,6 +93,7 @@ struct Posed {
   Eigen::Matrix3f m, n_to_cam;
   Vec3f o;
   float oo1 = 0;
+  float tube_cc = 0;  // tube: |o_xy|^2 - radius^2, the ray's constant term
 };
 
 constexpr int kMaxSub = 16;
@@ -177,6 +178,7 @@ void pose_hull(const Prim& p, const Eigen::Isometry3d& cl, const Eigen::Matrix3d
   q->m = (to_local * lc).cast<float>();
   q->o = (to_local * (cam_in_leader - p.centre)).cast<float>();
   q->oo1 = q->o.squaredNorm() - 1.0f;
+  q->tube_cc = q->o.x() * q->o.x() + q->o.y() * q->o.y() - p.semi.x() * p.semi.x();
   // Local normal -> camera: a gradient transforms with the inverse transpose.
   q->n_to_cam = (cl.linear() * p.rot * inv_semi.asDiagonal()).cast<float>();
 }
@@ -202,8 +204,7 @@ inline bool intersect(const Prim& p, const Posed& q, const Vec3f& bd, float* tt)
   const float a = d.x() * d.x() + d.y() * d.y();
   if (a < 1e-12f) return false;
   const float hb = q.o.x() * d.x() + q.o.y() * d.y();
-  const float cc = q.o.x() * q.o.x() + q.o.y() * q.o.y() - p.semi.x() * p.semi.x();
-  const float disc = hb * hb - a * cc;
+  const float disc = hb * hb - a * q.tube_cc;
   if (disc < 0) return false;
   const float sq = std::sqrt(disc);
   const float half = float(p.semi.z());
@@ -379,6 +380,27 @@ class LeaderPass {
     }
   }
 
+  // The distinct sample bearings of pixel (x, y) into `ray`, and their count: a g x g grid
+  // near a ball's edge, the 2x2 pattern on the hull over several sub-frames, else the centre.
+  int sample_rays(int x, int y, const Vec3f& b0, const Candidates& c, const Buffers& b,
+                  Vec3f* ray) const {
+    if (c.edge) {
+      for (int j = 0; j < layout_.per_sub; ++j) {
+        const auto& o = layout_.off_edge[size_t(j)];
+        ray[j] = b.bearing_at(x, y, o[0], o[1]);
+      }
+      return layout_.per_sub;
+    }
+    if (c.hull && n_sub_ > 1) {
+      const int rays = std::min(4, n_sub_);
+      for (int j = 0; j < rays; ++j)
+        ray[j] = b.bearing_at(x, y, SampleLayout::kOff4[j][0], SampleLayout::kOff4[j][1]);
+      return rays;
+    }
+    ray[0] = b0;
+    return 1;
+  }
+
   void draw_pixel(int x, int y, const std::vector<int>& row_cands, Buffers* b,
                   NearResult* res) const {
     const float* bp = b->bearing_px(x, y);
@@ -393,21 +415,12 @@ class LeaderPass {
     const Vec3f far(b->plane[0][pix], b->plane[1][pix], b->plane[2][pix]);
     Vec3f acc = Vec3f::Zero();
     const float wgt = 1.0f / float(n);
+    // The pixel's sample bearings, each computed once: sample k uses ray[k % rays].
+    Vec3f ray[16];
+    const int rays = sample_rays(x, y, b0, c, *b, ray);
     for (int k = 0; k < n; ++k) {
-      int t;
-      Vec3f bd;
-      if (c.edge) {
-        t = k / layout_.per_sub;
-        const auto& o = layout_.off_edge[size_t(k % layout_.per_sub)];
-        bd = b->bearing_at(x, y, o[0], o[1]);
-      } else if (c.hull && n_sub_ > 1) {
-        t = k;
-        bd = b->bearing_at(x, y, SampleLayout::kOff4[k & 3][0], SampleLayout::kOff4[k & 3][1]);
-      } else {
-        t = k;
-        bd = b0;
-      }
-      acc += sample(c, bd, t, wgt, far, res);
+      const int t = c.edge ? k / layout_.per_sub : k;
+      acc += sample(c, ray[k % rays], t, wgt, far, res);
     }
     acc *= wgt;
     for (int ch = 0; ch < 3; ++ch)

@@ -19,6 +19,9 @@ struct Buffers {
   // Unit bearings (camera frame) at pixel centres, with a one-pixel border:
   // pixel (x, y) at ((y + 1) * (w + 2) + x + 1) * 3, for x in -1..w, y in -1..h.
   std::vector<float> bearing;
+  // The largest angle (rad) between the bearings of two diagonally adjacent pixels: no ray
+  // sampled within a pixel lies farther than this from its centre's bearing.
+  double ray_step_rad = 0;
   std::array<std::vector<float>, 3> plane;  // radiance, e-/s, R G B
   std::array<std::vector<float>, 3> tmp;
   // Rectangles (x0, y0, x1, y1, inclusive) this frame computes: the output region, the

@@ -11,6 +11,24 @@ namespace tandem::render {
 
 using detail::Buffers;
 
+namespace {
+// Buffers::ray_step_rad of a bearing table.
+double max_ray_step(const Buffers& b) {
+  double min_dot = 1;
+  for (int y = -1; y < b.h; ++y) {
+    for (int x = -1; x < b.w; ++x) {
+      const float* p = b.bearing_px(x, y);
+      const float* q = b.bearing_px(x + 1, y + 1);
+      const float* r = b.bearing_px(x + 1, y);
+      const float* u = b.bearing_px(x, y + 1);
+      min_dot = std::min(min_dot, double(p[0]) * q[0] + double(p[1]) * q[1] + double(p[2]) * q[2]);
+      min_dot = std::min(min_dot, double(r[0]) * u[0] + double(r[1]) * u[1] + double(r[2]) * u[2]);
+    }
+  }
+  return std::acos(std::clamp(min_dot, -1.0, 1.0));
+}
+}  // namespace
+
 struct Renderer::Impl {
   Buffers buf;
   bool have_camera = false;
@@ -44,6 +62,7 @@ struct Renderer::Impl {
           o[2] = float(b.z());
         }
       }
+      buf.ray_step_rad = max_ray_step(buf);
       for (int c = 0; c < 3; ++c) {
         buf.plane[size_t(c)].assign(size_t(k.width) * size_t(k.height), 0.0f);
         buf.tmp[size_t(c)].assign(size_t(k.width) * size_t(k.height), 0.0f);

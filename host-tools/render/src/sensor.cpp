@@ -149,16 +149,24 @@ void clamped_row(const float* row, int w, int x0, int n, float* line) {
 }
 }  // namespace
 
-void gaussian_blur(double sigma, Buffers* b) {
-  if (sigma < 0.05) return;
-  const int rad = int(std::ceil(3.0 * sigma));
-  const int taps = 2 * rad + 1;
-  std::vector<float> k(static_cast<size_t>(taps));
+namespace {
+// The PSF's normalised taps, -rad..rad.
+std::vector<float> gaussian_taps(double sigma, int rad) {
+  std::vector<float> k(static_cast<size_t>(2 * rad + 1));
   double sum = 0;
   for (int i = -rad; i <= rad; ++i)
     sum += (k[size_t(i + rad)] = float(std::exp(-0.5 * i * i / (sigma * sigma))));
   for (float& v : k)
     v = float(v / sum);
+  return k;
+}
+}  // namespace
+
+void gaussian_blur(double sigma, Buffers* b) {
+  if (sigma < 0.05) return;
+  const int rad = int(std::ceil(3.0 * sigma));
+  const int taps = 2 * rad + 1;
+  const std::vector<float> k = gaussian_taps(sigma, rad);
   const int w = b->w, h = b->h;
   // Output b->region; the horizontal pass covers the rows the vertical one reads.
   const int x0 = b->region[0], x1 = b->region[2], y0 = b->region[1], y1 = b->region[3];
@@ -169,22 +177,23 @@ void gaussian_blur(double sigma, Buffers* b) {
   std::vector<Float4> k4(static_cast<size_t>(taps));
   for (int i = 0; i < taps; ++i)
     k4[size_t(i)] = splat(k[size_t(i)]);
+  // The horizontal pass's last `taps` rows (row r at (r - hy0) % taps): all the vertical
+  // pass of one row reads, and it writes that row only once no later row needs it.
+  std::vector<float> ring(size_t(taps) * size_t(n));
+  auto ring_row = [&](int r) { return &ring[size_t((r - hy0) % taps) * size_t(n)]; };
   for (int c = 0; c < 3; ++c) {
     std::vector<float>& p = b->plane[size_t(c)];
-    std::vector<float>& t = b->tmp[size_t(c)];
-    t.resize(p.size());
-    // Horizontal pass into t (edges clamped).
-    for (int y = hy0; y <= hy1; ++y) {
-      const float* row = &p[size_t(y) * size_t(w)];
-      clamped_row(row, w, x0 - rad, n + 2 * rad, line.data());
-      for (int i = 0; i < taps; ++i)
-        src[size_t(i)] = &line[size_t(i)];
-      taps_sum(src.data(), k.data(), k4.data(), taps, n, &t[size_t(y) * size_t(w) + size_t(x0)]);
-    }
-    // Vertical pass back into p.
+    int next = hy0;  // the next row of the horizontal pass (edges clamped)
     for (int y = y0; y <= y1; ++y) {
+      for (; next <= std::min(hy1, y + rad); ++next) {
+        clamped_row(&p[size_t(next) * size_t(w)], w, x0 - rad, n + 2 * rad, line.data());
+        for (int i = 0; i < taps; ++i)
+          src[size_t(i)] = &line[size_t(i)];
+        taps_sum(src.data(), k.data(), k4.data(), taps, n, ring_row(next));
+      }
+      // Vertical pass back into p.
       for (int i = -rad; i <= rad; ++i)
-        src[size_t(i + rad)] = &t[size_t(std::clamp(y + i, 0, h - 1)) * size_t(w) + size_t(x0)];
+        src[size_t(i + rad)] = ring_row(std::clamp(y + i, 0, h - 1));
       taps_sum(src.data(), k.data(), k4.data(), taps, n, &p[size_t(y) * size_t(w) + size_t(x0)]);
     }
   }

@@ -224,16 +224,30 @@ struct Shading {
   Vec3f light[kMaxSub], fill_light[kMaxSub];  // camera frame, per sub-frame
 };
 
+// v / d as Eigen computes it (each component divided), the three divisions in one vector
+// instruction (GCC/Clang vector extension: IEEE per lane, the same quotients).
+inline Vec3f divided(const Vec3f& v, float d) {
+  typedef float Float4 __attribute__((vector_size(16)));
+  const Float4 q = Float4{v[0], v[1], v[2], 0} / Float4{d, d, d, d};
+  return Vec3f(q[0], q[1], q[2]);
+}
+
+// v.normalized() as Eigen computes it: v / sqrt(|v|^2), v itself when |v|^2 is not positive.
+inline Vec3f normalized(const Vec3f& v) {
+  const float z = v.squaredNorm();
+  return z > 0 ? divided(v, std::sqrt(z)) : v;
+}
+
 // Outward surface normal (camera frame) where `bd` meets the primitive at `tt`.
 inline Vec3f normal_at(const Prim& p, const Posed& q, const Vec3f& bd, float tt) {
-  if (p.kind == Kind::Ball) return (tt * bd - q.c) / q.r;
+  if (p.kind == Kind::Ball) return divided(tt * bd - q.c, q.r);
   const Vec3f d = mul(q.m, bd);
   Vec3f lp = q.o + tt * d;
   if (p.kind == Kind::Tube) {
     lp.z() = 0;
     if (lp.dot(d) > 0) lp = -lp;  // the inner wall faces the other way
   }
-  return mul(q.n_to_cam, lp).normalized();
+  return normalized(mul(q.n_to_cam, lp));
 }
 
 // Ambient + diffuse (key and fill light) + the balls' specular highlight, at sub-frame t.

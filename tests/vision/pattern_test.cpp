@@ -329,6 +329,27 @@ TEST_CASE("a ball cut along a line with no step there: the partial circle centre
   CHECK(vision_scoring::score(d.detect(f.view), f.truth, 0.5).detected);
 }
 
+TEST_CASE("a near ball cut along a line: its partners' circle is sought within a radius",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §3.6) in which the rotor guard cuts a
+  // 17-30 px ball against its shaded side: its provisional centre, the mean of its edge
+  // points (all on the arc), lies 9-20 px (0.6-0.7 r) from the ball's, beyond the 0.6 r
+  // that the circle of its partners' radius was sought within; missed before, found now.
+  const GridCase cases[] = {
+      {20, 25020000046ull, [](DetectorConfig*) {}},  // light 5000 K, middle ball 25 px
+      {4, 25004000365ull, [](DetectorConfig*) {}},   // azimuth 180 deg, outer ball 18 px
+      {31, 25031000429ull, [](DetectorConfig*) {}},  // blur 6 px, middle ball 30 px
+  };
+  render::Renderer r;
+  GridFrame f;
+  Detector d(640, 480, model_lut());
+  for (const GridCase& c : cases) {
+    render_case(c, true, &r, &f);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK(vision_scoring::score(d.detect(f.view), f.truth, 0.5).detected);
+  }
+}
+
 TEST_CASE("the middle ball's expected radius comes from the camera's focal length", "[vision]") {
   // A wide-angle camera (f = 240 px): outer balls of 8 px are 30 radii away, so the middle
   // ball, 5 radii nearer, is 9.6 px (the reference camera's 600 px would make it 8.57 px).

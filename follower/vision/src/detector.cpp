@@ -776,11 +776,15 @@ float Detector::triangle_radius(const Region* const t[3], int m) const {
                                 {t[m]->cx_px, t[m]->cy_px}, cfg_.pattern);
 }
 
-// The centre of the circle of radius r_px through region g's outer arc (its kept points).
+// The centre of the circle of radius r_px through region g's outer arc (its kept points),
+// within 0.6 r of the region's centre; within r of a one-sided region's, the mean of its
+// edge points, all on the arc (one_sided_centre): the mean of an arc of 120-180 deg lies
+// 0.64-0.83 r from the circle's centre, and no mean of points on a circle lies beyond r.
 KnownRadiusFit Detector::arc_fit(const Region& g, float r_px) const {
   const size_t slot = size_t(&g - regions_.data());
+  const float reach = g.one_sided ? 1.0f : 0.6f;
   return known_radius_centre(arc_points_.data() + slot * size_t(kArcPoints), g.n_arc, r_px, g.cx_px,
-                             g.cy_px, 0.6f * r_px);
+                             g.cy_px, reach * r_px);
 }
 
 // A triple with a cap member (at most one partial member: consistent() checks first) holds

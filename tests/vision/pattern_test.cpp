@@ -350,6 +350,27 @@ TEST_CASE("a near ball cut along a line: its partners' circle is sought within a
   }
 }
 
+TEST_CASE("a near pattern's radii are compared at one depth: the middle ball is nearer",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §3.6), the outer balls 0.43 m away: the
+  // middle ball is 38 px, 1.36x the outer ones, and the guard cuts an outer one, whose radius
+  // (half its longest chords, one of them cut) is 24 px: 1.6x under the middle one, which
+  // failed max_radius_ratio; missed before, found with the middle one taken back to their depth.
+  const GridCase cases[] = {
+      {17, 25017000019ull, [](DetectorConfig*) {}},  // exposure +1 EV
+      {25, 25025000438ull, [](DetectorConfig*) {}},  // Bayer RGGB
+      {30, 25030000837ull, [](DetectorConfig*) {}},  // blur 3 px
+  };
+  render::Renderer r;
+  GridFrame f;
+  Detector d(640, 480, model_lut());
+  for (const GridCase& c : cases) {
+    render_case(c, true, &r, &f);
+    INFO("cell " << c.cell << " seed " << c.seed);
+    CHECK(vision_scoring::score(d.detect(f.view), f.truth, 0.5).detected);
+  }
+}
+
 TEST_CASE("the middle ball's expected radius comes from the camera's focal length", "[vision]") {
   // A wide-angle camera (f = 240 px): outer balls of 8 px are 30 radii away, so the middle
   // ball, 5 radii nearer, is 9.6 px (the reference camera's 600 px would make it 8.57 px).

@@ -857,9 +857,7 @@ bool Detector::consistent(int i, int j, int k) const {
   if (!stands_out(t)) return false;
   Region fixed;
   if (!confirm_cap(t, &fixed)) return false;
-  float rmin, rmax;
-  radius_range(t, &rmin, &rmax);
-  if (cfg_.max_radius_ratio > 0 && rmax > float(cfg_.max_radius_ratio) * rmin) return false;
+  if (!similar_radii(t)) return false;
   if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
   const float rmean = (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
   const float lim = float(cfg_.max_spread_radii) * rmean;
@@ -872,6 +870,20 @@ bool Detector::consistent(int i, int j, int k) const {
     if (dx * dx + dy * dy < gap * gap) return false;
   }
   return plausible_triangle(t, rmean) && apart(t);
+}
+
+// Whether the members' radii are within max_radius_ratio of one another at one depth: the
+// middle ball is 10 cm nearer (nearer_radius), 1.3x the outer ones' radius at 28 px, so its
+// radius is taken back to theirs first (without that, a near pattern with an outer ball cut
+// by a rotor guard, its radius measured 15 % short, failed at 1.6).
+bool Detector::similar_radii(const Region* const t[3]) const {
+  if (!(cfg_.max_radius_ratio > 0)) return true;
+  const int m = middle_member(t);
+  const float scale_px = float(cfg_.focal_length_px / cfg_.pattern.offset_radii);  // 120 px
+  float r[3] = {t[0]->radius_px, t[1]->radius_px, t[2]->radius_px};
+  r[m] /= 1.0f + r[m] / scale_px;  // the inverse of nearer_radius
+  const float rmax = std::max({r[0], r[1], r[2]}), rmin = std::min({r[0], r[1], r[2]});
+  return rmax <= float(cfg_.max_radius_ratio) * rmin;
 }
 
 // Whether a member stands out of its background ring by min_best_contrast_to_noise

@@ -776,11 +776,15 @@ float Detector::triangle_radius(const Region* const t[3], int m) const {
                                 {t[m]->cx_px, t[m]->cy_px}, cfg_.pattern);
 }
 
-// The centre of the circle of radius r_px through region g's outer arc (its kept points).
+// The centre of the circle of radius r_px through region g's outer arc (its kept points),
+// within 0.6 r of the region's centre; within r of a one-sided region's, the mean of its
+// edge points, all on the arc (one_sided_centre): the mean of an arc of 120-180 deg lies
+// 0.64-0.83 r from the circle's centre, and no mean of points on a circle lies beyond r.
 KnownRadiusFit Detector::arc_fit(const Region& g, float r_px) const {
   const size_t slot = size_t(&g - regions_.data());
+  const float reach = g.one_sided ? 1.0f : 0.6f;
   return known_radius_centre(arc_points_.data() + slot * size_t(kArcPoints), g.n_arc, r_px, g.cx_px,
-                             g.cy_px, 0.6f * r_px);
+                             g.cy_px, reach * r_px);
 }
 
 // A triple with a cap member (at most one partial member: consistent() checks first) holds
@@ -853,9 +857,7 @@ bool Detector::consistent(int i, int j, int k) const {
   if (!stands_out(t)) return false;
   Region fixed;
   if (!confirm_cap(t, &fixed)) return false;
-  float rmin, rmax;
-  radius_range(t, &rmin, &rmax);
-  if (cfg_.max_radius_ratio > 0 && rmax > float(cfg_.max_radius_ratio) * rmin) return false;
+  if (!similar_radii(t)) return false;
   if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
   const float rmean = (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
   const float lim = float(cfg_.max_spread_radii) * rmean;
@@ -868,6 +870,20 @@ bool Detector::consistent(int i, int j, int k) const {
     if (dx * dx + dy * dy < gap * gap) return false;
   }
   return plausible_triangle(t, rmean) && apart(t);
+}
+
+// Whether the members' radii are within max_radius_ratio of one another at one depth: the
+// middle ball is 10 cm nearer (nearer_radius), 1.3x the outer ones' radius at 28 px, so its
+// radius is taken back to theirs first (without that, a near pattern with an outer ball cut
+// by a rotor guard, its radius measured 15 % short, failed at 1.6).
+bool Detector::similar_radii(const Region* const t[3]) const {
+  if (!(cfg_.max_radius_ratio > 0)) return true;
+  const int m = middle_member(t);
+  const float scale_px = float(cfg_.focal_length_px / cfg_.pattern.offset_radii);  // 120 px
+  float r[3] = {t[0]->radius_px, t[1]->radius_px, t[2]->radius_px};
+  r[m] /= 1.0f + r[m] / scale_px;  // the inverse of nearer_radius
+  const float rmax = std::max({r[0], r[1], r[2]}), rmin = std::min({r[0], r[1], r[2]});
+  return rmax <= float(cfg_.max_radius_ratio) * rmin;
 }
 
 // Whether a member stands out of its background ring by min_best_contrast_to_noise

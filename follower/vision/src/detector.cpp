@@ -761,8 +761,18 @@ float Detector::expected_radius(const Region* const t[3], int i, int m) const {
 
 // The middle ball's radius when the outer ones have r px (expected_radius).
 float Detector::nearer_radius(float r) const {
-  const float scale_px = float(cfg_.focal_length_px / cfg_.pattern.offset_radii);  // 120 px
-  return r / std::max(0.5f, 1.0f - r / scale_px);
+  return r / std::max(0.5f, 1.0f - r / offset_scale_px());
+}
+
+// The outer balls' radius when the middle one has r px: the inverse of nearer_radius.
+float Detector::farther_radius(float r) const {
+  return r / (1.0f + r / offset_scale_px());
+}
+
+// f / offset_radii (px): the middle ball, offset_radii ball radii nearer than outer balls of
+// r px, looks larger by 1 / (1 - r / this) (120 px with the reference camera).
+float Detector::offset_scale_px() const {
+  return float(cfg_.focal_length_px / cfg_.pattern.offset_radii);
 }
 
 // The outer balls' radius that the triangle's image implies (pattern_scale.hpp; m: the
@@ -879,9 +889,8 @@ bool Detector::consistent(int i, int j, int k) const {
 bool Detector::similar_radii(const Region* const t[3]) const {
   if (!(cfg_.max_radius_ratio > 0)) return true;
   const int m = middle_member(t);
-  const float scale_px = float(cfg_.focal_length_px / cfg_.pattern.offset_radii);  // 120 px
   float r[3] = {t[0]->radius_px, t[1]->radius_px, t[2]->radius_px};
-  r[m] /= 1.0f + r[m] / scale_px;  // the inverse of nearer_radius
+  r[m] = farther_radius(r[m]);
   const float rmax = std::max({r[0], r[1], r[2]}), rmin = std::min({r[0], r[1], r[2]});
   return rmax <= float(cfg_.max_radius_ratio) * rmin;
 }

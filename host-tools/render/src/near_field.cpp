@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "float4.hpp"
 #include "render_internal.hpp"
 
 namespace tandem::render::detail {
@@ -227,7 +228,6 @@ struct Shading {
 // v / d as Eigen computes it (each component divided), the three divisions in one vector
 // instruction (GCC/Clang vector extension: IEEE per lane, the same quotients).
 inline Vec3f divided(const Vec3f& v, float d) {
-  typedef float Float4 __attribute__((vector_size(16)));
   const Float4 q = Float4{v[0], v[1], v[2], 0} / Float4{d, d, d, d};
   return Vec3f(q[0], q[1], q[2]);
 }

@@ -3,30 +3,13 @@
 #include <cmath>
 #include <cstring>
 
+#include "float4.hpp"
 #include "render_internal.hpp"
 #include "tandem/vision/yuv.hpp"
 
 namespace tandem::render::detail {
 
 namespace {
-// Four floats in one SSE/NEON register (GCC/Clang vector extension): element-wise IEEE
-// arithmetic, so a sum over taps rounds exactly as the scalar one.
-typedef float Float4 __attribute__((vector_size(16)));
-
-inline Float4 load4(const float* p) {
-  Float4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-inline void store4(float* p, Float4 v) {
-  std::memcpy(p, &v, sizeof v);
-}
-
-inline Float4 splat(float v) {
-  return Float4{0, 0, 0, 0} + v;
-}
-
 // out[x] = (1 - f) * a[x] + f * b[x], x in 0..n-1 (`out` may be `a`'s or `b`'s row shifted).
 void blend(const float* a, const float* b, float f, int n, float* out) {
   const float g = 1 - f;

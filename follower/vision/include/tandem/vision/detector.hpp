@@ -299,6 +299,8 @@ class Detector {
   static int middle_member(const Region* const t[3]);
   float expected_radius(const Region* const t[3], int i, int m) const;
   float nearer_radius(float r_px) const;
+  float farther_radius(float r_px) const;
+  float offset_scale_px() const;
   bool similar_radii(const Region* const t[3]) const;
   float triangle_radius(const Region* const t[3], int m) const;
   void shade_shift(Region& g, float r_px, float ux, float uy) const;

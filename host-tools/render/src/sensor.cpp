@@ -32,14 +32,21 @@ void add_blend(const float* a, float f, int n, float* acc) {
     acc[x] += g * a[x] + f * a[x + 1];
 }
 
-}  // namespace
-
-namespace {
 // One tap of the line blur: the far field shifted by (ix + fx, iy + fy) px, bilinear.
 struct BlurTap {
   int ix, iy;
   float fx, fy;
 };
+
+// r0[x] = (1 - fy) * s0[xs] + fy * s1[xs], xs = clamp(x + ix, 0, w - 1), x in xa..xb - 1:
+// the columns at the frame's edges, where the source column needs the clamp.
+void blend_clamped(const float* s0, const float* s1, float fy, int ix, int w, int xa, int xb,
+                   float* r0) {
+  for (int x = xa; x < xb; ++x) {
+    const int xs = std::clamp(x + ix, 0, w - 1);
+    r0[x] = (1 - fy) * s0[xs] + fy * s1[xs];
+  }
+}
 
 // Adds tap `t` of source rows y + iy, y + iy + 1 to `o` over x0..x1 (rows clamped at the
 // frame's edges, columns too); `r0` holds the vertically blended row, x0..x1 + 1.
@@ -50,15 +57,9 @@ void add_tap(const std::vector<float>& src, int w, int h, int y, int x0, int x1,
   const float fy = t.fy, fx = t.fx;
   // Columns whose source x + ix needs no clamp: contiguous, so the loop vectorises.
   const int in0 = std::clamp(-t.ix, x0, x1 + 2), in1 = std::clamp(w - 1 - t.ix, in0 - 1, x1 + 1);
-  for (int x = x0; x < in0; ++x) {
-    const int xs = std::clamp(x + t.ix, 0, w - 1);
-    r0[x] = (1 - fy) * s0[xs] + fy * s1[xs];
-  }
+  blend_clamped(s0, s1, fy, t.ix, w, x0, in0, r0);
   if (in1 >= in0) blend(s0 + in0 + t.ix, s1 + in0 + t.ix, fy, in1 - in0 + 1, r0 + in0);
-  for (int x = in1 + 1; x <= x1 + 1; ++x) {
-    const int xs = std::clamp(x + t.ix, 0, w - 1);
-    r0[x] = (1 - fy) * s0[xs] + fy * s1[xs];
-  }
+  blend_clamped(s0, s1, fy, t.ix, w, in1 + 1, x1 + 2, r0);
   add_blend(r0 + x0, fx, x1 - x0 + 1, o + x0);
 }
 }  // namespace
@@ -130,9 +131,7 @@ void clamped_row(const float* row, int w, int x0, int n, float* line) {
   for (int i = in1; i < n; ++i)
     line[i] = row[w - 1];
 }
-}  // namespace
 
-namespace {
 // The PSF's normalised taps, -rad..rad.
 std::vector<float> gaussian_taps(double sigma, int rad) {
   std::vector<float> k(static_cast<size_t>(2 * rad + 1));

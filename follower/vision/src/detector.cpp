@@ -799,14 +799,14 @@ KnownRadiusFit Detector::arc_fit(const Region& g, float r_px) const {
 
 // A triple with a cap member (at most one partial member: consistent() checks first) holds
 // it only if the circle its partners imply fits its outer arc; *fixed is then the cap with
-// that circle's centre and radius, for the pattern tests. True if there is no cap.
-bool Detector::confirm_cap(const Region* t[3], Region* fixed) const {
+// that circle's centre and radius, for the pattern tests, and *m the middle member (of `t`
+// on entry) again for the moved centre. True if there is no cap.
+bool Detector::confirm_cap(const Region* t[3], Region* fixed, int* m) const {
   int c = -1;
   for (int i = 0; i < 3; ++i)
     if (t[i]->cap) c = i;
   if (c < 0) return true;
-  const int m = middle_member(t);
-  const float r = expected_radius(t, c, m);
+  const float r = expected_radius(t, c, *m);
   // A lit cap's longest chord crosses most of the ball (the whole of it along the
   // terminator when half of it is lit); a clutter piece beside two balls rarely does.
   if (t[c]->long_chord_px < float(cfg_.cap_min_chord) * r) return false;
@@ -821,6 +821,7 @@ bool Detector::confirm_cap(const Region* t[3], Region* fixed) const {
   fixed->cy_px = f.cy;
   fixed->radius_px = r;
   t[c] = fixed;
+  *m = middle_member(t);
   return true;
 }
 
@@ -866,8 +867,9 @@ bool Detector::consistent(int i, int j, int k) const {
   if (int(t[0]->partial) + int(t[1]->partial) + int(t[2]->partial) > 1) return false;
   if (!stands_out(t)) return false;
   Region fixed;
-  if (!confirm_cap(t, &fixed)) return false;
-  if (!similar_radii(t)) return false;
+  int m = middle_member(t);
+  if (!confirm_cap(t, &fixed, &m)) return false;
+  if (!similar_radii(t, m)) return false;
   if (cfg_.max_colour_difference > 0 && !similar_colour(t)) return false;
   const float rmean = (t[0]->radius_px + t[1]->radius_px + t[2]->radius_px) / 3.0f;
   const float lim = float(cfg_.max_spread_radii) * rmean;
@@ -879,16 +881,15 @@ bool Detector::consistent(int i, int j, int k) const {
     if (cfg_.max_spread_radii > 0 && dx * dx + dy * dy > lim * lim) return false;
     if (dx * dx + dy * dy < gap * gap) return false;
   }
-  return plausible_triangle(t, rmean) && apart(t);
+  return plausible_triangle(t, m, rmean) && apart(t, m);
 }
 
 // Whether the members' radii are within max_radius_ratio of one another at one depth: the
 // middle ball is 10 cm nearer (nearer_radius), 1.3x the outer ones' radius at 28 px, so its
 // radius is taken back to theirs first (without that, a near pattern with an outer ball cut
 // by a rotor guard, its radius measured 15 % short, failed at 1.6).
-bool Detector::similar_radii(const Region* const t[3]) const {
+bool Detector::similar_radii(const Region* const t[3], int m) const {
   if (!(cfg_.max_radius_ratio > 0)) return true;
-  const int m = middle_member(t);
   float r[3] = {t[0]->radius_px, t[1]->radius_px, t[2]->radius_px};
   r[m] = farther_radius(r[m]);
   const float rmax = std::max({r[0], r[1], r[2]}), rmin = std::min({r[0], r[1], r[2]});
@@ -920,10 +921,9 @@ detail::GapColour Detector::gap_colour(const Region& a, const Region& b) const {
 // Whether background separates the middle member from each outer one: not if the cells
 // between them have the members' colour (max_gap_fill, max_gap_off). The outer pair is not
 // asked: its segment passes the middle ball itself when the pattern is seen from level.
-bool Detector::apart(const Region* const t[3]) const {
+bool Detector::apart(const Region* const t[3], int m) const {
   if (!(cfg_.max_gap_fill > 0)) return true;
   const float lim = float(cfg_.max_gap_fill);
-  const int m = middle_member(t);
   for (int i = 1; i < 3; ++i) {
     const detail::GapColour g = gap_colour(*t[m], *t[(m + i) % 3]);
     if (g.along > lim && g.off <= float(cfg_.max_gap_off)) return false;  // NaN: no colour
@@ -949,20 +949,14 @@ bool Detector::similar_colour(const Region* const t[3]) const {
   return true;
 }
 
-// The triangle's shape: the farthest pair are the outer balls, the third between them.
-bool Detector::plausible_triangle(const Region* const t[3], float rmean) const {
-  float d2[3];
-  for (int a = 0; a < 3; ++a) {
-    const Region* p = t[a];
-    const Region* q = t[(a + 1) % 3];
-    const float dx = p->cx_px - q->cx_px, dy = p->cy_px - q->cy_px;
-    d2[a] = dx * dx + dy * dy;
-  }
-  const int o = int(std::max_element(d2, d2 + 3) - d2);  // outer pair: t[o], t[o + 1]
-  const Region* a = t[o];
-  const Region* b = t[(o + 1) % 3];
-  const Region* m = t[(o + 2) % 3];
-  const float len = std::sqrt(d2[o]);
+// The triangle's shape: the farthest pair are the outer balls, the third (t[mi], the middle
+// member) between them.
+bool Detector::plausible_triangle(const Region* const t[3], int mi, float rmean) const {
+  const Region* a = t[(mi + 1) % 3];
+  const Region* b = t[(mi + 2) % 3];
+  const Region* m = t[mi];
+  const float ox = a->cx_px - b->cx_px, oy = a->cy_px - b->cy_px;
+  const float len = std::sqrt(ox * ox + oy * oy);
   if (len < float(cfg_.min_spread_radii) * rmean || len <= 0.0f) return false;
   const float ux = (b->cx_px - a->cx_px) / len, uy = (b->cy_px - a->cy_px) / len;
   const float vx = m->cx_px - a->cx_px, vy = m->cy_px - a->cy_px;

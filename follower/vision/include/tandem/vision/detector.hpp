@@ -301,24 +301,24 @@ class Detector {
   float nearer_radius(float r_px) const;
   float farther_radius(float r_px) const;
   float offset_scale_px() const;
-  bool similar_radii(const Region* const t[3]) const;
+  bool similar_radii(const Region* const t[3], int m) const;
   float triangle_radius(const Region* const t[3], int m) const;
   void shade_shift(Region& g, float r_px, float ux, float uy) const;
   KnownRadiusFit arc_fit(const Region& g, float r_px) const;
-  bool confirm_cap(const Region* t[3], Region* fixed) const;
+  bool confirm_cap(const Region* t[3], Region* fixed, int* m) const;
   void centroid_centre(Region& r, const Window& win);
   // Choosing the three markers among the round regions.
   void finish();
   void rank_regions(int n, int top);
   const Region& ranked(int i) const;
   bool consistent(int i, int j, int k) const;
-  bool plausible_triangle(const Region* const t[3], float rmean) const;
+  bool plausible_triangle(const Region* const t[3], int mi, float rmean) const;
   bool plausible_scale(const Region* a, const Region* b, const Region* m, float rmean) const;
   bool similar_colour(const Region* const t[3]) const;
   int64_t triple_score(int i, int j, int k) const;
   bool stands_out(const Region* const t[3]) const;
   detail::GapColour gap_colour(const Region& a, const Region& b) const;
-  bool apart(const Region* const t[3]) const;
+  bool apart(const Region* const t[3], int m) const;
   bool pick_triple(int top, int pick[3]) const;
   int32_t report_markers(const int pick[3], int count);
   bool is_ambiguous(int top, const int pick[3], int32_t smallest) const;

@@ -49,9 +49,13 @@ else()
   set(TANDEM_DEFAULT_FOLLOWER_ARMHF "${CMAKE_SOURCE_DIR}/build/host/sub-armhf/bin/follower")
 endif()
 # Scenarios, follower/config and scripts are found through data_root(): the install's
-# share/tandem, else this source tree; the leader ELF through default_leader_elf().
-target_compile_definitions(tandem PRIVATE
+# share/tandem, else this source tree; the leader ELF through default_leader_elf(). These
+# absolute paths go only to the two files that read them, so the other objects compile the
+# same in every checkout (ccache shares them).
+set_property(SOURCE data_root.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TANDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TANDEM_DEFAULT_LEADER_ELF="${TANDEM_DEFAULT_LEADER_ELF}")
+set_property(SOURCE verb_sitl.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TANDEM_DEFAULT_LEADER_ELF="${TANDEM_DEFAULT_LEADER_ELF}"
   TANDEM_DEFAULT_PROXY_ARMEL="${TANDEM_DEFAULT_PROXY_ARMEL}"
   TANDEM_DEFAULT_FOLLOWER_ARMHF="${TANDEM_DEFAULT_FOLLOWER_ARMHF}"

@@ -11,7 +11,9 @@ endif()
 add_executable(common_tests fixed_test.cpp frame_test.cpp messages_test.cpp budget_test.cpp
                             protocol_doc_test.cpp)
 target_link_libraries(common_tests PRIVATE tandem_common tandem_protocol_tools Catch2::Catch2WithMain)
-target_compile_definitions(common_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The path only where it is read: the other objects compile the same in every checkout.
+set_property(SOURCE protocol_doc_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tandem_hosted(common_tests)
 tandem_catch_tests(common_tests "host:common:")
 

@@ -9,7 +9,8 @@ add_executable(follower_tests control_test.cpp supervisor_test.cpp config_test.c
                               pipeline_test.cpp identification_test.cpp)
 target_link_libraries(follower_tests PRIVATE tandem_follower_pipeline tandem_drone_model tandem_render
                                              tandem_ardrone Catch2::Catch2WithMain)
-target_compile_definitions(follower_tests PRIVATE
+# The path only where it is read: the other objects compile the same in every checkout.
+set_property(SOURCE config_test.cpp identification_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TANDEM_FOLLOWER_YAML="${PROJECT_SOURCE_DIR}/follower/config/follower.yaml")
 tandem_hosted(follower_tests)
 tandem_catch_tests(follower_tests "host:follower:")

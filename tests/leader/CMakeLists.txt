@@ -12,7 +12,9 @@ add_executable(leader_tests
   trajectory_test.cpp
 )
 target_link_libraries(leader_tests PRIVATE tandem_leader_core tandem_leader_tools tandem_flash tandem_test_support Catch2::Catch2WithMain util)
-target_compile_definitions(leader_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The path only where it is read: the other objects compile the same in every checkout.
+set_property(SOURCE param_tool_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tandem_hosted(leader_tests)
 tandem_catch_tests(leader_tests "host:leader:")
 

@@ -3,15 +3,19 @@
 add_executable(sim_tests scenario_test.cpp region_detector_test.cpp closed_loop_test.cpp
                          leader_tracking_test.cpp)
 target_link_libraries(sim_tests PRIVATE tandem_sim Catch2::Catch2WithMain)
-target_compile_definitions(sim_tests PRIVATE
-  TANDEM_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/host-tools/sim/scenarios"
+# The path only where it is read: the other objects compile the same in every checkout.
+set_property(SOURCE scenario_test.cpp closed_loop_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TANDEM_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/host-tools/sim/scenarios")
+set_property(SOURCE closed_loop_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TANDEM_CROSS)
   # The firmware-leader scenarios need the leader ELF of the AVR sub-build.
-  target_compile_definitions(sim_tests PRIVATE TANDEM_LEADER_ELF="${TANDEM_SUB_AVR}/leader.elf" TANDEM_HAVE_LEADER_ELF=1)
+  set_property(SOURCE closed_loop_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    TANDEM_LEADER_ELF="${TANDEM_SUB_AVR}/leader.elf" TANDEM_HAVE_LEADER_ELF=1)
   add_dependencies(sim_tests sub-avr)
 else()
-  target_compile_definitions(sim_tests PRIVATE TANDEM_LEADER_ELF="" TANDEM_HAVE_LEADER_ELF=0)
+  set_property(SOURCE closed_loop_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    TANDEM_LEADER_ELF="" TANDEM_HAVE_LEADER_ELF=0)
 endif()
 tandem_hosted(sim_tests)
 tandem_catch_tests(sim_tests "host:sim:")

@@ -290,6 +290,17 @@ TEST_CASE("a clutter sphere beside two balls: the members' colour test keeps the
                        {12, 16012000025ull, no_colour_test}});
 }
 
+TEST_CASE("half a small ball: its 2 : 1 bbox goes on to the partial circle and cap tests",
+          "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which a 4-5 px ball's lit
+  // cap, or its part beside a rotor guard, has a bbox of 6 x 12 px or so, beyond max_aspect
+  // (+ 2 px): found with the half-disc allowance, missed without it.
+  auto no_half_disc = [](DetectorConfig* c) { c->half_disc_max_px = 0; };
+  check_each_decision({{15, 25015000176ull, no_half_disc},    // exposure -1 EV
+                       {13, 25013000807ull, no_half_disc},    // fill light off
+                       {24, 25024000684ull, no_half_disc}});  // gain 4x
+}
+
 TEST_CASE("far balls at a dim exposure: the contrast floor leaves their noise to the CNR test",
           "[vision]") {
   // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which 4.2-5.3 px balls stand

@@ -527,9 +527,10 @@ bool Detector::round_enough(Region& g, int n) {
   // in the blurred rim, which makes a long ellipse look squarer than it is. A ball that a
   // rotor guard cuts along a chord is long too: it may still pass as a partial one.
   const float short_px = 2.0f * float(std::min(g.x1 - g.x0, g.y1 - g.y0) + 1);
-  // A one-sided region (one_sided_centre) takes the same way: only a circle can centre it.
+  // A one-sided region (one_sided_centre) or a half disc (passes_shape) takes the same way:
+  // only a circle can centre it.
   const bool elongated =
-      g.one_sided || axis_ratio > float(cfg_.max_aspect) * (1.0f + 1.0f / short_px);
+      g.one_sided || g.half_disc || axis_ratio > float(cfg_.max_aspect) * (1.0f + 1.0f / short_px);
   const uint32_t seed = region_seed(g.x0, g.y0, g.x1, g.y1, g.cells);
   if (elongated && !cfg_.elongated_partial) {
     ++c.rejected_aspect;
@@ -645,7 +646,10 @@ bool Detector::passes_shape(Region& g) {
     return false;
   }
   // One cell of slack: a small blob's bbox is quantised to 2 px.
-  if (double(std::max(w, h)) > cfg_.max_aspect * double(std::min(w, h)) + 2.0) {
+  const double long_px = std::max(w, h), short_px = std::min(w, h);
+  g.half_disc = long_px > cfg_.max_aspect * short_px + 2.0;
+  if (g.half_disc &&
+      (short_px > cfg_.half_disc_max_px || long_px > cfg_.half_disc_max_aspect * short_px + 2.0)) {
     ++c.rejected_aspect;
     return false;
   }

@@ -53,6 +53,12 @@ struct DetectorConfig {
   double min_radius_px = 2.5;  // smallest measured radius: a ball at 4.8 m (f = 600 px)
   int max_bbox_px = 100;       // largest bbox side (a ball is 80 px at 0.3 m)
   double max_aspect = 1.5;     // long / short bbox side (+ 2 px), and of the edge moments
+  // A small region whose bbox fails max_aspect but not half_disc_max_aspect (+ 2 px), its
+  // short side at most half_disc_max_px, may be half a small ball (a lit cap, or one cut by
+  // a rotor guard): it goes on as an elongated one, which only the partial circle and cap
+  // tests can take (docs/vision.md §1.4). 0 px: off.
+  double half_disc_max_aspect = 2.0;  // a half disc's bbox is 2 : 1
+  int half_disc_max_px = 8;
   double min_fill = 0.5;       // region cells / bbox cells (a disc: pi/4)
   double max_fill = 0.95;      // only checked when both sides >= fill_check_min_px
   int fill_check_min_px = 16;  // smaller blobs are too coarse on the cell lattice
@@ -216,6 +222,7 @@ class Detector {
     bool ragged;                    // round only by `rht`'s loose thresholds, or a cap
     bool cap;                       // no circle test passed: a lit cap if a triple confirms it
     bool one_sided;                 // the rows or the columns have no chord (cut along a line)
+    bool half_disc;                 // bbox too long for a whole ball (passes_shape)
     float long_chord_px;            // the longest row or column chord / 2 (a radius)
     float ring_spread;              // background ring's spread along the contrast (1 = contrast)
     float bg[3];                    // background ring's mean colour (native space, as sum)

@@ -16,7 +16,7 @@ help:
 	@echo "make arm            build the static armel AR.Drone programs (build/arm)"
 	@echo "make bench          run the benchmarks and print their figures"
 	@echo "make bench-grid     the scenario grid at full size: 10 000 + 10 000 frames per cell, every"
-	@echo "                    core (about 2 h on 2 cores; GRID_FRAMES=N for fewer)"
+	@echo "                    core (about 1.5 h on 2 idle cores; GRID_FRAMES=N for fewer)"
 	@echo "make asan           host build and tests under ASan + UBSan (build/asan)"
 	@echo "make fuzz           run every libFuzzer target FUZZ_SECONDS (default 60) on its corpus"
 	@echo "make format         clang-format every source file in place"

@@ -185,7 +185,12 @@ TEST_CASE("noise-speck triples: each pattern test rejects one the others let thr
          c->min_best_contrast_to_noise = 0;
          c->max_gap_fill = 0;
        }},
-      {18, 15018500429ull, [](DetectorConfig* c) { c->min_best_contrast_to_noise = 0; }},
+      {18, 15018500429ull,
+       [](DetectorConfig* c) {
+         c->min_best_contrast_to_noise = 0;
+         c->cap_max_outside = 0.10;  // the cap limit it was found at (at 0.40 a second
+                                     // triple, with a cap, makes it ambiguous)
+       }},
   };
   render::Renderer r;
   GridFrame f;
@@ -299,6 +304,16 @@ TEST_CASE("half a small ball: its 2 : 1 bbox goes on to the partial circle and c
   check_each_decision({{15, 25015000176ull, no_half_disc},    // exposure -1 EV
                        {13, 25013000807ull, no_half_disc},    // fill light off
                        {24, 25024000684ull, no_half_disc}});  // gain 4x
+}
+
+TEST_CASE("a cap whose blurred rim runs past its partners' circle is still confirmed", "[vision]") {
+  // Scenario-grid tuning frames (docs/vision.md §1.7, §3.6) in which a ball's lit cap has
+  // 20-25 % of its edge points outside the circle its partners imply: found with
+  // cap_max_outside 0.40, missed with a cut ball's 0.10 (the limit before).
+  auto cut_balls_limit = [](DetectorConfig* c) { c->cap_max_outside = 0.10; };
+  check_each_decision({{15, 25015000280ull, cut_balls_limit},    // exposure -1 EV
+                       {24, 25024000767ull, cut_balls_limit},    // gain 4x
+                       {31, 25031000071ull, cut_balls_limit}});  // blur 6 px
 }
 
 TEST_CASE("far balls at a dim exposure: the contrast floor leaves their noise to the CNR test",

@@ -817,7 +817,7 @@ bool Detector::confirm_cap(const Region* t[3], Region* fixed, int* m) const {
   const KnownRadiusFit f = arc_fit(*t[c], r);
   const int n = t[c]->n_arc;
   if (!f.found || float(f.inliers) < float(cfg_.cap_min_fraction) * float(n) ||
-      float(f.outside) > float(cfg_.partial_max_outside) * float(n)) {
+      float(f.outside) > float(cfg_.cap_max_outside) * float(n)) {
     return false;
   }
   *fixed = *t[c];

@@ -120,10 +120,15 @@ struct DetectorConfig {
   // A region of at least partial_min_radius_px that fails every circle test is a cap
   // candidate (a lit cap or crescent: the shaded side is darker than the colour model):
   // partial and ragged, in a triple only if at least cap_min_fraction of its edge points
-  // lie on the circle of the radius its partners imply, at most partial_max_outside
-  // outside it (docs/vision.md §1.7). 0: off.
+  // lie on the circle of the radius its partners imply, at most cap_max_outside outside
+  // it (docs/vision.md §1.7). 0: off.
   double cap_min_fraction = 0.55;
   double cap_min_chord = 0.8;  // its longest chord / 2 >= this times that radius
+  // Not a cut ball's 10 %: a cap's blurred rim can run past the circle of its partners'
+  // radius, the more so when they are measured short (20-25 % of the points outside on
+  // tuning frames; 0.10 lost 36 of 34 000 of them, 0.40 no pattern-free frame more, and
+  // 0.40 to 1.0 gave the same).
+  double cap_max_outside = 0.40;
   // Bayer frames: the colour look-up sees R and B scaled by the frame's grey world
   // (white_balance.hpp); the LUT is in that balanced space.
   WhiteBalanceConfig white_balance;

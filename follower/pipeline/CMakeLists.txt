@@ -3,6 +3,7 @@
 # CSV record. Pure: no I/O, no clocks, no heap allocation per frame.
 add_library(tandem_follower_pipeline STATIC
   src/frame_pipeline.cpp
+  src/detector_config.cpp
   src/follower.cpp
   src/follower_config.cpp
   src/csv_record.cpp

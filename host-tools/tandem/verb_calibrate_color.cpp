@@ -14,13 +14,15 @@
 #include "tandem/vision/yuv.hpp"
 #include "truth_labels.hpp"
 #include "verbs.hpp"
+#include "vision_options.hpp"
 
 namespace tandem::cli {
 
 namespace {
 struct CalibArgs {
   std::vector<std::string> inputs;
-  std::string out, bayer, size = "640x480", labels = "any", seed_lut;
+  std::string out, bayer, size = "640x480", labels = "any", seed_lut, camera, pattern;
+  bool size_given = false;
   double inner = 0.7, outer = 1.6;
   vision::CalibrationOptions opt;
   bool union_model = false;
@@ -168,9 +170,11 @@ void calibrate(const CalibArgs& a, Context& ctx) {
   if (a.labels != "json" && a.labels != "auto" && a.labels != "any") {
     throw Failure("--labels: expected json, auto or any, got '" + a.labels + "'");
   }
-  const imageio::FrameOptions fo = frame_options(a);
+  imageio::FrameOptions fo = frame_options(a);
+  // The automatic labels come from the detector the follower runs with this camera and marker.
+  const vision::DetectorConfig cfg = detector_options(a.camera, a.pattern, {}, a.size_given, &fo);
   const vision::ColorLut model_lut = vision::ColorLut::from_model(vision::ColorModel{});
-  vision::Detector det(fo.width, fo.height, detection_lut(a, model_lut));
+  vision::Detector det(fo.width, fo.height, detection_lut(a, model_lut), cfg);
   vision::ColorHistogram hist;
   const Tally t = sample_frames(a, fo, det, &hist);
   if (t.used == 0) throw Failure("no usable frames: nothing to calibrate from");
@@ -214,7 +218,12 @@ void add_calibrate_color(CLI::App& app, Context& ctx) {
                 "detector), any (json if present, else auto)")
       ->capture_default_str();
   v->add_option("--bayer", a.bayer, "Bayer phase; default: from the file, else RGGB");
-  v->add_option("--size", a.size, "Expected frame size WIDTHxHEIGHT")->capture_default_str();
+  auto* size = v->add_option("--size", a.size, "Expected frame size WIDTHxHEIGHT");
+  size->capture_default_str();
+  v->add_option("--camera", a.camera,
+                "camera_info YAML for --labels auto: its focal length and image size");
+  v->add_option("--pattern", a.pattern,
+                "Marker pattern YAML for --labels auto (default: the paper's triangle)");
   v->add_option("--detect-lut", a.seed_lut,
                 "LUT for automatic labelling (default: the colour model)");
   v->add_option("--inner", a.inner, "Positive samples within this fraction of a ball's radius")
@@ -228,7 +237,10 @@ void add_calibrate_color(CLI::App& app, Context& ctx) {
   v->add_option("--grow", a.opt.grow_steps, "Grow into negative-free neighbour bins, steps")
       ->capture_default_str();
   v->add_flag("--union-model", a.union_model, "Also keep every bin of the built-in colour model");
-  v->callback([&ctx] { calibrate(a, ctx); });
+  v->callback([&ctx, size] {
+    a.size_given = size->count() > 0;
+    calibrate(a, ctx);
+  });
 }
 
 }  // namespace tandem::cli

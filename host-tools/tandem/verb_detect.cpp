@@ -20,6 +20,7 @@ namespace {
 struct DetectArgs {
   std::vector<std::string> inputs;
   std::string bayer, size = "640x480", lut, subpixel = "chords", annotate, white_balance, mount;
+  std::string camera, pattern;
   bool json = false, track = false, report = false;
 };
 }  // namespace
@@ -30,7 +31,12 @@ void add_detect(CLI::App& app, Context& ctx) {
   v->add_option("FRAME_OR_DIR", a.inputs, "Frame files or directories of frames")->required();
   v->add_option("--bayer", a.bayer,
                 "Bayer phase (RGGB, GRBG, GBRG, BGGR); default: from the file, else RGGB");
-  v->add_option("--size", a.size, "Expected frame size WIDTHxHEIGHT")->capture_default_str();
+  auto* size = v->add_option("--size", a.size, "Expected frame size WIDTHxHEIGHT");
+  size->capture_default_str();
+  v->add_option("--camera", a.camera,
+                "camera_info YAML: its focal length and image size (default: f = 600 px)");
+  v->add_option("--pattern", a.pattern,
+                "Marker pattern YAML: its balls and triangle (default: the paper's)");
   v->add_option("--lut", a.lut,
                 "Colour LUT (lut.bin from calibrate-color); default: the built-in colour model");
   v->add_option("--subpixel", a.subpixel, "Sub-pixel centre method: chords or centroid")
@@ -45,13 +51,14 @@ void add_detect(CLI::App& app, Context& ctx) {
   v->add_flag("--report", a.report,
               "Per frame and in total: claims and, against FRAME.json beside a frame, the "
               "detection rate and false claims");
-  v->callback([&ctx] {
+  v->callback([&ctx, size] {
     imageio::FrameOptions fo;
     parse_size(a.size, "--size", &fo.width, &fo.height);
     fo.bayer = parse_bayer_option(a.bayer);
     const vision::ColorLut lut = load_color_lut(a.lut);
     vision::DetectorConfig cfg;
     cfg.subpixel = parse_subpixel_option(a.subpixel);
+    cfg = detector_options(a.camera, a.pattern, cfg, size->count() > 0, &fo);
     vision::Detector det(fo.width, fo.height, lut, cfg);
     vision::Detection prev;
     DetectionReport report;

@@ -22,6 +22,15 @@ vision::ColorLut load_color_lut(const std::string& path);
 // "--subpixel": chords or centroid.
 vision::SubpixelMethod parse_subpixel_option(const std::string& text);
 
+// "--camera" and "--pattern" of the verbs that run the detector alone (detect,
+// calibrate-color): the detector the follower runs with that camera and marker
+// (follower::detector_config_for); "" for the reference camera (f = 600 px) or the paper's
+// triangle. A camera's image size is the frame size; with `size_given` (--size too) the two
+// must agree. Errors are usage errors (exit 2).
+vision::DetectorConfig detector_options(const std::string& camera, const std::string& pattern,
+                                        vision::DetectorConfig base, bool size_given,
+                                        imageio::FrameOptions* fo);
+
 // A YAML file through one of the follower's parsers (parse(text, source), which throw
 // std::runtime_error starting with the file name); failures are usage errors (exit 2).
 template <class Parse>

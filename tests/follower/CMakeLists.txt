@@ -6,7 +6,7 @@ target_link_libraries(follower_step_response PRIVATE tandem_follower_pipeline ta
 tandem_hosted(follower_step_response)
 
 add_executable(follower_tests control_test.cpp supervisor_test.cpp config_test.cpp closed_loop_test.cpp
-                              pipeline_test.cpp identification_test.cpp)
+                              pipeline_test.cpp detector_config_test.cpp identification_test.cpp)
 target_link_libraries(follower_tests PRIVATE tandem_follower_pipeline tandem_drone_model tandem_render
                                              tandem_ardrone Catch2::Catch2WithMain)
 # The path only where it is read: the other objects compile the same in every checkout.

@@ -233,3 +233,37 @@ TEST_CASE("render --sequence: one truth file per frame, never over another rende
   CHECK(r.out.find(" frames compared") != std::string::npos);
   CHECK(r.out.find("x (cm)") != std::string::npos);
 }
+
+TEST_CASE("detect and calibrate-color --pattern: the detector for the marker given", "[vision]") {
+  const fs::path d = fresh_dir("pattern");
+  // 30 mm balls, the outer ones 32 cm apart: beyond the paper triangle's spread limit.
+  std::ofstream(d / "big.yaml") << "left: [0.0, -0.16, 0.0]\nmiddle: [0.12, 0.0, 0.0]\n"
+                                   "right: [0.0, 0.16, 0.0]\nball_radius_m: 0.015\n";
+  const std::string f = (d / "f.pgm").string(), big = (d / "big.yaml").string();
+  REQUIRE(
+      run("render --pose 1.2,0.02,0 --yaw 2 --seed 5 --pattern " + big + " --out " + f).status ==
+      0);
+  Run r = run("detect " + f + " --json");
+  REQUIRE(r.status == 0);
+  CHECK(json_lines(r.out)[0]["status"] == "too_few");
+  r = run("detect " + f + " --json --pattern " + big);
+  REQUIRE(r.status == 0);
+  CHECK(json_lines(r.out)[0]["status"] == "ok");
+  r = run("calibrate-color " + f + " --labels auto --pattern " + big + " --out " +
+          (d / "lut.bin").string());
+  CHECK(r.status == 0);
+  CHECK(fs::exists(d / "lut.bin"));
+  // A marker the detector does not model, and a camera whose size disagrees with --size.
+  std::ofstream(d / "up.yaml") << "left: [0.0, -0.11, 0.0]\nmiddle: [0.0, 0.0, 0.10]\n"
+                                  "right: [0.0, 0.11, 0.0]\n";
+  r = run("detect " + f + " --pattern " + (d / "up.yaml").string());
+  CHECK(r.status == 2);
+  CHECK(r.err.find("the detector needs the middle ball on the pattern's x axis") !=
+        std::string::npos);
+  std::ofstream(d / "cam.yaml") << "image_width: 320\nimage_height: 240\ncamera_matrix:\n"
+                                   "  rows: 3\n  cols: 3\n  data: [300, 0, 160, 0, 300, 120, 0, "
+                                   "0, 1]\n";
+  r = run("detect " + f + " --size 640x480 --camera " + (d / "cam.yaml").string());
+  CHECK(r.status == 2);
+  CHECK(r.err.find("disagrees with") != std::string::npos);
+}

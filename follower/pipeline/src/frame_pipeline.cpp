@@ -4,17 +4,19 @@
 #include <stdexcept>
 #include <string>
 
+#include "tandem/follower/detector_config.hpp"
+
 namespace tandem::follower {
 
 namespace {
 
 // The estimator is told which kind of blob centre it gets (it models its bias), the
-// detector the camera's focal length.
+// detector the camera's focal length and the marker's triangle (detector_config.hpp).
 PipelineConfig normalised(PipelineConfig c) {
   c.pose.blob_centre =
       c.centre == CentreKind::Subpixel ? pose::BlobCentre::Centroid : pose::BlobCentre::BoundingBox;
   const camera::Intrinsics& k = c.camera.intrinsics();
-  c.detector.focal_length_px = 0.5 * (k.fx + k.fy);  // the middle ball's expected radius
+  c.detector = detector_config_for(c.camera, c.pattern, c.detector);
   if (k.width <= 0 || k.height <= 0 || (k.width & 1) || (k.height & 1)) {
     throw std::invalid_argument("image size " + std::to_string(k.width) + "x" +
                                 std::to_string(k.height) + " must be even (Bayer cells)");

@@ -316,6 +316,17 @@ TEST_CASE("a cap whose blurred rim runs past its partners' circle is still confi
                        {31, 25031000071ull, cut_balls_limit}});  // blur 6 px
 }
 
+TEST_CASE("a crescent with under 55 % of its edge points on its partners' circle is confirmed",
+          "[vision]") {
+  // Scenario-grid frames (docs/vision.md §1.7, §3.6) in which a 7-15 px ball is a lit cap
+  // with 41-54 % of its edge points on the circle its partners imply: found with
+  // cap_min_fraction 0.40, missed with 0.55 (the limit before).
+  auto half_limit = [](DetectorConfig* c) { c->cap_min_fraction = 0.55; };
+  check_each_decision({{15, 31015001387ull, half_limit},    // exposure -1 EV
+                       {24, 31024001376ull, half_limit},    // gain 4x
+                       {31, 31031001926ull, half_limit}});  // blur 6 px
+}
+
 TEST_CASE("far balls at a dim exposure: the contrast floor leaves their noise to the CNR test",
           "[vision]") {
   // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which 4.2-5.3 px balls stand

@@ -122,7 +122,11 @@ struct DetectorConfig {
   // partial and ragged, in a triple only if at least cap_min_fraction of its edge points
   // lie on the circle of the radius its partners imply, at most cap_max_outside outside
   // it (docs/vision.md §1.7). 0: off.
-  double cap_min_fraction = 0.55;
+  // A crescent's outer half circle against its terminator's half ellipse: 0.5-0.6 of its
+  // points on the circle, less when a ragged terminator or the blurred rim adds points
+  // (0.41-0.54 for true caps on the scenario grid that 0.55, the limit before, missed; the
+  // chord, outside and triple tests keep clutter out).
+  double cap_min_fraction = 0.40;
   double cap_min_chord = 0.8;  // its longest chord / 2 >= this times that radius
   // Not a cut ball's 10 %: a cap's blurred rim can run past the circle of its partners'
   // radius, the more so when they are measured short (20-25 % of the points outside on

@@ -327,6 +327,16 @@ TEST_CASE("a crescent with under 55 % of its edge points on its partners' circle
                        {31, 31031001926ull, half_limit}});  // blur 6 px
 }
 
+TEST_CASE("a near ball whose shaded half gives no edge step is still measured", "[vision]") {
+  // Scenario-grid frames (docs/vision.md §1.5, §3.6) in which a 14-39 px ball has edge
+  // points on 0.8-1.0 of its bbox's rows and columns, its shaded half lost in the dark
+  // background: found with large_edges_fraction 0.8, missed with 1.0 (the count before).
+  auto one_per_line = [](DetectorConfig* c) { c->large_edges_fraction = 1.0; };
+  check_each_decision({{18, 31018000089ull, one_per_line},    // 3000 K
+                       {18, 31018001726ull, one_per_line},    // 3000 K
+                       {15, 31015001966ull, one_per_line}});  // exposure -1 EV
+}
+
 TEST_CASE("far balls at a dim exposure: the contrast floor leaves their noise to the CNR test",
           "[vision]") {
   // Scenario-grid tuning frames (docs/vision.md §1.4, §3.6) in which 4.2-5.3 px balls stand

@@ -1237,13 +1237,23 @@ int Detector::chord_centre(Region& g, const Window& win, float max_row, float ma
     (row ? sw_x : sw_y) += len;
     (row ? sm_x : sm_y) += double(len) * (2.0 * (base + 0.5 * (l + r)) + at);
   }
-  if (n < std::max(6, (g.x1 - g.x0 + 1) + (g.y1 - g.y0 + 1))) return -1;
+  if (!enough_edges(g, n)) return -1;
   g.one_sided = sw_x <= 0 || sw_y <= 0;
   if (g.one_sided) return one_sided_centre(g, n, max_row, max_col);
   g.cx_px = float(sm_x / sw_x);
   g.cy_px = float(sm_y / sw_y);
   g.radius_px = 0.5f * (max_row + max_col);  // chord lengths in cells = diameters / 2 px
   return n;
+}
+
+// Whether n edge points measure region g: one per bbox row and column (cells), or
+// large_edges_fraction of that for a region large_edges_px across (a near ball's shaded
+// half may give no edge step); at least 6.
+bool Detector::enough_edges(const Region& g, int n) const {
+  const int wc = g.x1 - g.x0 + 1, hc = g.y1 - g.y0 + 1;
+  const bool large = 2 * std::min(wc, hc) >= cfg_.large_edges_px;
+  const double need = (large ? cfg_.large_edges_fraction : 1.0) * double(wc + hc);
+  return n >= std::max(6, int(need));
 }
 
 // No row (or no column) has both edges: something in front of the ball cuts it along a

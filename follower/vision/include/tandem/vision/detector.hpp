@@ -66,6 +66,13 @@ struct DetectorConfig {
   // min_fill below fill_check_min_px: a disc 4 cells across whose bbox a ragged rim grew by
   // one cell fills (pi/4) 16/25 = 0.50 of it; such far balls filled 0.44-0.48 on the grid.
   double min_fill_small = 0.4;
+  // Edge points a region needs to be measured: one per row and column of its bbox (cells),
+  // a whole ball's contour giving two. A large near ball whose shaded half has no edge step
+  // gives fewer: 0.8 of that suffices from large_edges_px across (balls of 14-39 px at
+  // 3000 K and -1 EV had 0.8-1.0 of it on the scenario grid; smaller regions keep 1.0, as
+  // clutter pieces of 10-13 px then made false-positive triples).
+  double large_edges_fraction = 0.8;
+  int large_edges_px = 24;
   // A probe in the grow box (not the seed box) looks at the other cells of its block (the
   // grid_step_px square it stands for) for a seed: a far dim ball's seed-coloured core can
   // be 2 x 2 cells and fall between the probes, while its grow-coloured disc cannot. Such a
@@ -308,6 +315,7 @@ class Detector {
                            float dd);
   void line_edges_of(Region& r, const Window& win, float* max_row, float* max_col);
   int chord_centre(Region& r, const Window& win, float max_row, float max_col);
+  bool enough_edges(const Region& r, int n_points) const;
   int one_sided_centre(Region& r, int n_points, float max_row, float max_col);
   void outer_arc_centre(Region& r, const EdgePoint* pts, int n_points, float r_px);
   void keep_arc(Region& r, int n_points);

@@ -45,9 +45,9 @@ vision::DetectorConfig detector_options(const std::string& camera, const std::st
                                         imageio::FrameOptions* fo) {
   camera::CameraModel cam = camera::CameraModel::reference();
   geometry::MarkerPattern marker = geometry::MarkerPattern::paper();
-  if (!camera.empty()) cam = load_yaml_file(camera, camera::parse_camera_info_yaml);
   if (!pattern.empty()) marker = load_yaml_file(pattern, geometry::parse_pattern_yaml);
   if (!camera.empty()) {
+    cam = load_yaml_file(camera, camera::parse_camera_info_yaml);
     const int w = cam.intrinsics().width, h = cam.intrinsics().height;
     if (size_given && (w != fo->width || h != fo->height)) {
       throw Failure("--size " + std::to_string(fo->width) + "x" + std::to_string(fo->height) +

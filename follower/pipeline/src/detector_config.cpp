@@ -4,13 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "tandem/vision/pattern_scale.hpp"
+
 namespace tandem::follower {
 
 namespace {
 
-// The paper's triangle in ball radii (PatternShape's defaults): 0.22 m / 0.02 m and
-// 0.10 m / 0.02 m.
-constexpr double kPaperBaselineRadii = 11.0, kPaperOffsetRadii = 5.0;
 // Shapes this close to the paper's are the paper's (its metres are not exact in binary).
 constexpr double kSameShapeRadii = 1e-6;
 // The middle ball off the outer balls' perpendicular bisector along x, or too close to
@@ -41,17 +40,18 @@ vision::DetectorConfig detector_config_for(const camera::CameraModel& camera,
   // x is towards the follower (pattern frame: x back): a positive offset is nearer.
   const double baseline = (pattern.right - pattern.left).norm() / pattern.ball_radius_m;
   const double offset = offset_m.x() / pattern.ball_radius_m;
-  if (std::abs(baseline - kPaperBaselineRadii) < kSameShapeRadii &&
-      std::abs(offset - kPaperOffsetRadii) < kSameShapeRadii) {
+  const vision::PatternShape paper;  // the triangle `base`'s limits are set for
+  if (std::abs(baseline - paper.baseline_radii) < kSameShapeRadii &&
+      std::abs(offset - paper.offset_radii) < kSameShapeRadii) {
     return base;
   }
-  const double spread = baseline / kPaperBaselineRadii;
+  const double spread = baseline / paper.baseline_radii;
   base.pattern.baseline_radii = baseline;
   base.pattern.offset_radii = offset;
   base.max_spread_radii *= spread;
   base.min_spread_radii *= spread;
   base.max_middle_offset *=
-      (std::abs(offset) / baseline) / (kPaperOffsetRadii / kPaperBaselineRadii);
+      (std::abs(offset) / baseline) / (paper.offset_radii / paper.baseline_radii);
   return base;
 }
 
